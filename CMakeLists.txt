@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(vrgraph VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Debian's glslang config does not find Threads itself (PLATFORM.md, build recipes).
+find_package(Threads REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+option(VRGRAPH_TESTS "Build the tests" ON)
+
+# -Wno-restrict: GCC 12 reports false -Wrestrict positives inside libstdc++ string code at -O2.
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wno-restrict)
+
+# The configs folder of the source tree is the default profile and graph search path.
+set(VRGRAPH_CONFIG_DIR "${CMAKE_SOURCE_DIR}/configs")
+
+add_subdirectory(shaders)
+add_subdirectory(engine)
+add_subdirectory(passes)
+add_subdirectory(tools)
+if(VRGRAPH_TESTS)
+  find_package(Catch2 2 CONFIG REQUIRED)
+  include(CTest)
+  include(Catch)
+  add_subdirectory(tests)
+endif()

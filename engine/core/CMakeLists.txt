@@ -1,0 +1,9 @@
+add_library(vrg_core STATIC
+  diagnostics.cpp
+  format.cpp
+  spelling.cpp
+  stats.cpp
+  text.cpp
+)
+target_include_directories(vrg_core PUBLIC ${CMAKE_SOURCE_DIR}/engine ${CMAKE_SOURCE_DIR})
+target_compile_features(vrg_core PUBLIC cxx_std_20)

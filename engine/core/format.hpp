@@ -1,0 +1,32 @@
+// Image formats of the graph (DESIGN.md, graph file). GPU-free: engine/gpu maps them to VkFormat.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace vrg {
+
+enum class Format : uint8_t { rgba8, rgba16f, rgba32f, r32f, d32 };
+
+std::string_view format_name(Format f);
+std::optional<Format> parse_format(std::string_view name);
+std::vector<std::string> format_names();
+
+int format_bytes_per_pixel(Format f);
+int format_channels(Format f);
+bool format_is_depth(Format f);
+inline bool format_is_color(Format f) { return !format_is_depth(f); }
+
+struct Extent {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  bool operator==(const Extent&) const = default;
+  uint64_t pixels() const { return uint64_t(width) * height; }
+};
+
+std::string extent_string(Extent e);  // "1920x1080"
+
+}  // namespace vrg

@@ -1,0 +1,16 @@
+// Small string helpers shared by the tools and the graph reports.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace vrg {
+
+std::string join(const std::vector<std::string>& parts, std::string_view separator);
+std::string quoted_list(const std::vector<std::string>& names);  // 'a', 'b', 'c'
+std::string human_bytes(uint64_t bytes);                          // "15.8 MiB"
+std::string fixed(double value, int decimals);                    // printf("%.*f")
+
+}  // namespace vrg

@@ -1,0 +1,12 @@
+# Vulkan: instance and device selection, memory and images, debug names (DESIGN.md, repository layout).
+add_library(vrg_gpu STATIC
+  check.cpp
+  compute_kernel.cpp
+  context.cpp
+  debug.cpp
+  device_probe.cpp
+  device_select.cpp
+  formats.cpp
+  resources.cpp
+)
+target_link_libraries(vrg_gpu PUBLIC vrg_core vrg_shaders Vulkan::Vulkan)

@@ -1,0 +1,49 @@
+// A compute pipeline with its descriptor set: the one way passes dispatch compute work. Shaders come from the
+// build-time SPIR-V table (shaders/spirv.hpp); specialization constants fix loop bounds at pipeline creation.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace vrg::gpu {
+
+class Context;
+class Image;
+class Buffer;
+
+struct SpecConstant {
+  uint32_t id;
+  int32_t value;
+};
+
+class ComputeKernel {
+ public:
+  // `bindings`: the descriptor type of bindings 0..n-1 of set 0.
+  ComputeKernel(Context& ctx, std::string_view shader, std::vector<VkDescriptorType> bindings,
+                uint32_t push_constant_bytes, std::vector<SpecConstant> spec, std::string_view name);
+  ~ComputeKernel();
+  ComputeKernel(const ComputeKernel&) = delete;
+  ComputeKernel& operator=(const ComputeKernel&) = delete;
+
+  void bind_storage_image(uint32_t binding, const Image& image);  // used in layout GENERAL
+  void bind_sampled_image(uint32_t binding, const Image& image, VkSampler sampler);  // SHADER_READ_ONLY
+  void bind_uniform_buffer(uint32_t binding, const Buffer& buffer);
+
+  void dispatch(VkCommandBuffer cmd, uint32_t groups_x, uint32_t groups_y, const void* push = nullptr) const;
+
+ private:
+  Context& ctx_;
+  uint32_t push_bytes_ = 0;
+  VkShaderModule module_ = VK_NULL_HANDLE;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+};
+
+}  // namespace vrg::gpu

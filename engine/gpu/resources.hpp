@@ -1,0 +1,115 @@
+// RAII owners of the engine's GPU memory objects. Each is move-only and destroys what it owns exactly once, and
+// everything it creates carries a debug name derived from the name it was given.
+//
+// Images are separate from their memory so the graph compiler can alias transient images: it creates the images,
+// reads their requirements, places them in shared MemoryBlocks and binds them. Images that live on their own
+// (inputs, outputs, tests) call allocate_own_memory instead.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <string>
+#include <string_view>
+
+#include "core/format.hpp"
+
+namespace vrg::gpu {
+
+class Context;
+
+// A host-visible, host-coherent buffer, persistently mapped: staging, uniforms, readback. Host-cached memory is
+// preferred where the device has it, because reading back uncached memory is very slow on discrete GPUs.
+class Buffer {
+ public:
+  Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, std::string_view name);
+  ~Buffer();
+  Buffer(Buffer&& other) noexcept;
+  Buffer& operator=(Buffer&& other) noexcept;
+  Buffer(const Buffer&) = delete;
+  Buffer& operator=(const Buffer&) = delete;
+
+  VkBuffer handle() const { return buffer_; }
+  void* mapped() const { return mapped_; }
+  VkDeviceSize size() const { return size_; }
+
+ private:
+  void release() noexcept;
+  Context* ctx_ = nullptr;
+  VkBuffer buffer_ = VK_NULL_HANDLE;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  void* mapped_ = nullptr;
+  VkDeviceSize size_ = 0;
+};
+
+// A 2D image: one mip level, one layer, one sample, optimal tiling, created in VK_IMAGE_LAYOUT_UNDEFINED. Not bound
+// to memory until bind() or allocate_own_memory(). Throws vrg::InputError for an empty extent or one beyond the
+// device's limit for this format and usage (the graph asked for it), vrg::RuntimeFailure when the device cannot
+// make this format with this usage at all.
+class Image {
+ public:
+  Image(Context& ctx, vrg::Format format, vrg::Extent extent, VkImageUsageFlags usage, std::string_view name);
+  ~Image();
+  Image(Image&& other) noexcept;
+  Image& operator=(Image&& other) noexcept;
+  Image(const Image&) = delete;
+  Image& operator=(const Image&) = delete;
+
+  VkImage handle() const { return image_; }
+  // The whole-image view (depth aspect for d32, color otherwise). Exists once memory is bound and the usage allows
+  // views (sampled, storage or an attachment); throws vrg::RuntimeFailure otherwise.
+  VkImageView view() const;
+  bool has_view() const { return view_ != VK_NULL_HANDLE; }
+  vrg::Format format() const { return format_; }
+  vrg::Extent extent() const { return extent_; }
+  VkFormat vk_format() const;
+  VkImageAspectFlags aspect() const;
+  VkImageUsageFlags usage() const { return usage_; }
+  const std::string& name() const { return name_; }
+  bool bound() const { return bound_; }
+  VkMemoryRequirements requirements() const { return requirements_; }
+
+  // Binds at `offset` of `memory` (which the caller keeps alive longer than this image), then creates the view,
+  // named "<name> view". Binding twice is an error.
+  void bind(VkDeviceMemory memory, VkDeviceSize offset);
+  // Allocates device-local memory for this image alone ("<name> memory") and binds it.
+  void allocate_own_memory();
+
+ private:
+  void release() noexcept;
+  Context* ctx_ = nullptr;
+  std::string name_;
+  vrg::Format format_ = vrg::Format::rgba8;
+  vrg::Extent extent_;
+  VkImageUsageFlags usage_ = 0;
+  VkImage image_ = VK_NULL_HANDLE;
+  VkImageView view_ = VK_NULL_HANDLE;
+  VkDeviceMemory own_memory_ = VK_NULL_HANDLE;
+  VkMemoryRequirements requirements_{};
+  bool bound_ = false;
+};
+
+// One device-local VkDeviceMemory that several aliased images share. `type_bits` is the intersection of the
+// memoryTypeBits of every image placed in it.
+class MemoryBlock {
+ public:
+  MemoryBlock(Context& ctx, VkDeviceSize size, uint32_t type_bits, std::string_view name);
+  ~MemoryBlock();
+  MemoryBlock(MemoryBlock&& other) noexcept;
+  MemoryBlock& operator=(MemoryBlock&& other) noexcept;
+  MemoryBlock(const MemoryBlock&) = delete;
+  MemoryBlock& operator=(const MemoryBlock&) = delete;
+
+  VkDeviceMemory handle() const { return memory_; }
+  VkDeviceSize size() const { return size_; }
+
+ private:
+  void release() noexcept;
+  Context* ctx_ = nullptr;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  VkDeviceSize size_ = 0;
+};
+
+// "transfer-src|storage": for messages about images and buffers.
+std::string image_usage_string(VkImageUsageFlags usage);
+
+}  // namespace vrg::gpu

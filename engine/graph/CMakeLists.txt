@@ -1,0 +1,24 @@
+# The graph compiler is GPU-free (tests/unit drives it with a fake registry); the executor links Vulkan.
+add_library(vrg_graph STATIC
+  access.cpp
+  barrier_plan.cpp
+  compiler.cpp
+  loader.cpp
+  memory_plan.cpp
+  overrides.cpp
+  params.cpp
+  pass_kernel.cpp
+  pass_schema.cpp
+  plan.cpp
+  report.cpp
+  schedule.cpp
+  shapes.cpp
+  yaml_util.cpp
+)
+target_link_libraries(vrg_graph PUBLIC vrg_core yaml-cpp nlohmann_json::nlohmann_json)
+
+add_library(vrg_executor STATIC
+  executor.cpp
+  vk_barriers.cpp
+)
+target_link_libraries(vrg_executor PUBLIC vrg_graph vrg_gpu vrg_io)

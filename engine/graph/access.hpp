@@ -1,0 +1,42 @@
+// How a step of a pass touches an image. The compiler plans every barrier and layout transition from these;
+// pass code never writes a barrier (DESIGN.md, engine rules). GPU-free: engine/gpu maps them to Vulkan.
+#pragma once
+
+#include <string_view>
+
+namespace vrg::graph {
+
+enum class Use : unsigned char {
+  storage_read,      // imageLoad in a compute shader (GENERAL)
+  storage_write,     // imageStore in a compute shader (GENERAL)
+  sampled_read,      // texelFetch / texture in a compute or fragment shader (SHADER_READ_ONLY)
+  color_attachment,  // written by a raster pass (COLOR_ATTACHMENT)
+  depth_attachment,  // written and tested by a raster pass (DEPTH_ATTACHMENT)
+  transfer_write,    // upload of an input (TRANSFER_DST)
+  transfer_read,     // readback of an output (TRANSFER_SRC)
+};
+
+enum class Layout : unsigned char { undefined, general, shader_read_only, color_attachment, depth_attachment, transfer_src, transfer_dst };
+
+// Pipeline stages and accesses as bit sets (a reader set can span stages).
+enum StageBits : unsigned { stage_none = 0, stage_compute = 1, stage_fragment = 2, stage_color_output = 4,
+                            stage_depth_tests = 8, stage_copy = 16 };
+enum AccessBits : unsigned { access_none = 0, access_storage_read = 1, access_storage_write = 2, access_sampled_read = 4,
+                             access_color_write = 8, access_depth_read = 16, access_depth_write = 32,
+                             access_transfer_read = 64, access_transfer_write = 128 };
+
+struct UseInfo {
+  Layout layout;
+  unsigned stages;
+  unsigned reads;   // access bits
+  unsigned writes;  // access bits; non-zero makes this use a write
+};
+
+UseInfo use_info(Use u);
+bool use_writes(Use u);
+std::string_view use_name(Use u);
+std::string_view layout_name(Layout l);
+std::string stages_string(unsigned stages);
+std::string access_string(unsigned access);
+
+}  // namespace vrg::graph

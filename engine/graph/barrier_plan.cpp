@@ -1,0 +1,111 @@
+// Barriers and layout transitions (synchronization2), planned once per graph; pass code never writes one.
+//
+// State is tracked per memory (a transient block, or an external image), because images that share a block must
+// be ordered against each other; layouts are tracked per image. A transient image's first use in a frame discards
+// (old layout UNDEFINED) after waiting for whatever last touched its block. Frames repeat, so the plan is the steady
+// state: the frame is simulated once to find the state it ends in, then planned again starting from that state.
+#include <map>
+
+#include "graph/compiler_internal.hpp"
+
+namespace vrg::graph::detail {
+namespace {
+
+struct MemoryState {
+  unsigned write_stages = 0, write_access = 0;  // the last write
+  unsigned read_stages = 0;                     // reads since that write
+  unsigned visible_stages = 0, visible_access = 0;  // where that write has been made visible
+};
+
+struct Tracker {
+  const Plan& plan;
+  std::map<int, MemoryState> memory;  // key: block index, or -1 - resource index for external images
+  std::vector<Layout> layout;
+
+  explicit Tracker(const Plan& p) : plan(p), layout(p.resources.size(), Layout::undefined) {}
+
+  int memory_key(int r) const { return plan.resources[r].block >= 0 ? plan.resources[r].block : -1 - r; }
+
+  // Returns whether `use` of resource r needs a barrier, and fills it.
+  bool access(int r, Use use, bool discard, Barrier& out) {
+    MemoryState& m = memory[memory_key(r)];
+    const UseInfo info = use_info(use);
+    const bool writes = info.writes != 0;
+    const bool same_layout = layout[r] == info.layout && !discard;
+    const bool visible = (m.visible_stages & info.stages) == info.stages &&
+                         (m.visible_access & info.reads) == info.reads;
+    out = Barrier{r, discard ? Layout::undefined : layout[r], info.layout, 0, 0, info.stages, info.reads | info.writes};
+    bool needed;
+    if (writes || !same_layout) {
+      // A write, or a layout transition (which writes), waits for the last write and every read since.
+      out.src_stages = m.write_stages | m.read_stages;
+      out.src_access = m.write_access;
+      needed = true;
+    } else {
+      // A read in the same layout waits only for a write it cannot see yet.
+      needed = m.write_stages != 0 && !visible;
+      out.src_stages = m.write_stages;
+      out.src_access = m.write_access;
+    }
+    if (writes) {
+      m = MemoryState{info.stages, info.writes, 0, 0, 0};
+    } else {
+      m.read_stages |= info.stages;
+      if (needed) {
+        m.visible_stages |= info.stages;
+        m.visible_access |= info.reads;
+      }
+      if (!same_layout) m.write_stages |= info.stages;  // later readers must wait for the transition too
+    }
+    layout[r] = info.layout;
+    return needed;
+  }
+};
+
+void simulate_frame(Plan& plan, Tracker& t, bool record) {
+  for (int s = 0; s < int(plan.steps.size()); ++s) {
+    PlannedStep& step = plan.steps[s];
+    if (record) step.barriers.clear();
+    for (const StepResourceUse& u : step.uses) {
+      const PlannedResource& r = plan.resources[u.resource];
+      const bool discard = r.kind != ResourceKind::input && r.first_step == s && use_writes(u.use);
+      Barrier b;
+      if (t.access(u.resource, u.use, discard, b) && record) step.barriers.push_back(b);
+    }
+  }
+}
+
+}  // namespace
+
+void plan_barriers(Plan& plan) {
+  Tracker t(plan);
+  // Inputs start as the upload left them.
+  for (int r = 0; r < int(plan.resources.size()); ++r)
+    if (plan.resources[r].kind == ResourceKind::input) {
+      Barrier ignored;
+      t.access(r, Use::transfer_write, true, ignored);
+    }
+  simulate_frame(plan, t, false);
+  // Steady state: every frame starts as the previous one ended.
+  const Tracker end_of_frame = t;
+  simulate_frame(plan, t, true);
+  // Setup: from the upload into the state a frame starts in.
+  for (int r = 0; r < int(plan.resources.size()); ++r) {
+    if (plan.resources[r].kind != ResourceKind::input || plan.resources[r].first_step < 0) continue;
+    plan.upload_barriers.push_back(
+        {r, Layout::undefined, Layout::transfer_dst, stage_none, access_none, stage_copy, access_transfer_write});
+    const MemoryState& m = end_of_frame.memory.at(-1 - r);
+    Barrier b{r, Layout::transfer_dst, end_of_frame.layout[r], stage_copy, access_transfer_write,
+              m.visible_stages ? m.visible_stages : m.read_stages, m.visible_access};
+    plan.setup_barriers.push_back(b);
+  }
+  // Readback: outputs to the copy source layout after the last frame.
+  for (const std::string& name : plan.outputs) {
+    const int r = plan.find_resource(name);
+    if (r < 0) continue;
+    Barrier b;
+    if (t.access(r, Use::transfer_read, false, b)) plan.readback_barriers.push_back(b);
+  }
+}
+
+}  // namespace vrg::graph::detail

@@ -1,0 +1,49 @@
+#include "graph/overrides.hpp"
+
+#include "core/spelling.hpp"
+#include "graph/yaml_util.hpp"
+
+namespace vrg::graph {
+
+void apply_overrides(GraphDesc& graph, const std::vector<std::string>& sets, Diagnostics& diag) {
+  for (const std::string& text : sets) {
+    const SourceLoc loc{"--set " + text, 0, 0};
+    const size_t eq = text.find('=');
+    const size_t dot = text.find('.');
+    if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq) {
+      diag.error(loc, "expected --set PASS.PARAM=VALUE, display.KEY=VALUE or scene.KEY=VALUE");
+      continue;
+    }
+    const std::string target = text.substr(0, dot);
+    const std::string key = text.substr(dot + 1, eq - dot - 1);
+    const YAML::Node value = parse_yaml_value(text.substr(eq + 1));
+    if (target == "display") {
+      graph.display_overrides.push_back({key, value, loc});
+      continue;
+    }
+    if (target == "scene") {
+      graph.scene_overrides.push_back({key, value, loc});
+      continue;
+    }
+    PassDesc* pass = nullptr;
+    std::vector<std::string> names{"display", "scene"};
+    for (PassDesc& p : graph.passes) {
+      names.push_back(p.name);
+      if (p.name == target) pass = &p;
+    }
+    if (!pass) {
+      diag.error(loc, "the graph has no pass named '" + target + "'" + did_you_mean(target, names));
+      continue;
+    }
+    bool replaced = false;
+    for (ParamEntry& e : pass->params)
+      if (e.name == key) {
+        e.value = value;
+        e.value_loc = loc;
+        replaced = true;
+      }
+    if (!replaced) pass->params.push_back({key, loc, value, loc});
+  }
+}
+
+}  // namespace vrg::graph

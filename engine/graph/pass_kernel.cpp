@@ -1,0 +1,23 @@
+#include "graph/pass_kernel.hpp"
+
+#include <stdexcept>
+
+namespace vrg::graph {
+
+gpu::Image& KernelContext::image(const std::string& binding) const {
+  return *images[size_t(plan.find_resource(resource(binding).name))];
+}
+
+const PlannedResource& KernelContext::resource(const std::string& binding) const {
+  for (const auto* m : {&pass.inputs, &pass.outputs, &pass.scratch})
+    if (auto it = m->find(binding); it != m->end()) return plan.resources[size_t(it->second)];
+  throw std::logic_error("pass '" + pass.name + "' has no connected binding '" + binding + "'");
+}
+
+bool KernelContext::connected(const std::string& binding) const {
+  for (const auto* m : {&pass.inputs, &pass.outputs, &pass.scratch})
+    if (m->count(binding)) return true;
+  return false;
+}
+
+}  // namespace vrg::graph

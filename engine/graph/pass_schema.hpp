@@ -1,0 +1,101 @@
+// What a pass type declares: its slots, its parameter schema, how its outputs are shaped, the scratch images it
+// needs and the steps it records. The compiler reads only this; GPU work lives behind PassKernel.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/format.hpp"
+#include "graph/access.hpp"
+#include "graph/params.hpp"
+
+namespace vrg::graph {
+
+enum class PassKind { compute, raster };
+
+struct SlotSpec {
+  std::string name;
+  Use use = Use::storage_read;
+  std::vector<Format> formats;  // accepted formats
+  std::string description;
+  bool optional = false;
+  std::string same_size_as;  // another input slot whose image must have the same size
+};
+
+struct ImageShape {
+  Format format = Format::rgba16f;
+  Extent size{};
+};
+
+// What a pass says about one of its outputs.
+struct OutputShape {
+  Format format = Format::rgba16f;
+  bool format_fixed = true;  // false: a format declared under `resources:` wins (must be in the slot's list)
+  Extent size{};
+  bool size_fixed = true;    // false: a size declared under `resources:` wins
+};
+
+// What shape queries see: the resolved parameters, the connected inputs' shapes by slot, the display size.
+struct ShapeQuery {
+  const ParamSet& params;
+  const std::map<std::string, ImageShape>& inputs;
+  std::optional<Extent> display;
+};
+
+struct ScratchSpec {
+  std::string name;  // unique within the pass; the resource is named "PASS.NAME"
+  ImageShape shape;
+};
+
+struct StepUse {
+  std::string binding;  // a slot name or a scratch name
+  Use use;
+};
+
+struct StepSpec {
+  std::string name;
+  std::vector<StepUse> uses;
+};
+
+class PassKernel;
+
+struct PassSchema {
+  std::string type;
+  std::string summary;
+  PassKind kind = PassKind::compute;
+  std::vector<SlotSpec> inputs, outputs;
+  std::vector<ParamSpec> params;
+  bool side_effect = false;  // never culled (a readback, a present)
+
+  std::function<OutputShape(const ShapeQuery&, const std::string& slot)> output_shape;
+  std::function<std::vector<ScratchSpec>(const ShapeQuery&)> scratch;  // optional
+  std::function<std::vector<StepSpec>(const ShapeQuery&)> steps;       // optional: one step using every slot
+  // Cross-parameter checks; each returned string is an error at the pass.
+  std::function<std::vector<std::string>(const ShapeQuery&)> check;  // optional
+
+  const SlotSpec* find_input(const std::string& slot) const;
+  const SlotSpec* find_output(const std::string& slot) const;
+  const ParamSpec* find_param(const std::string& name) const;
+};
+
+struct PassType {
+  PassSchema schema;
+  std::function<std::unique_ptr<PassKernel>()> make_kernel;  // empty in GPU-free tests
+};
+
+class PassRegistry {
+ public:
+  void add(PassType type);
+  const PassType* find(const std::string& type) const;
+  std::vector<std::string> type_names() const;
+  const std::vector<PassType>& all() const { return types_; }
+
+ private:
+  std::vector<PassType> types_;
+};
+
+}  // namespace vrg::graph

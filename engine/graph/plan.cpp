@@ -1,0 +1,37 @@
+#include "graph/plan.hpp"
+
+#include "core/text.hpp"
+
+namespace vrg::graph {
+
+std::string_view resource_kind_name(ResourceKind k) {
+  switch (k) {
+    case ResourceKind::input: return "input";
+    case ResourceKind::transient: return "transient";
+    case ResourceKind::output: return "output";
+    case ResourceKind::scratch: return "scratch";
+  }
+  return "?";
+}
+
+std::string barrier_string(const Barrier& b, const std::vector<PlannedResource>& resources) {
+  std::string s = "'" + resources[b.resource].name + "' " + std::string(layout_name(b.old_layout)) + " -> " +
+                  std::string(layout_name(b.new_layout)) + ", " + stages_string(b.src_stages) + " (" +
+                  access_string(b.src_access) + ") -> " + stages_string(b.dst_stages) + " (" +
+                  access_string(b.dst_access) + ")";
+  return s;
+}
+
+int Plan::find_resource(const std::string& name) const {
+  for (int i = 0; i < int(resources.size()); ++i)
+    if (resources[i].name == name) return i;
+  return -1;
+}
+
+int Plan::find_pass(const std::string& name) const {
+  for (int i = 0; i < int(passes.size()); ++i)
+    if (passes[i].name == name) return i;
+  return -1;
+}
+
+}  // namespace vrg::graph

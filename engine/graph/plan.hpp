@@ -1,0 +1,106 @@
+// The compiled graph: what runs, in which order, on which images, in which memory, behind which barriers.
+// Produced without a GPU (tests/unit checks it); the executor allocates and records exactly this.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/diagnostics.hpp"
+#include "core/format.hpp"
+#include "graph/access.hpp"
+#include "graph/params.hpp"
+
+namespace vrg::graph {
+
+struct PassType;
+
+enum class ResourceKind { input, transient, output, scratch };
+std::string_view resource_kind_name(ResourceKind k);
+
+struct PlannedResource {
+  std::string name;
+  ResourceKind kind = ResourceKind::transient;
+  Format format = Format::rgba16f;
+  Extent size{};
+  std::string size_source;  // how the size was found: "declared [512, 512]", "like frame x0.5", "from pass 'blur'"
+  SourceLoc loc;
+  int producer = -1;            // index into Plan::passes; -1 for inputs
+  std::vector<int> consumers;   // indices into Plan::passes
+  int first_step = -1, last_step = -1;
+  int block = -1;               // index into Plan::blocks for transient and scratch images; -1 for external ones
+  uint64_t bytes = 0;           // width * height * bytes per pixel (the executor uses the device's real size)
+  unsigned use_mask = 0;        // bit (1 << Use) for each way it is used
+  bool uses(Use u) const { return use_mask & (1u << unsigned(u)); }
+  bool external() const { return kind == ResourceKind::input || kind == ResourceKind::output; }
+};
+
+struct Barrier {
+  int resource = -1;
+  Layout old_layout = Layout::undefined, new_layout = Layout::undefined;
+  unsigned src_stages = 0, src_access = 0, dst_stages = 0, dst_access = 0;
+};
+std::string barrier_string(const Barrier& b, const std::vector<PlannedResource>& resources);
+
+struct StepResourceUse {
+  int resource;
+  Use use;
+};
+
+struct PlannedStep {
+  int pass = -1;
+  std::string name;
+  std::vector<StepResourceUse> uses;
+  std::vector<Barrier> barriers;  // recorded before the step
+};
+
+struct PlannedPass {
+  std::string name;
+  std::string type;
+  const PassType* pass_type = nullptr;
+  ParamSet params;
+  SourceLoc loc;
+  std::map<std::string, int> inputs, outputs, scratch;  // slot or scratch name -> resource index
+  int first_step = 0, step_count = 0;
+};
+
+struct CulledPass {
+  std::string name;
+  std::string type;
+  SourceLoc loc;
+  std::string reason;
+};
+
+struct MemoryBlock {
+  uint64_t bytes = 0;
+  std::vector<int> resources;
+};
+
+struct Plan {
+  std::string graph_path;
+  std::optional<Extent> display;
+  std::vector<PlannedResource> resources;
+  std::vector<PlannedPass> passes;  // execution order
+  std::vector<PlannedStep> steps;   // one frame, in order
+  std::vector<CulledPass> culled;
+  std::vector<MemoryBlock> blocks;  // transient memory; images with disjoint lifetimes share a block
+  uint64_t transient_bytes_unaliased = 0;
+  uint64_t transient_bytes_aliased = 0;
+  std::vector<Barrier> upload_barriers;    // before inputs are uploaded (to the copy destination layout)
+  std::vector<Barrier> setup_barriers;     // after inputs are uploaded, before the first frame
+  std::vector<Barrier> readback_barriers;  // after the last frame, before outputs are read back
+  std::vector<std::string> outputs;        // graph outputs, as listed
+  std::vector<std::string> notes;          // assumptions the plan rests on (for example an assumed input size)
+
+  int find_resource(const std::string& name) const;
+  int find_pass(const std::string& name) const;
+};
+
+struct CompileOptions {
+  std::map<std::string, Extent> input_sizes;  // from the files bound with --input
+  std::optional<Extent> display;              // the display profile's (per-eye) resolution
+  Extent assumed_input_size{1920, 1080};      // for inputs whose size is not known yet (check without --input)
+};
+
+}  // namespace vrg::graph

@@ -1,0 +1,147 @@
+#include "graph/report.hpp"
+
+#include <algorithm>
+
+#include "core/text.hpp"
+#include "graph/pass_schema.hpp"
+
+namespace vrg::graph {
+namespace {
+
+std::string loc_string(const SourceLoc& l) {
+  return l.file + ":" + std::to_string(l.line) + ":" + std::to_string(l.col);
+}
+
+std::string pad(std::string s, size_t width) {
+  if (s.size() < width) s.resize(width, ' ');
+  return s;
+}
+
+std::string bindings_string(const Plan& plan, const std::map<std::string, int>& m) {
+  std::vector<std::string> parts;
+  for (const auto& [slot, r] : m) parts.push_back(slot + "=" + plan.resources[r].name);
+  return join(parts, " ");
+}
+
+std::string step_label(const Plan& plan, const PlannedStep& s) {
+  const PlannedPass& p = plan.passes[s.pass];
+  return p.step_count > 1 ? p.name + "/" + s.name : p.name;
+}
+
+nlohmann::json barrier_json(const Barrier& b, const Plan& plan) {
+  return {{"resource", plan.resources[b.resource].name},
+          {"old_layout", layout_name(b.old_layout)},
+          {"new_layout", layout_name(b.new_layout)},
+          {"src_stages", stages_string(b.src_stages)},
+          {"src_access", access_string(b.src_access)},
+          {"dst_stages", stages_string(b.dst_stages)},
+          {"dst_access", access_string(b.dst_access)}};
+}
+
+}  // namespace
+
+std::string plan_text(const Plan& plan) {
+  std::string out = "graph " + plan.graph_path + ": " + std::to_string(plan.passes.size()) + " passes run, " +
+                    std::to_string(plan.culled.size()) + " culled, " + std::to_string(plan.resources.size()) +
+                    " images\n";
+  for (const std::string& n : plan.notes) out += "note: " + n + "\n";
+  out += "\nexecution order:\n";
+  for (size_t i = 0; i < plan.passes.size(); ++i) {
+    const PlannedPass& p = plan.passes[i];
+    out += "  " + pad(std::to_string(i + 1) + ".", 4) + pad(p.name, 14) + pad(p.type, 12);
+    if (!p.inputs.empty()) out += "in: " + bindings_string(plan, p.inputs) + "  ";
+    out += "out: " + bindings_string(plan, p.outputs);
+    if (p.step_count > 1) {
+      std::vector<std::string> steps;
+      for (int s = 0; s < p.step_count; ++s) steps.push_back(plan.steps[p.first_step + s].name);
+      out += "  steps: " + join(steps, ", ");
+    }
+    out += "\n";
+  }
+  out += "\nculled:\n";
+  if (plan.culled.empty()) out += "  (none)\n";
+  for (const CulledPass& c : plan.culled) out += "  " + c.name + " (" + c.type + ", " + loc_string(c.loc) + "): " + c.reason + "\n";
+  out += "\nresources:\n  " + pad("name", 18) + pad("kind", 11) + pad("format", 9) + pad("size", 11) + pad("steps", 8) +
+         pad("memory", 22) + "size from\n";
+  for (const PlannedResource& r : plan.resources) {
+    const std::string steps = r.first_step < 0 ? "unused" : std::to_string(r.first_step) + "-" + std::to_string(r.last_step);
+    const std::string mem = r.block >= 0 ? "block " + std::to_string(r.block) + " (" + human_bytes(r.bytes) + ")"
+                                         : "own (" + human_bytes(r.bytes) + ")";
+    out += "  " + pad(r.name, 18) + pad(std::string(resource_kind_name(r.kind)), 11) +
+           pad(std::string(format_name(r.format)), 9) + pad(extent_string(r.size), 11) + pad(steps, 8) + pad(mem, 22) +
+           r.size_source + "\n";
+  }
+  out += "\nmemory blocks (transient images with disjoint lifetimes share one):\n";
+  if (plan.blocks.empty()) out += "  (none)\n";
+  for (size_t k = 0; k < plan.blocks.size(); ++k) {
+    std::vector<std::string> names;
+    for (int r : plan.blocks[k].resources) names.push_back(plan.resources[r].name);
+    out += "  block " + std::to_string(k) + ": " + human_bytes(plan.blocks[k].bytes) + ": " + join(names, ", ") + "\n";
+  }
+  out += "peak transient memory: " + human_bytes(plan.transient_bytes_aliased) + " with aliasing, " +
+         human_bytes(plan.transient_bytes_unaliased) + " without\n";
+  out += "\nbarriers:\n";
+  for (const Barrier& b : plan.setup_barriers) out += "  after upload: " + barrier_string(b, plan.resources) + "\n";
+  for (const PlannedStep& s : plan.steps)
+    for (const Barrier& b : s.barriers)
+      out += "  before " + step_label(plan, s) + ": " + barrier_string(b, plan.resources) + "\n";
+  for (const Barrier& b : plan.readback_barriers) out += "  before readback: " + barrier_string(b, plan.resources) + "\n";
+  return out;
+}
+
+nlohmann::json plan_json(const Plan& plan) {
+  nlohmann::json j;
+  j["graph"] = plan.graph_path;
+  j["notes"] = plan.notes;
+  j["outputs"] = plan.outputs;
+  if (plan.display) j["display"] = {plan.display->width, plan.display->height};
+  nlohmann::json passes = nlohmann::json::array();
+  for (const PlannedPass& p : plan.passes) {
+    nlohmann::json jp{{"name", p.name}, {"type", p.type}, {"line", p.loc.line}};
+    for (const auto& [slot, r] : p.inputs) jp["in"][slot] = plan.resources[r].name;
+    for (const auto& [slot, r] : p.outputs) jp["out"][slot] = plan.resources[r].name;
+    for (const auto& [name, v] : p.params.values()) jp["params"][name] = param_value_string(v);
+    nlohmann::json steps = nlohmann::json::array();
+    for (int s = 0; s < p.step_count; ++s) {
+      const PlannedStep& st = plan.steps[p.first_step + s];
+      nlohmann::json js{{"name", st.name}, {"index", p.first_step + s}};
+      js["barriers"] = nlohmann::json::array();
+      for (const Barrier& b : st.barriers) js["barriers"].push_back(barrier_json(b, plan));
+      steps.push_back(js);
+    }
+    jp["steps"] = steps;
+    passes.push_back(jp);
+  }
+  j["schedule"] = passes;
+  j["culled"] = nlohmann::json::array();
+  for (const CulledPass& c : plan.culled)
+    j["culled"].push_back({{"name", c.name}, {"type", c.type}, {"line", c.loc.line}, {"reason", c.reason}});
+  j["resources"] = nlohmann::json::array();
+  for (const PlannedResource& r : plan.resources) {
+    nlohmann::json jr{{"name", r.name},
+                      {"kind", resource_kind_name(r.kind)},
+                      {"format", format_name(r.format)},
+                      {"size", {r.size.width, r.size.height}},
+                      {"size_from", r.size_source},
+                      {"bytes", r.bytes},
+                      {"first_step", r.first_step},
+                      {"last_step", r.last_step}};
+    jr["block"] = r.block >= 0 ? nlohmann::json(r.block) : nlohmann::json(nullptr);
+    j["resources"].push_back(jr);
+  }
+  j["memory"]["blocks"] = nlohmann::json::array();
+  for (const MemoryBlock& b : plan.blocks) {
+    nlohmann::json names = nlohmann::json::array();
+    for (int r : b.resources) names.push_back(plan.resources[r].name);
+    j["memory"]["blocks"].push_back({{"bytes", b.bytes}, {"resources", names}});
+  }
+  j["memory"]["peak_transient_bytes_aliased"] = plan.transient_bytes_aliased;
+  j["memory"]["peak_transient_bytes_unaliased"] = plan.transient_bytes_unaliased;
+  j["setup_barriers"] = nlohmann::json::array();
+  for (const Barrier& b : plan.setup_barriers) j["setup_barriers"].push_back(barrier_json(b, plan));
+  j["readback_barriers"] = nlohmann::json::array();
+  for (const Barrier& b : plan.readback_barriers) j["readback_barriers"].push_back(barrier_json(b, plan));
+  return j;
+}
+
+}  // namespace vrg::graph

@@ -1,0 +1,237 @@
+// Formats and sizes in execution order, scratch images and steps (DESIGN.md: formats and sizes are inferred where
+// not declared; a declared one that contradicts the pass is a mismatch error).
+#include <cmath>
+#include <stdexcept>
+
+#include "core/text.hpp"
+#include "graph/compiler_internal.hpp"
+#include "graph/loader.hpp"
+#include "graph/pass_schema.hpp"
+
+namespace vrg::graph::detail {
+namespace {
+
+constexpr uint32_t kMaxDimension = 16384;
+
+std::string formats_string(const std::vector<Format>& formats) {
+  std::vector<std::string> names;
+  for (Format f : formats) names.emplace_back(format_name(f));
+  return join(names, "|");
+}
+
+bool accepts(const SlotSpec& slot, Format f) {
+  for (Format a : slot.formats)
+    if (a == f) return true;
+  return false;
+}
+
+const ResourceDesc* declared(const Build& b, const std::string& name) {
+  for (const ResourceDesc& r : b.graph.resources)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+int add_resource(Plan& plan, PlannedResource r) {
+  r.bytes = r.size.pixels() * uint64_t(format_bytes_per_pixel(r.format));
+  plan.resources.push_back(std::move(r));
+  return int(plan.resources.size()) - 1;
+}
+
+// Resolves a declared size; `like` may name any resource shaped so far.
+std::optional<Extent> resolve_size(Build& b, const SizeExpr& s, const std::string& owner) {
+  switch (s.kind) {
+    case SizeExpr::Kind::fixed: return s.fixed;
+    case SizeExpr::Kind::display:
+      if (b.options.display) return *b.options.display;
+      b.diag.error(s.loc, "size 'display' of '" + owner + "' needs a display profile: add 'display: NAME' to the graph");
+      return std::nullopt;
+    case SizeExpr::Kind::like: {
+      const int r = b.plan.find_resource(s.like);
+      if (r < 0) {
+        b.diag.error(s.loc, "size of '" + owner + "' is 'like: " + s.like + "', but '" + s.like +
+                                "' is not a resource shaped before it (an input, or written by an earlier pass)");
+        return std::nullopt;
+      }
+      const Extent base = b.plan.resources[r].size;
+      const auto scaled = [](uint32_t v, double k) { return uint32_t(std::max(1.0, std::round(v * k))); };
+      const Extent e{scaled(base.width, s.scale_x), scaled(base.height, s.scale_y)};
+      if (e.width > kMaxDimension || e.height > kMaxDimension) {
+        b.diag.error(s.loc, "size of '" + owner + "' is " + extent_string(e) + ", above the " +
+                                std::to_string(kMaxDimension) + " px limit");
+        return std::nullopt;
+      }
+      return e;
+    }
+  }
+  return std::nullopt;
+}
+
+void add_inputs(Build& b) {
+  for (const InputDesc& in : b.graph.inputs) {
+    PlannedResource r;
+    r.name = in.name;
+    r.kind = ResourceKind::input;
+    r.loc = in.loc;
+    r.format = in.format ? *in.format : (in.channels == InputChannels::z ? Format::r32f : Format::rgba16f);
+    if (auto it = b.options.input_sizes.find(in.name); it != b.options.input_sizes.end()) {
+      r.size = it->second;
+      r.size_source = "from the bound file";
+      if (in.size && !(*in.size == r.size))
+        b.diag.error(in.loc, "input '" + in.name + "' is declared " + extent_string(*in.size) +
+                                 " but the bound file is " + extent_string(r.size));
+    } else if (in.size) {
+      r.size = *in.size;
+      r.size_source = "declared " + extent_string(r.size);
+    } else {
+      r.size = b.options.assumed_input_size;
+      r.size_source = "assumed (bind a file with --input for its real size)";
+      b.plan.notes.push_back("input '" + in.name + "' has no file bound; its size is assumed to be " +
+                             extent_string(r.size));
+    }
+    add_resource(b.plan, r);
+  }
+}
+
+// Checks what a consumer slot requires of a connected resource.
+bool check_inputs(Build& b, const ResolvedPass& p, std::map<std::string, ImageShape>& shapes) {
+  bool complete = true;
+  for (const auto& [slot, res] : p.in) {
+    const int r = b.plan.find_resource(res);
+    if (r < 0) {
+      complete = false;  // already reported (unknown resource or culled producer)
+      continue;
+    }
+    const SlotSpec& spec = *p.type->schema.find_input(slot);
+    const PlannedResource& pr = b.plan.resources[r];
+    if (!accepts(spec, pr.format))
+      b.diag.error(p.in_loc.at(slot), "format mismatch: slot '" + slot + "' of pass '" + p.desc->name + "' accepts " +
+                                          formats_string(spec.formats) + ", but '" + res + "' is " +
+                                          std::string(format_name(pr.format)));
+    shapes[slot] = {pr.format, pr.size};
+  }
+  return complete;
+}
+
+void shape_outputs(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pass_index, PlannedPass& pp) {
+  for (const auto& [slot, res] : p.out) {
+    const SlotSpec& spec = *p.type->schema.find_output(slot);
+    OutputShape os = p.type->schema.output_shape(q, slot);
+    PlannedResource r;
+    r.name = res;
+    r.kind = b.outputs.count(res) ? ResourceKind::output : ResourceKind::transient;
+    r.loc = p.out_loc.at(slot);
+    r.producer = pass_index;
+    r.format = os.format;
+    r.size = os.size;
+    r.size_source = "from pass '" + p.desc->name + "'";
+    if (const ResourceDesc* d = declared(b, res)) {
+      if (d->format) {
+        if (os.format_fixed && *d->format != os.format)
+          b.diag.error(d->format_loc, "format mismatch: '" + res + "' is declared " +
+                                          std::string(format_name(*d->format)) + ", but pass '" + p.desc->name +
+                                          "' writes it as " + std::string(format_name(os.format)));
+        else if (!accepts(spec, *d->format))
+          b.diag.error(d->format_loc, "format mismatch: '" + res + "' is declared " +
+                                          std::string(format_name(*d->format)) + ", but slot '" + slot +
+                                          "' of pass '" + p.desc->name + "' writes " + formats_string(spec.formats));
+        else
+          r.format = *d->format;
+      }
+      if (d->size)
+        if (auto e = resolve_size(b, *d->size, res)) {
+          if (os.size_fixed && !(*e == os.size))
+            b.diag.error(d->size->loc, "size mismatch: '" + res + "' is declared " + extent_string(*e) + " (" +
+                                           size_expr_string(*d->size) + "), but pass '" + p.desc->name +
+                                           "' writes it at " + extent_string(os.size));
+          else {
+            r.size = *e;
+            r.size_source = d->size->kind == SizeExpr::Kind::fixed ? "declared " + extent_string(*e)
+                                                                   : size_expr_string(*d->size);
+          }
+        }
+    }
+    pp.outputs[slot] = add_resource(b.plan, r);
+  }
+}
+
+void add_steps(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pass_index, PlannedPass& pp) {
+  const PassSchema& schema = p.type->schema;
+  std::vector<StepSpec> steps;
+  if (schema.steps) {
+    steps = schema.steps(q);
+  } else {
+    StepSpec one{"main", {}};
+    for (const SlotSpec& s : schema.inputs)
+      if (pp.inputs.count(s.name)) one.uses.push_back({s.name, s.use});
+    for (const SlotSpec& s : schema.outputs)
+      if (pp.outputs.count(s.name)) one.uses.push_back({s.name, s.use});
+    steps.push_back(one);
+  }
+  pp.first_step = int(b.plan.steps.size());
+  pp.step_count = int(steps.size());
+  for (const StepSpec& s : steps) {
+    PlannedStep ps;
+    ps.pass = pass_index;
+    ps.name = s.name;
+    for (const StepUse& u : s.uses) {
+      int r = -1;
+      for (const auto* m : {&pp.inputs, &pp.outputs, &pp.scratch})
+        if (auto it = m->find(u.binding); it != m->end()) r = it->second;
+      if (r < 0) continue;  // an optional slot left unconnected
+      ps.uses.push_back({r, u.use});
+      b.plan.resources[r].use_mask |= 1u << unsigned(u.use);
+    }
+    b.plan.steps.push_back(std::move(ps));
+  }
+}
+
+}  // namespace
+
+void shape_resources(Build& b) {
+  add_inputs(b);
+  for (int i : b.order) {
+    const ResolvedPass& p = b.passes[i];
+    const PassSchema& schema = p.type->schema;
+    std::map<std::string, ImageShape> shapes;
+    if (!check_inputs(b, p, shapes)) continue;
+    for (const SlotSpec& spec : schema.inputs)
+      if (!spec.same_size_as.empty() && shapes.count(spec.name) && shapes.count(spec.same_size_as) &&
+          !(shapes[spec.name].size == shapes[spec.same_size_as].size))
+        b.diag.error(p.in_loc.at(spec.name),
+                     "size mismatch: slot '" + spec.name + "' of pass '" + p.desc->name + "' gets '" +
+                         p.in.at(spec.name) + "' at " + extent_string(shapes[spec.name].size) + ", but slot '" +
+                         spec.same_size_as + "' gets '" + p.in.at(spec.same_size_as) + "' at " +
+                         extent_string(shapes[spec.same_size_as].size) + "; they must match");
+    const ShapeQuery q{p.params, shapes, b.options.display};
+    if (schema.check)
+      for (const std::string& e : schema.check(q)) b.diag.error(p.desc->loc, "pass '" + p.desc->name + "': " + e);
+    const int pass_index = int(b.plan.passes.size());
+    PlannedPass pp;
+    pp.name = p.desc->name;
+    pp.type = p.desc->type;
+    pp.pass_type = p.type;
+    pp.params = p.params;
+    pp.loc = p.desc->loc;
+    for (const auto& [slot, res] : p.in) {
+      pp.inputs[slot] = b.plan.find_resource(res);
+      b.plan.resources[pp.inputs[slot]].consumers.push_back(pass_index);
+    }
+    shape_outputs(b, p, q, pass_index, pp);
+    if (schema.scratch)
+      for (const ScratchSpec& s : schema.scratch(q)) {
+        PlannedResource r;
+        r.name = p.desc->name + "." + s.name;
+        r.kind = ResourceKind::scratch;
+        r.format = s.shape.format;
+        r.size = s.shape.size;
+        r.size_source = "scratch of pass '" + p.desc->name + "'";
+        r.loc = p.desc->loc;
+        r.producer = pass_index;
+        pp.scratch[s.name] = add_resource(b.plan, r);
+      }
+    add_steps(b, p, q, pass_index, pp);
+    b.plan.passes.push_back(std::move(pp));
+  }
+}
+
+}  // namespace vrg::graph::detail

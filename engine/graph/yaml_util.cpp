@@ -1,0 +1,128 @@
+#include "graph/yaml_util.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/spelling.hpp"
+
+namespace vrg::graph {
+
+SourceLoc loc_of(const YAML::Node& node, const std::string& file) {
+  const YAML::Mark m = node.Mark();
+  if (m.is_null()) return {file, 0, 0};
+  return {file, m.line + 1, m.column + 1};
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& file, Diagnostics& diag) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    diag.error({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    diag.error({file, 0, 0}, std::string("YAML: ") + e.what());
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+std::optional<std::string> read_text_file(const std::string& path, Diagnostics& diag) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    diag.error({path, 0, 0}, std::string("cannot read file: ") + std::strerror(errno));
+    return std::nullopt;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+YAML::Node load_yaml_file(const std::string& path, Diagnostics& diag) {
+  if (auto text = read_text_file(path, diag)) return parse_yaml(*text, path, diag);
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+std::string yaml_kind(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return "a scalar";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "nothing";
+  }
+}
+
+void check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& file,
+                const std::string& what, Diagnostics& diag) {
+  std::set<std::string> seen;
+  for (const auto& kv : map) {
+    const std::string key = kv.first.Scalar();
+    const SourceLoc loc = loc_of(kv.first, file);
+    if (!seen.insert(key).second) {
+      diag.error(loc, "duplicate key '" + key + "' in " + what);
+      continue;
+    }
+    bool known = false;
+    for (const std::string& a : allowed) known = known || a == key;
+    if (!known)
+      diag.error(loc, "unknown key '" + key + "' in " + what + did_you_mean(key, allowed) +
+                          "; expected one of: " + [&] {
+                            std::string s;
+                            for (size_t i = 0; i < allowed.size(); ++i) s += (i ? ", " : "") + allowed[i];
+                            return s;
+                          }());
+  }
+}
+
+std::optional<std::string> as_string(const YAML::Node& n, const std::string& file, const std::string& what,
+                                     Diagnostics& diag) {
+  if (!n.IsScalar()) {
+    diag.error(loc_of(n, file), what + " must be a name, got " + yaml_kind(n));
+    return std::nullopt;
+  }
+  return n.Scalar();
+}
+
+std::optional<double> as_number(const YAML::Node& n, const std::string& file, const std::string& what,
+                                Diagnostics& diag) {
+  if (n.IsScalar()) {
+    const std::string& s = n.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(s.c_str(), &end);
+    if (!s.empty() && end == s.c_str() + s.size() && errno == 0 && std::isfinite(v)) return v;
+    diag.error(loc_of(n, file), what + " must be a finite number, got '" + s + "'");
+    return std::nullopt;
+  }
+  diag.error(loc_of(n, file), what + " must be a number, got " + yaml_kind(n));
+  return std::nullopt;
+}
+
+std::optional<long long> as_integer(const YAML::Node& n, const std::string& file, const std::string& what,
+                                    Diagnostics& diag) {
+  if (n.IsScalar()) {
+    const std::string& s = n.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(s.c_str(), &end, 10);
+    if (!s.empty() && end == s.c_str() + s.size() && errno == 0) return v;
+    diag.error(loc_of(n, file), what + " must be a whole number, got '" + s + "'");
+    return std::nullopt;
+  }
+  diag.error(loc_of(n, file), what + " must be a whole number, got " + yaml_kind(n));
+  return std::nullopt;
+}
+
+YAML::Node parse_yaml_value(const std::string& text) {
+  try {
+    YAML::Node n = YAML::Load(text);
+    if (n.IsNull() && !text.empty() && text != "~" && text != "null") return YAML::Node(text);
+    return n;
+  } catch (const YAML::Exception&) {
+    return YAML::Node(text);  // not YAML: keep the raw text, the schema check will say what is wrong
+  }
+}
+
+}  // namespace vrg::graph

@@ -1,0 +1,42 @@
+// yaml-cpp helpers that keep source locations, shared by every YAML reader (graphs, profiles, scenes).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/diagnostics.hpp"
+
+namespace vrg::graph {
+
+SourceLoc loc_of(const YAML::Node& node, const std::string& file);
+
+// Parses `text`; on a syntax error reports it at its line and column and returns a null node.
+YAML::Node parse_yaml(const std::string& text, const std::string& file, Diagnostics& diag);
+
+// Reads a whole file; a missing or unreadable file is reported against the path.
+std::optional<std::string> read_text_file(const std::string& path, Diagnostics& diag);
+
+// Reads and parses a file; a missing or unreadable file is reported against the path.
+YAML::Node load_yaml_file(const std::string& path, Diagnostics& diag);
+
+// Reports every key of `map` not in `allowed` (with a did-you-mean) and every duplicate key.
+void check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& file,
+                const std::string& what, Diagnostics& diag);
+
+std::string yaml_kind(const YAML::Node& node);  // "a mapping", "a list", "a scalar", "null"
+
+// Scalar conversions that report instead of throwing.
+std::optional<std::string> as_string(const YAML::Node& n, const std::string& file, const std::string& what,
+                                     Diagnostics& diag);
+std::optional<double> as_number(const YAML::Node& n, const std::string& file, const std::string& what,
+                                Diagnostics& diag);
+std::optional<long long> as_integer(const YAML::Node& n, const std::string& file, const std::string& what,
+                                    Diagnostics& diag);
+
+// Parses a scalar or flow sequence given on the command line (`--set k=v`).
+YAML::Node parse_yaml_value(const std::string& text);
+
+}  // namespace vrg::graph

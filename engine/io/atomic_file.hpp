@@ -1,0 +1,28 @@
+// Atomic file replacement (DESIGN.md, command-line contract): a failed run never leaves a partial output file and
+// never replaces a good file with a bad one.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace vrg::io {
+
+// Calls write_to with the path of a fresh temporary file in the target's folder (".NAME.tmp-XXXXXX": same folder,
+// so the final rename stays on one file system and is atomic; leading dot, so a file left by a killed process is
+// hidden), fsyncs it, then renames it over path. write_to may open the temporary path by name and truncate it.
+//
+// On any failure the temporary file is removed and the target is untouched. OS failures throw vrg::RuntimeFailure
+// naming path and the OS reason ("cannot write 'out/a.exr': No space left on device"); a missing folder gives
+// "cannot write 'PATH': folder 'DIR' does not exist". An exception thrown by write_to propagates unchanged.
+void write_file_atomically(const std::string& path, const std::function<void(const std::string& temp_path)>& write_to);
+
+// write_file_atomically with bytes already encoded in memory. Writing them here, rather than letting a library
+// write the file, means every short write or full disk is reported with its errno.
+void write_bytes_atomically(const std::string& path, std::string_view bytes);
+
+// Writes bytes to the (existing) file temp_path, truncating it. Failures throw vrg::RuntimeFailure naming
+// target_path, the file the user asked for, rather than the temporary name.
+void write_bytes_to(const std::string& temp_path, std::string_view bytes, const std::string& target_path);
+
+}  // namespace vrg::io

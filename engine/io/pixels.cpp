@@ -1,0 +1,61 @@
+#include "io/pixels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include <Imath/half.h>
+
+namespace vrg::io {
+
+std::vector<uint8_t> pack_pixels(const ImageF& img, Format format) {
+  const int channels = format_channels(format);
+  if (img.channels != channels) throw std::logic_error("pack_pixels: channel count does not match the format");
+  const size_t n = size_t(img.width) * img.height * channels;
+  std::vector<uint8_t> out(n * (format_bytes_per_pixel(format) / channels));
+  switch (format) {
+    case Format::rgba8:
+      for (size_t i = 0; i < n; ++i) {
+        const float v = std::isnan(img.data[i]) ? 0.0f : std::clamp(img.data[i], 0.0f, 1.0f);
+        out[i] = uint8_t(std::lround(v * 255.0f));
+      }
+      break;
+    case Format::rgba16f:
+      for (size_t i = 0; i < n; ++i) {
+        const uint16_t bits = half(img.data[i]).bits();
+        std::memcpy(&out[2 * i], &bits, 2);
+      }
+      break;
+    case Format::rgba32f:
+    case Format::r32f:
+    case Format::d32: std::memcpy(out.data(), img.data.data(), n * sizeof(float)); break;
+  }
+  return out;
+}
+
+ImageF unpack_pixels(const std::vector<uint8_t>& bytes, Format format, Extent size) {
+  const int channels = format_channels(format);
+  ImageF img = ImageF::filled(size.width, size.height, channels);
+  const size_t n = img.data.size();
+  switch (format) {
+    case Format::rgba8:
+      for (size_t i = 0; i < n; ++i) img.data[i] = float(bytes[i]) / 255.0f;
+      break;
+    case Format::rgba16f:
+      for (size_t i = 0; i < n; ++i) {
+        half h;
+        uint16_t bits;
+        std::memcpy(&bits, &bytes[2 * i], 2);
+        h.setBits(bits);
+        img.data[i] = float(h);
+      }
+      break;
+    case Format::rgba32f:
+    case Format::r32f:
+    case Format::d32: std::memcpy(img.data.data(), bytes.data(), n * sizeof(float)); break;
+  }
+  return img;
+}
+
+}  // namespace vrg::io

@@ -1,0 +1,10 @@
+# One folder per pass type: its schema (slots, parameters, shapes, steps) and its GPU kernel.
+add_library(vrg_passes STATIC
+  builtin.cpp
+  common.cpp
+  convert/convert.cpp
+  copy/copy.cpp
+  gaussian/gaussian.cpp
+  pattern/pattern.cpp
+)
+target_link_libraries(vrg_passes PUBLIC vrg_graph vrg_gpu vrg_optics vrg_shaders)

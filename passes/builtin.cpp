@@ -1,0 +1,17 @@
+#include "passes/builtin.hpp"
+
+namespace vrg::passes {
+
+const graph::PassRegistry& builtin_registry() {
+  static const graph::PassRegistry registry = [] {
+    graph::PassRegistry r;
+    r.add(pattern_pass());
+    r.add(gaussian_pass());
+    r.add(convert_pass());
+    r.add(copy_pass());
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace vrg::passes

@@ -1,0 +1,16 @@
+// Every pass type vrgraph ships.
+#pragma once
+
+#include "graph/pass_schema.hpp"
+
+namespace vrg::passes {
+
+const graph::PassRegistry& builtin_registry();
+
+// Each pass folder provides one of these.
+graph::PassType pattern_pass();
+graph::PassType gaussian_pass();
+graph::PassType convert_pass();
+graph::PassType copy_pass();
+
+}  // namespace vrg::passes

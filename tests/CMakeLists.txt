@@ -1,0 +1,30 @@
+# unit: no Vulkan device. gpu: lavapipe with validation (VK_ICD_FILENAMES and VRGRAPH_VALIDATION come from the
+# test preset and are set again here so a plain ctest run is pinned the same way). cli: the tools end to end.
+set(VRG_TEST_ENV "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;VRGRAPH_VALIDATION=1")
+
+add_executable(vrg_unit_tests
+  unit/compiler_test.cpp
+  unit/fake_passes.cpp
+  unit/io_test.cpp
+  unit/loader_test.cpp
+  unit/support_test.cpp
+)
+target_link_libraries(vrg_unit_tests PRIVATE vrg_graph vrg_passes vrg_io vrg_optics Catch2::Catch2WithMain)
+target_compile_definitions(vrg_unit_tests PRIVATE VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+catch_discover_tests(vrg_unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
+
+add_executable(vrg_gpu_tests
+  gpu/context_test.cpp
+  gpu/gaussian_test.cpp
+  gpu/gpu_fixture.cpp
+  gpu/passes_test.cpp
+)
+target_link_libraries(vrg_gpu_tests PRIVATE vrg_executor vrg_passes vrg_optics Catch2::Catch2WithMain)
+catch_discover_tests(vrg_gpu_tests TEST_PREFIX "gpu: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
+
+add_executable(vrg_cli_tests cli/cli_test.cpp)
+target_link_libraries(vrg_cli_tests PRIVATE vrg_io Catch2::Catch2WithMain)
+target_compile_definitions(vrg_cli_tests PRIVATE VRGRAPH_EXE="$<TARGET_FILE:vrgraph>"
+                                                 VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(vrg_cli_tests vrgraph)
+catch_discover_tests(vrg_cli_tests TEST_PREFIX "cli: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")

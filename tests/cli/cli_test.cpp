@@ -1,0 +1,188 @@
+// vrgraph end to end: exit statuses, messages, outputs on disk (DESIGN.md, command-line contract).
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "../support/reference.hpp"
+#include "io/exr.hpp"
+
+namespace fs = std::filesystem;
+using namespace vrg;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+Result vrgraph(const std::string& args) {
+  const std::string cmd = std::string(VRGRAPH_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p);
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+std::string src(const std::string& rel) { return std::string(VRGRAPH_SOURCE_DIR) + "/" + rel; }
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("vrgraph_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+}  // namespace
+
+TEST_CASE("run blurs an input EXR end to end, matching the CPU reference") {
+  const fs::path dir = temp_dir("run");
+  io::ImageF in = io::ImageF::filled(32, 20, 4);
+  for (uint32_t y = 0; y < 20; ++y)
+    for (uint32_t x = 0; x < 32; ++x)
+      for (int c = 0; c < 4; ++c) in.at(x, y, c) = float(((x * 7 + y * 3 + uint32_t(c)) % 16)) / 16.0f;
+  io::write_exr((dir / "in.exr").string(), in);
+  const Result r = vrgraph("run " + src("configs/graphs/blur.yaml") + " --input frame=" + (dir / "in.exr").string() +
+                           " --output blurred=" + (dir / "out.exr").string() + " --timings");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("device: llvmpipe") != std::string::npos);
+  CHECK(r.out.find("blur") != std::string::npos);
+  const io::ImageF out = io::read_exr_rgba((dir / "out.exr").string());
+  const auto ref = test::reference_gaussian(in, 3.0, 8);
+  double ulps = 0;
+  for (size_t i = 0; i < ref.size(); ++i) ulps = std::max(ulps, std::fabs(out.data[i] - ref[i]) / test::half_ulp(ref[i]));
+  CHECK(ulps <= 1.0);
+}
+
+TEST_CASE("run writes every output to --out-dir as NAME.exr, and PNG previews on request") {
+  const fs::path dir = temp_dir("outdir");
+  const Result r = vrgraph("run " + src("configs/graphs/demo.yaml") + " --out-dir " + (dir / "o").string());
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  CHECK(fs::exists(dir / "o" / "blurred.exr"));
+  CHECK(fs::exists(dir / "o" / "preview.exr"));
+  const Result p = vrgraph("run " + src("configs/graphs/demo.yaml") + " --output preview=" + (dir / "p.png").string());
+  REQUIRE(p.status == 0);
+  CHECK(fs::file_size(dir / "p.png") > 1000);
+}
+
+TEST_CASE("a failed output write exits 1, names the path and leaves no file behind") {
+  const fs::path dir = temp_dir("fail");
+  // /proc refuses new files even for root.
+  const Result r = vrgraph("run " + src("configs/graphs/demo.yaml") + " --output blurred=/proc/vrgraph_out.exr");
+  INFO(r.out);
+  CHECK(r.status == 1);
+  CHECK(r.out.find("/proc/vrgraph_out.exr") != std::string::npos);
+  CHECK_FALSE(fs::exists("/proc/vrgraph_out.exr"));
+  const Result m = vrgraph("run " + src("configs/graphs/demo.yaml") + " --output blurred=" +
+                           (dir / "missing" / "x.exr").string());
+  CHECK(m.status == 1);
+  CHECK_FALSE(fs::exists(dir / "missing"));
+}
+
+TEST_CASE("check --json prints the schedule, culled passes, memory blocks and peak memory") {
+  const fs::path dir = temp_dir("check");
+  write_text(dir / "g.yaml", R"(vrgraph: 1
+passes:
+  - {name: p, type: pattern, out: {dst: a}, params: {size: [64, 64]}}
+  - {name: b1, type: gaussian, in: {src: a}, out: {dst: b}}
+  - {name: b2, type: gaussian, in: {src: b}, out: {dst: c}}
+  - {name: unused, type: convert, in: {src: a}, out: {dst: d}}
+outputs: [c]
+)");
+  const Result r = vrgraph("check " + (dir / "g.yaml").string() + " --json");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["schedule"].size() == 3);
+  CHECK(j["schedule"][1]["name"] == "b1");
+  CHECK(j["schedule"][1]["steps"].size() == 2);
+  REQUIRE(j["culled"].size() == 1);
+  CHECK(j["culled"][0]["name"] == "unused");
+  CHECK(j["memory"]["peak_transient_bytes_unaliased"].get<uint64_t>() == 64 * 64 * (8 + 8 + 16 + 16));
+  CHECK(j["memory"]["peak_transient_bytes_aliased"].get<uint64_t>() <
+        j["memory"]["peak_transient_bytes_unaliased"].get<uint64_t>());
+  bool has_block = false;
+  for (const auto& res : j["resources"]) has_block = has_block || res["block"].is_number();
+  CHECK(has_block);
+}
+
+TEST_CASE("a broken graph exits 2 with every error at its line and column") {
+  const fs::path dir = temp_dir("broken");
+  write_text(dir / "bad.yaml", "vrgraph: 1\npasses:\n  - {name: a, type: gausian, out: {dst: x}}\n"
+                               "  - {name: b, type: pattern, out: {dst: y}, params: {sise: [4, 4]}}\noutputs: [x, y]\n");
+  const Result r = vrgraph("check " + (dir / "bad.yaml").string());
+  CHECK(r.status == 2);
+  CHECK(r.out.find("bad.yaml:3:22: error: unknown pass type 'gausian' (did you mean 'gaussian'?)") != std::string::npos);
+  CHECK(r.out.find("bad.yaml:4:54: error: pass 'b' (pattern) has no parameter 'sise' (did you mean 'size'?)") !=
+        std::string::npos);
+  CHECK(r.out.find("vrgraph: 2 errors") != std::string::npos);
+}
+
+TEST_CASE("bad inputs and bad usage exit 2 with a message") {
+  const fs::path dir = temp_dir("inputs");
+  write_text(dir / "not.exr", "this is not an EXR file");
+  const std::string blur = src("configs/graphs/blur.yaml");
+  Result r = vrgraph("run " + blur + " --input frame=" + (dir / "none.exr").string());
+  CHECK(r.status == 2);
+  CHECK(r.out.find("none.exr") != std::string::npos);
+  r = vrgraph("run " + blur + " --input frame=" + (dir / "not.exr").string());
+  CHECK(r.status == 2);
+  CHECK(r.out.find("not.exr") != std::string::npos);
+  r = vrgraph("run " + blur);
+  CHECK(r.status == 2);
+  CHECK(r.out.find("input 'frame' is not bound") != std::string::npos);
+  r = vrgraph("run " + blur + " --input fram=x.exr");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("no input named 'fram' (did you mean 'frame'?)") != std::string::npos);
+  r = vrgraph("run " + src("configs/graphs/demo.yaml") + " --output blured=x.exr");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("did you mean 'blurred'?") != std::string::npos);
+  r = vrgraph("run " + src("configs/graphs/demo.yaml") + " --output blurred=x.tiff");
+  CHECK(r.status == 2);
+  r = vrgraph("run " + src("configs/graphs/demo.yaml") + " --device banana");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("banana") != std::string::npos);
+  r = vrgraph("frobnicate");
+  CHECK(r.status == 2);
+  r = vrgraph("check " + src("configs/graphs/demo.yaml") + " --set blur.sigma=huge");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("--set blur.sigma=huge: error: parameter 'sigma' of pass 'blur' must be a finite number") !=
+        std::string::npos);
+}
+
+TEST_CASE("passes --json lists every pass type with its parameter schema") {
+  const Result r = vrgraph("passes --json");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  std::vector<std::string> types;
+  for (const auto& t : j) types.push_back(t["type"]);
+  CHECK(types == std::vector<std::string>{"pattern", "gaussian", "convert", "copy"});
+  CHECK(j[1]["params"][0]["name"] == "sigma");
+  CHECK(j[1]["params"][0]["unit"] == "px");
+  CHECK(j[1]["params"][1]["default"] == "ceil(3·sigma)");
+}
+
+TEST_CASE("bench reports each pass and the same-run copy reference") {
+  const Result r = vrgraph("bench " + src("configs/graphs/demo.yaml") + " --frames 2 --warmup 0 --json" +
+                           " --set star.size=[128,64]");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  REQUIRE(j["passes"].size() == 3);
+  CHECK(j["passes"][1]["pixels_written"] == 1920 * 1080);
+  CHECK(j["copy_reference"]["median_ms"].get<double>() > 0);
+}

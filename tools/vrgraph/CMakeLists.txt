@@ -1,0 +1,10 @@
+add_executable(vrgraph
+  main.cpp
+  graph_session.cpp
+  cmd_check.cpp
+  cmd_run.cpp
+  cmd_bench.cpp
+  cmd_passes.cpp
+)
+target_link_libraries(vrgraph PRIVATE vrg_executor vrg_passes vrg_io CLI11::CLI11)
+target_compile_definitions(vrgraph PRIVATE VRGRAPH_CONFIG_DIR="${VRGRAPH_CONFIG_DIR}")

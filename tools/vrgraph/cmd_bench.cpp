@@ -1,0 +1,148 @@
+// `vrgraph bench`: per-pass median, p95, min and max over --frames after --warmup, pixels written, effective
+// bandwidth, and, in the same run with frames alternated, a plain compute copy of a display-sized rgba16f image,
+// so each pass also reads as a multiple of that copy (machine drift cancels in the ratio).
+#include <algorithm>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "core/stats.hpp"
+#include "gpu/context.hpp"
+#include "graph/compiler.hpp"
+#include "graph/executor.hpp"
+#include "graph/loader.hpp"
+#include "passes/builtin.hpp"
+
+namespace vrg::tool {
+namespace {
+
+Extent reference_size(const graph::Plan& plan) {
+  if (plan.display) return *plan.display;
+  Extent best{1920, 1080};
+  uint64_t most = 0;
+  for (const std::string& o : plan.outputs) {
+    const Extent e = plan.resources[size_t(plan.find_resource(o))].size;
+    if (e.pixels() > most) {
+      most = e.pixels();
+      best = e;
+    }
+  }
+  return best;
+}
+
+graph::Plan copy_plan(Extent size) {
+  const std::string text = "vrgraph: 1\n"
+                           "resources: {image: {format: rgba16f}, copied: {format: rgba16f}}\n"
+                           "passes:\n"
+                           "  - {name: image, type: pattern, out: {dst: image}, params: {kind: noise, size: [" +
+                           std::to_string(size.width) + ", " + std::to_string(size.height) +
+                           "]}}\n"
+                           "  - {name: copy, type: copy, in: {src: image}, out: {dst: copied}}\n"
+                           "outputs: [copied]\n";
+  Diagnostics diag;
+  const graph::GraphDesc desc = graph::parse_graph(text, "<copy reference>", diag);
+  auto plan = graph::compile_graph(desc, passes::builtin_registry(), {}, diag);
+  if (!plan) throw std::logic_error("copy reference graph: " + diag.format());
+  return std::move(*plan);
+}
+
+struct PassStats {
+  Summary ms;
+  uint64_t pixels_written = 0;
+  uint64_t bytes_touched = 0;
+};
+
+PassStats pass_stats(const graph::Plan& plan, int pass, const std::vector<double>& ms) {
+  PassStats s;
+  s.ms = summarize(ms);
+  const graph::PlannedPass& p = plan.passes[size_t(pass)];
+  for (const auto& [slot, r] : p.outputs) s.pixels_written += plan.resources[size_t(r)].size.pixels();
+  for (int k = 0; k < p.step_count; ++k)
+    for (const graph::StepResourceUse& u : plan.steps[size_t(p.first_step + k)].uses)
+      s.bytes_touched += plan.resources[size_t(u.resource)].bytes;
+  return s;
+}
+
+double gb_per_s(uint64_t bytes, double ms) { return ms > 0 ? double(bytes) / (ms * 1e-3) / 1e9 : 0.0; }
+
+}  // namespace
+
+int cmd_bench(const RunArgs& args) {
+  GraphSession s = open_graph(args.graph, true);
+  for (const std::string& name : fill_missing_inputs(s))
+    std::fprintf(stderr, "note: input '%s' is not bound; benchmarking it as white noise\n", name.c_str());
+  const Extent ref = reference_size(s.plan);
+  const graph::Plan reference = copy_plan(ref);
+
+  gpu::Context ctx({args.device, false});
+  std::fprintf(stderr, "device: %s\n", ctx.description().c_str());
+  graph::Executor ex(ctx, s.plan), copy(ctx, reference);
+  ex.upload_inputs(s.input_images);
+  copy.upload_inputs({});
+  std::vector<std::vector<double>> pass_ms(s.plan.passes.size());
+  std::vector<double> frame_ms, copy_ms;
+  const int copy_pass = reference.find_pass("copy");
+  for (int f = 0; f < args.warmup + args.frames; ++f) {
+    // Alternate graph and reference frame by frame, so slow drift of the machine affects both alike.
+    const graph::FrameTiming t = ex.run_frame();
+    const graph::FrameTiming c = copy.run_frame();
+    if (f < args.warmup) continue;
+    for (size_t i = 0; i < pass_ms.size(); ++i) pass_ms[i].push_back(t.pass_ms[i]);
+    frame_ms.push_back(t.frame_ms);
+    copy_ms.push_back(c.pass_ms[size_t(copy_pass)]);
+    if (args.frames >= 20 && (f - args.warmup + 1) % (args.frames / 4) == 0)
+      std::fprintf(stderr, "frame %d/%d\n", f - args.warmup + 1, args.frames);
+  }
+  const Summary frame = summarize(frame_ms), cp = summarize(copy_ms);
+  const uint64_t copy_bytes = 2 * ref.pixels() * 8;
+
+  if (args.json) {
+    nlohmann::json j;
+    j["graph"] = s.plan.graph_path;
+    j["device"] = ctx.description();
+    j["frames"] = args.frames;
+    j["warmup"] = args.warmup;
+    auto summary_json = [](const Summary& x) {
+      return nlohmann::json{{"median_ms", x.median}, {"p95_ms", x.p95}, {"min_ms", x.min}, {"max_ms", x.max}};
+    };
+    for (size_t i = 0; i < s.plan.passes.size(); ++i) {
+      const PassStats ps = pass_stats(s.plan, int(i), pass_ms[i]);
+      nlohmann::json jp = summary_json(ps.ms);
+      jp["name"] = s.plan.passes[i].name;
+      jp["type"] = s.plan.passes[i].type;
+      jp["timed_by"] = ex.timed_by_wall_clock(int(i)) ? "wall clock" : "timestamps";
+      jp["pixels_written"] = ps.pixels_written;
+      jp["bandwidth_gb_s"] = gb_per_s(ps.bytes_touched, ps.ms.median);
+      jp["copy_ratio"] = cp.median > 0 ? ps.ms.median / cp.median : 0.0;
+      j["passes"].push_back(jp);
+    }
+    j["frame"] = summary_json(frame);
+    j["copy_reference"] = summary_json(cp);
+    j["copy_reference"]["size"] = {ref.width, ref.height};
+    j["copy_reference"]["format"] = "rgba16f";
+    j["copy_reference"]["bandwidth_gb_s"] = gb_per_s(copy_bytes, cp.median);
+    std::printf("%s\n", j.dump(2).c_str());
+    return finish_with_validation(0, ctx.validation_errors());
+  }
+  std::printf("%s on %s, %d frames after %d warm-up\n", s.plan.graph_path.c_str(), ctx.description().c_str(),
+              args.frames, args.warmup);
+  std::printf("%-16s %-10s %9s %9s %9s %9s %12s %8s %7s\n", "pass", "type", "median", "p95", "min", "max",
+              "pixels", "GB/s", "x copy");
+  for (size_t i = 0; i < s.plan.passes.size(); ++i) {
+    const PassStats ps = pass_stats(s.plan, int(i), pass_ms[i]);
+    std::printf("%-16s %-10s %9.3f %9.3f %9.3f %9.3f %12llu %8.2f %7.2f%s\n", s.plan.passes[i].name.c_str(),
+                s.plan.passes[i].type.c_str(), ps.ms.median, ps.ms.p95, ps.ms.min, ps.ms.max,
+                static_cast<unsigned long long>(ps.pixels_written), gb_per_s(ps.bytes_touched, ps.ms.median),
+                cp.median > 0 ? ps.ms.median / cp.median : 0.0, ex.timed_by_wall_clock(int(i)) ? " (wall)" : "");
+  }
+  std::printf("%-27s %9.3f %9.3f %9.3f %9.3f   (submit to fence)\n", "frame", frame.median, frame.p95, frame.min,
+              frame.max);
+  std::printf("%-27s %9.3f %9.3f %9.3f %9.3f %12llu %8.2f   (%s rgba16f, same run)\n", "copy reference", cp.median,
+              cp.p95, cp.min, cp.max, static_cast<unsigned long long>(ref.pixels()), gb_per_s(copy_bytes, cp.median),
+              extent_string(ref).c_str());
+  std::printf("times in ms\n");
+  return finish_with_validation(0, ctx.validation_errors());
+}
+
+}  // namespace vrg::tool

@@ -1,0 +1,99 @@
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "core/spelling.hpp"
+#include "gpu/context.hpp"
+#include "graph/executor.hpp"
+#include "io/exr.hpp"
+#include "io/png.hpp"
+
+namespace vrg::tool {
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Where each graph output goes: --output NAME=FILE, or OUT_DIR/NAME.exr.
+std::map<std::string, std::string> output_paths(const RunArgs& args, const graph::Plan& plan) {
+  Diagnostics diag;
+  std::map<std::string, std::string> paths;
+  for (const std::string& b : args.outputs) {
+    auto [name, file] = split_binding(b, "--output");
+    const SourceLoc loc{"--output " + b, 0, 0};
+    if (plan.find_resource(name) < 0 || std::find(plan.outputs.begin(), plan.outputs.end(), name) == plan.outputs.end())
+      diag.error(loc, "the graph has no output named '" + name + "'" + did_you_mean(name, plan.outputs));
+    else if (!ends_with(file, ".exr") && !ends_with(file, ".png"))
+      diag.error(loc, "output file '" + file + "' must end in .exr (half RGBA, float Z) or .png (8-bit sRGB preview)");
+    else
+      paths[name] = file;
+  }
+  if (diag.has_errors()) throw InputError(diag);
+  if (!paths.empty()) return paths;
+  for (const std::string& o : plan.outputs) paths[o] = (std::filesystem::path(args.out_dir) / (o + ".exr")).string();
+  if (!std::filesystem::exists(args.out_dir)) {
+    std::error_code ec;
+    std::filesystem::create_directories(args.out_dir, ec);
+    if (ec) throw RuntimeFailure("cannot create output folder '" + args.out_dir + "': " + ec.message());
+  }
+  return paths;
+}
+
+void check_inputs_bound(const GraphSession& s) {
+  Diagnostics diag;
+  for (const graph::PlannedResource& r : s.plan.resources)
+    if (r.kind == graph::ResourceKind::input && r.first_step >= 0 && !s.input_images.count(r.name))
+      diag.error(r.loc, "input '" + r.name + "' is not bound: add --input " + r.name + "=FILE.exr");
+  if (diag.has_errors()) throw InputError(diag);
+}
+
+void print_timings(const graph::Plan& plan, const graph::Executor& ex, const graph::FrameTiming& t, bool json) {
+  if (json) {
+    nlohmann::json j;
+    j["frame_ms"] = t.frame_ms;
+    for (size_t i = 0; i < plan.passes.size(); ++i)
+      j["passes"].push_back({{"name", plan.passes[i].name}, {"type", plan.passes[i].type}, {"ms", t.pass_ms[i]},
+                             {"timed_by", ex.timed_by_wall_clock(int(i)) ? "wall clock" : "timestamps"}});
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  std::printf("%-16s %-12s %10s\n", "pass", "type", "ms");
+  for (size_t i = 0; i < plan.passes.size(); ++i)
+    std::printf("%-16s %-12s %10.3f%s\n", plan.passes[i].name.c_str(), plan.passes[i].type.c_str(), t.pass_ms[i],
+                ex.timed_by_wall_clock(int(i)) ? " (wall clock)" : "");
+  std::printf("%-29s %10.3f (submit to fence)\n", "frame", t.frame_ms);
+}
+
+}  // namespace
+
+int cmd_run(const RunArgs& args) {
+  GraphSession s = open_graph(args.graph, true);
+  check_inputs_bound(s);
+  const auto paths = output_paths(args, s.plan);
+  gpu::Context ctx({args.device, false});
+  std::fprintf(stderr, "device: %s\n", ctx.description().c_str());
+  graph::Executor ex(ctx, s.plan);
+  ex.upload_inputs(s.input_images);
+  graph::FrameTiming last;
+  for (int f = 0; f < args.frames; ++f) {
+    last = ex.run_frame();
+    if (args.frames >= 10 && (f + 1) % std::max(1, args.frames / 10) == 0)
+      std::fprintf(stderr, "frame %d/%d\n", f + 1, args.frames);
+  }
+  for (const auto& [name, path] : paths) {
+    const io::ImageF img = ex.read_output(name);
+    if (ends_with(path, ".png")) io::write_png(path, img);
+    else io::write_exr(path, img);
+    const graph::PlannedResource& r = s.plan.resources[size_t(s.plan.find_resource(name))];
+    std::fprintf(stderr, "wrote %s (%s %s)\n", path.c_str(), extent_string(r.size).c_str(),
+                 std::string(format_name(r.format)).c_str());
+  }
+  if (args.timings) print_timings(s.plan, ex, last, args.json);
+  return finish_with_validation(0, ctx.validation_errors());
+}
+
+}  // namespace vrg::tool

@@ -1,0 +1,30 @@
+// The vrgraph subcommands (DESIGN.md, command-line contract). Each returns the exit status.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "graph_session.hpp"
+
+namespace vrg::tool {
+
+struct RunArgs {
+  GraphArgs graph;
+  std::vector<std::string> outputs;  // NAME=FILE
+  std::string out_dir = "out";
+  int frames = 1;
+  int warmup = 3;
+  std::string device = "auto";
+  bool timings = false;
+  bool json = false;
+};
+
+int cmd_check(const GraphArgs& args, bool json);
+int cmd_run(const RunArgs& args);
+int cmd_bench(const RunArgs& args);
+int cmd_passes(bool json);
+
+// Runs the check for validation messages a command left behind (every test run has validation on).
+int finish_with_validation(int status, int validation_errors);
+
+}  // namespace vrg::tool

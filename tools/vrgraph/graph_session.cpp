@@ -1,0 +1,77 @@
+#include "graph_session.hpp"
+
+#include <random>
+
+#include "core/spelling.hpp"
+#include "graph/compiler.hpp"
+#include "graph/loader.hpp"
+#include "graph/overrides.hpp"
+#include "io/exr.hpp"
+#include "passes/builtin.hpp"
+
+namespace vrg::tool {
+
+std::pair<std::string, std::string> split_binding(const std::string& text, const std::string& option) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw InputError(option + " " + text + ": expected NAME=FILE");
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+GraphSession open_graph(const GraphArgs& args, bool read_pixels) {
+  Diagnostics diag;
+  GraphSession s;
+  s.desc = graph::load_graph_file(args.graph, diag);
+  if (diag.has_errors()) throw InputError(diag);
+  graph::apply_overrides(s.desc, args.sets, diag);
+
+  graph::CompileOptions options;
+  std::vector<std::string> input_names;
+  for (const graph::InputDesc& in : s.desc.inputs) input_names.push_back(in.name);
+  for (const std::string& binding : args.inputs) {
+    auto [name, file] = split_binding(binding, "--input");
+    const graph::InputDesc* in = nullptr;
+    for (const graph::InputDesc& d : s.desc.inputs)
+      if (d.name == name) in = &d;
+    if (!in) {
+      diag.error({"--input " + binding, 0, 0}, "the graph has no input named '" + name + "'" +
+                                                   did_you_mean(name, input_names));
+      continue;
+    }
+    try {
+      if (read_pixels) {
+        io::ImageF img = in->channels == graph::InputChannels::z ? io::read_exr_depth(file) : io::read_exr_rgba(file);
+        if (const size_t bad = img.nonfinite_count())
+          diag.warning({file, 0, 0}, "input '" + name + "' has " + std::to_string(bad) + " NaN or Inf values");
+        options.input_sizes[name] = img.extent();
+        s.input_images[name] = std::move(img);
+      } else {
+        const io::ExrInfo info = io::read_exr_info(file);
+        options.input_sizes[name] = info.size;
+      }
+    } catch (const InputError& e) {
+      diag.append(e.diagnostics());
+    }
+  }
+  auto plan = graph::compile_graph(s.desc, passes::builtin_registry(), options, diag);
+  if (diag.has_errors() || !plan) throw InputError(diag);
+  for (const Diagnostic& d : diag.all()) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
+  s.plan = std::move(*plan);
+  return s;
+}
+
+std::vector<std::string> fill_missing_inputs(GraphSession& s) {
+  std::vector<std::string> filled;
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (const graph::PlannedResource& r : s.plan.resources) {
+    if (r.kind != graph::ResourceKind::input || s.input_images.count(r.name)) continue;
+    io::ImageF img = io::ImageF::filled(r.size.width, r.size.height, format_channels(r.format));
+    for (float& v : img.data) v = u(rng);
+    s.input_images[r.name] = std::move(img);
+    filled.push_back(r.name);
+  }
+  return filled;
+}
+
+}  // namespace vrg::tool

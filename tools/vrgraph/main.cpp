@@ -1,0 +1,95 @@
+// vrgraph: check, run and benchmark render graphs; list pass types.
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "core/diagnostics.hpp"
+
+using namespace vrg;
+
+namespace {
+
+void add_graph_options(CLI::App* cmd, tool::GraphArgs& g) {
+  cmd->add_option("GRAPH", g.graph, "the graph file (YAML, see configs/graphs)")->required();
+  cmd->add_option("--set", g.sets, "override: PASS.PARAM=VALUE, display.KEY=VALUE or scene.KEY=VALUE")
+      ->type_name("K=V");
+}
+
+void add_run_options(CLI::App* cmd, tool::RunArgs& r) {
+  add_graph_options(cmd, r.graph);
+  cmd->add_option("--input", r.graph.inputs, "bind a graph input to an EXR file")->type_name("NAME=FILE");
+  cmd->add_option("--device", r.device, "auto (discrete, integrated GPU, then CPU), cpu, gpu or a device index")
+      ->capture_default_str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vrgraph: Vulkan compute post-processing for VR and stereo displays.\n"
+               "Compose render graphs in YAML, validate them, run them on EXR inputs, benchmark every pass."};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "help for every subcommand");
+
+  tool::GraphArgs check_args;
+  bool check_json = false;
+  CLI::App* check = app.add_subcommand("check", "validate a graph and explain its plan (creates no Vulkan device)");
+  add_graph_options(check, check_args);
+  check->add_option("--input", check_args.inputs, "bind an input EXR (only its header is read) for real sizes")
+      ->type_name("NAME=FILE");
+  check->add_flag("--json", check_json, "print the plan as one JSON document (docs/check-json.md)");
+
+  tool::RunArgs run_args;
+  CLI::App* run = app.add_subcommand("run", "run a graph and write its outputs");
+  add_run_options(run, run_args);
+  run->add_option("--output", run_args.outputs, "write output NAME to FILE (.exr half RGBA / float Z, or .png preview)")
+      ->type_name("NAME=FILE");
+  run->add_option("--out-dir", run_args.out_dir, "folder for outputs not named by --output, as NAME.exr")
+      ->capture_default_str();
+  run->add_option("--frames", run_args.frames, "frames to run (outputs are of the last)")
+      ->check(CLI::Range(1, 100000))->capture_default_str();
+  run->add_flag("--timings", run_args.timings, "print per-pass times of the last frame");
+  run->add_flag("--json", run_args.json, "with --timings: print them as JSON");
+
+  tool::RunArgs bench_args;
+  bench_args.frames = 20;
+  CLI::App* bench = app.add_subcommand("bench", "time every pass over many frames (median, p95, min, max)");
+  add_run_options(bench, bench_args);
+  bench->add_option("--frames", bench_args.frames, "timed frames")->check(CLI::Range(1, 100000))->capture_default_str();
+  bench->add_option("--warmup", bench_args.warmup, "untimed frames first")->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  bench->add_flag("--json", bench_args.json, "print the results as JSON");
+
+  bool passes_json = false;
+  CLI::App* passes = app.add_subcommand("passes", "list pass types, their slots and parameter schemas");
+  passes->add_flag("--json", passes_json, "as JSON");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "vrgraph: error: %s\nRun 'vrgraph --help' for usage.\n", e.what());
+    return int(ExitCode::invalid_input);
+  }
+  try {
+    if (*check) return tool::cmd_check(check_args, check_json);
+    if (*run) return tool::cmd_run(run_args);
+    if (*bench) return tool::cmd_bench(bench_args);
+    if (*passes) return tool::cmd_passes(passes_json);
+  } catch (const InputError& e) {
+    std::fputs(e.diagnostics().format().c_str(), stderr);
+    std::fprintf(stderr, "vrgraph: %d error%s\n", e.diagnostics().error_count(),
+                 e.diagnostics().error_count() == 1 ? "" : "s");
+    return int(ExitCode::invalid_input);
+  } catch (const RuntimeFailure& e) {
+    std::fprintf(stderr, "vrgraph: error: %s\n", e.what());
+    return int(ExitCode::runtime_failure);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vrgraph: internal error: %s\n", e.what());
+    return int(ExitCode::runtime_failure);
+  }
+  return 0;
+}
