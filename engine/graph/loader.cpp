@@ -52,13 +52,13 @@ struct Reader {
       in.name = key.Scalar();
       in.loc = loc(key);
       if (value && !value->IsNull()) {
-        YAML::Node channels = *value;
+        // A yaml-cpp Node assigned to aliases the node it refers to, so pick the channels node without assigning.
         if (value->IsMap()) {
           check_keys(*value, {"channels", "format", "size"}, file, "input '" + in.name + "'", diag);
-          channels = (*value)["channels"];
           if ((*value)["format"]) in.format = format((*value)["format"], "input '" + in.name + "' format");
           if ((*value)["size"]) in.size = fixed_size((*value)["size"], "input '" + in.name + "' size");
         }
+        const YAML::Node channels = value->IsMap() ? (*value)["channels"] : *value;
         if (channels) {
           auto c = as_string(channels, file, "input '" + in.name + "' channels", diag);
           if (c && *c == "z") in.channels = InputChannels::z;

@@ -194,6 +194,9 @@ void shape_resources(Build& b) {
     const PassSchema& schema = p.type->schema;
     std::map<std::string, ImageShape> shapes;
     if (!check_inputs(b, p, shapes)) continue;
+    bool required_missing = false;  // reported by resolve_passes; shaping it would only cascade
+    for (const SlotSpec& spec : schema.inputs) required_missing |= !spec.optional && !shapes.count(spec.name);
+    if (required_missing) continue;
     for (const SlotSpec& spec : schema.inputs)
       if (!spec.same_size_as.empty() && shapes.count(spec.name) && shapes.count(spec.same_size_as) &&
           !(shapes[spec.name].size == shapes[spec.same_size_as].size))

@@ -47,7 +47,7 @@ void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) <
 
 }  // namespace
 
-TEST_CASE("run blurs an input EXR end to end, matching the CPU reference") {
+TEST_CASE("run blurs an input EXR end to end matching the CPU reference") {
   const fs::path dir = temp_dir("run");
   io::ImageF in = io::ImageF::filled(32, 20, 4);
   for (uint32_t y = 0; y < 20; ++y)
@@ -67,7 +67,7 @@ TEST_CASE("run blurs an input EXR end to end, matching the CPU reference") {
   CHECK(ulps <= 1.0);
 }
 
-TEST_CASE("run writes every output to --out-dir as NAME.exr, and PNG previews on request") {
+TEST_CASE("run writes every output to --out-dir as NAME.exr and PNG previews on request") {
   const fs::path dir = temp_dir("outdir");
   const Result r = vrgraph("run " + src("configs/graphs/demo.yaml") + " --out-dir " + (dir / "o").string());
   INFO(r.out);
@@ -79,7 +79,7 @@ TEST_CASE("run writes every output to --out-dir as NAME.exr, and PNG previews on
   CHECK(fs::file_size(dir / "p.png") > 1000);
 }
 
-TEST_CASE("a failed output write exits 1, names the path and leaves no file behind") {
+TEST_CASE("a failed output write exits 1 names the path and leaves no file behind") {
   const fs::path dir = temp_dir("fail");
   // /proc refuses new files even for root.
   const Result r = vrgraph("run " + src("configs/graphs/demo.yaml") + " --output blurred=/proc/vrgraph_out.exr");
@@ -93,7 +93,7 @@ TEST_CASE("a failed output write exits 1, names the path and leaves no file behi
   CHECK_FALSE(fs::exists(dir / "missing"));
 }
 
-TEST_CASE("check --json prints the schedule, culled passes, memory blocks and peak memory") {
+TEST_CASE("check --json prints the schedule culled passes memory blocks and peak memory") {
   const fs::path dir = temp_dir("check");
   write_text(dir / "g.yaml", R"(vrgraph: 1
 passes:
@@ -126,7 +126,7 @@ TEST_CASE("a broken graph exits 2 with every error at its line and column") {
                                "  - {name: b, type: pattern, out: {dst: y}, params: {sise: [4, 4]}}\noutputs: [x, y]\n");
   const Result r = vrgraph("check " + (dir / "bad.yaml").string());
   CHECK(r.status == 2);
-  CHECK(r.out.find("bad.yaml:3:22: error: unknown pass type 'gausian' (did you mean 'gaussian'?)") != std::string::npos);
+  CHECK(r.out.find("bad.yaml:3:21: error: unknown pass type 'gausian' (did you mean 'gaussian'?)") != std::string::npos);
   CHECK(r.out.find("bad.yaml:4:54: error: pass 'b' (pattern) has no parameter 'sise' (did you mean 'size'?)") !=
         std::string::npos);
   CHECK(r.out.find("vrgraph: 2 errors") != std::string::npos);

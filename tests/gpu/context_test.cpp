@@ -56,7 +56,7 @@ ContextOptions lavapipe_options() {
 
 }  // namespace
 
-TEST_CASE("auto device selection prefers discrete, then integrated, then virtual, then cpu", "[gpu][select]") {
+TEST_CASE("auto device selection prefers discrete then integrated then virtual then cpu", "[gpu][select]") {
   CHECK(select_device({lavapipe, igpu, dgpu}, "auto") == 2);
   CHECK(select_device({lavapipe, igpu}, "auto") == 1);
   CHECK(select_device({lavapipe, candidate("virt", VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU)}, "auto") == 1);
@@ -64,7 +64,7 @@ TEST_CASE("auto device selection prefers discrete, then integrated, then virtual
   CHECK(select_device({dgpu, candidate("second", VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU)}, "auto") == 0);
 }
 
-TEST_CASE("auto, cpu and gpu skip unsuitable devices", "[gpu][select]") {
+TEST_CASE("auto cpu and gpu skip unsuitable devices", "[gpu][select]") {
   CHECK(select_device({old_dgpu, lavapipe}, "auto") == 1);
   CHECK(select_device({old_dgpu, igpu, lavapipe}, "gpu") == 1);
   auto old_cpu = candidate("old cpu", VK_PHYSICAL_DEVICE_TYPE_CPU, false, "Vulkan 1.2.0 only, 1.3 required");
@@ -116,7 +116,7 @@ TEST_CASE("Vulkan results have their enumerator names", "[gpu][check]") {
   CHECK(vk_result_name(static_cast<VkResult>(-4242)) == "VkResult(-4242)");
 }
 
-TEST_CASE("a failed Vulkan call throws a runtime failure naming call, result and repository-relative line",
+TEST_CASE("a failed Vulkan call throws a runtime failure naming call result and repository-relative line",
           "[gpu][check]") {
   CHECK(source_relative_path("/home/x/vrgraph/engine/gpu/resources.cpp") == "engine/gpu/resources.cpp");
   CHECK(source_relative_path("/a/b/passes/blur/blur.cpp") == "passes/blur/blur.cpp");

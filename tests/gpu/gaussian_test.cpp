@@ -61,7 +61,7 @@ TEST_CASE("gaussian in rgba16f is within half-float rounding of the reference") 
   }
 }
 
-TEST_CASE("gaussian of radius 0 or sigma 0 is the identity, bit for bit") {
+TEST_CASE("gaussian of radius 0 or sigma 0 is the identity bit for bit") {
   const io::ImageF in = test::random_image(17, 9, 4, 3);
   for (const std::string& g : {blur_graph("rgba16f", 3.0, 0), blur_graph("rgba16f", 0.0, 6)}) {
     const auto out = test::run_graph(g, {{"frame", in}});
@@ -69,7 +69,7 @@ TEST_CASE("gaussian of radius 0 or sigma 0 is the identity, bit for bit") {
   }
 }
 
-TEST_CASE("gaussian keeps a constant image constant, single channel too") {
+TEST_CASE("gaussian keeps a constant image constant single channel too") {
   for (const std::string fmt : {"rgba16f", "r32f"}) {
     const int channels = fmt == "r32f" ? 1 : 4;
     io::ImageF in = io::ImageF::filled(33, 21, channels, 0.7f);

@@ -28,7 +28,7 @@ outputs: [check, grid]
     }
 }
 
-TEST_CASE("pattern: the gradient maps pixel centres linearly to [0, 1]") {
+TEST_CASE("pattern: the gradient maps pixel centres linearly to [0 1]") {
   const auto out = test::run_graph(
       "vrgraph: 1\npasses:\n  - {name: p, type: pattern, out: {dst: g}, params: {kind: gradient, size: [65, 33]}}\n"
       "outputs: [g]\n");

@@ -124,7 +124,7 @@ Png read_png(const std::string& path) {
 
 }  // namespace
 
-TEST_CASE("ImageF indexes interleaved channels row-major, top row first", "[io]") {
+TEST_CASE("ImageF indexes interleaved channels row-major top row first", "[io]") {
   ImageF img = ImageF::filled(3, 2, 4);
   img.at(2, 1, 3) = 7.0f;
   CHECK(img.data.size() == 24);
@@ -135,7 +135,7 @@ TEST_CASE("ImageF indexes interleaved channels row-major, top row first", "[io]"
   CHECK_FALSE(img.consistent());
 }
 
-TEST_CASE("nonfinite_count counts NaN and both infinities, nothing else", "[io]") {
+TEST_CASE("nonfinite_count counts NaN and both infinities nothing else", "[io]") {
   ImageF img = ImageF::filled(2, 2, 4, 1.0f);
   img.data[0] = std::numeric_limits<float>::quiet_NaN();
   img.data[5] = std::numeric_limits<float>::infinity();
@@ -428,7 +428,7 @@ TEST_CASE("writing an empty image is a RuntimeFailure and writes nothing", "[io]
   CHECK(dir.entries() == 0);
 }
 
-TEST_CASE("writing into a missing folder is a RuntimeFailure naming the folder, leaving no file",
+TEST_CASE("writing into a missing folder is a RuntimeFailure naming the folder leaving no file",
           "[io][atomic][errors]") {
   TempDir dir;
   const std::string folder = dir.file("missing");
@@ -495,7 +495,7 @@ TEST_CASE("a failed write does not replace an existing good file and leaves no t
   CHECK_FALSE(fs::exists(seen_temp));
 }
 
-TEST_CASE("an atomic write replaces the file, keeps its mode, and leaves only the target", "[io][atomic]") {
+TEST_CASE("an atomic write replaces the file keeps its mode and leaves only the target", "[io][atomic]") {
   TempDir dir;
   const std::string path = dir.file("a.txt");
   vrg::io::write_bytes_atomically(path, "first");

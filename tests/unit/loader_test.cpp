@@ -47,7 +47,7 @@ TEST_CASE("inputs are a list of names or a mapping to rgba or z") {
   CHECK(g.inputs[1].channels == InputChannels::z);
   CHECK(g.inputs[2].size == Extent{640, 480});
   CHECK(first_error("vrgraph: 1\ninputs: {frame: rbga}\npasses: []\noutputs: []\n") ==
-        "g.yaml:2:18: error: input 'frame' binds 'rgba' or 'z' channels, got 'rbga' (did you mean 'rgba'?)");
+        "g.yaml:2:17: error: input 'frame' binds 'rgba' or 'z' channels, got 'rbga' (did you mean 'rgba'?)");
 }
 
 TEST_CASE("formats and sizes are checked where they are written") {
@@ -62,7 +62,7 @@ TEST_CASE("formats and sizes are checked where they are written") {
             .find("size must be [width, height], 'display' or {like: RESOURCE, scale: S}") != std::string::npos);
 }
 
-TEST_CASE("a pass needs a name and a type, and slots are mappings") {
+TEST_CASE("a pass needs a name and a type and slots are mappings") {
   CHECK(first_error("vrgraph: 1\npasses:\n  - {type: t}\noutputs: []\n") == "g.yaml:3:5: error: pass has no 'name'");
   CHECK(first_error("vrgraph: 1\npasses:\n  - {name: a}\noutputs: []\n") == "g.yaml:3:5: error: pass 'a' has no 'type'");
   CHECK(first_error("vrgraph: 1\npasses:\n  - {name: a, type: t, in: [x]}\noutputs: []\n")

@@ -9,7 +9,7 @@
 
 using namespace vrg;
 
-TEST_CASE("edit distance counts insertions, deletions, substitutions and transpositions") {
+TEST_CASE("edit distance counts insertions deletions substitutions and transpositions") {
   CHECK(edit_distance("gaussian", "gaussian") == 0);
   CHECK(edit_distance("gausian", "gaussian") == 1);
   CHECK(edit_distance("sigam", "sigma") == 1);
@@ -38,7 +38,7 @@ TEST_CASE("the Gaussian kernel is the normalised closed form") {
   CHECK(optics::gaussian_half_kernel(2.0, 0) == std::vector<double>{1});
 }
 
-TEST_CASE("timing summaries: median, nearest-rank p95, min and max") {
+TEST_CASE("timing summaries: median nearest-rank p95 min and max") {
   const Summary s = summarize({5, 1, 3, 2, 4});
   CHECK(s.median == 3);
   CHECK(s.min == 1);
