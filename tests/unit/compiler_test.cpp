@@ -330,7 +330,7 @@ TEST_CASE("an input is uploaded once and read in its steady state every frame") 
   for (const Barrier& b : plan->steps[0].barriers) CHECK(plan->resources[size_t(b.resource)].name != "frame");
 }
 
-TEST_CASE("--set overrides a parameter and a wrong target gets a did-you-mean") {
+TEST_CASE("a --set override replaces a parameter and a wrong target gets a did-you-mean") {
   Diagnostics d;
   GraphDesc g = parse_graph(kHeader + "passes:\n  - {name: src, type: source, out: {dst: a}, params: {gain: 2}}\noutputs: [a]\n",
                             "s.yaml", d);
