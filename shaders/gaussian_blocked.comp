@@ -6,7 +6,7 @@
 // registers (the inner loops unroll): each tap t costs one image load, one weight load and BLOCK multiply-adds.
 // RADIUS is a specialization constant. Clamp-to-edge addressing.
 #include "common.glsl"
-#define BLOCK 16
+#define BLOCK 4
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(constant_id = 0) const int RADIUS = 8;
 layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D src;

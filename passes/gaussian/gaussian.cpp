@@ -22,7 +22,7 @@ using namespace graph;
 
 constexpr int kMaxBlockedRadius = 32;
 constexpr int kMaxRadius = 4095;  // the weights buffer holds 4096 taps
-constexpr int kBlock = 16;         // BLOCK in shaders/gaussian_blocked.comp
+constexpr int kBlock = 4;         // BLOCK in shaders/gaussian_blocked.comp
 
 int radius_of(const ParamSet& p) {
   return p.has("radius") ? int(p.integer("radius")) : optics::default_gaussian_radius(p.number("sigma"));
