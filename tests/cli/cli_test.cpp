@@ -186,3 +186,12 @@ TEST_CASE("bench reports each pass and the same-run copy reference") {
   CHECK(j["passes"][1]["pixels_written"] == 1920 * 1080);
   CHECK(j["copy_reference"]["median_ms"].get<double>() > 0);
 }
+
+TEST_CASE("docs/passes.md is what vrgraph passes --markdown prints") {
+  const Result r = vrgraph("passes --markdown");
+  REQUIRE(r.status == 0);
+  std::ifstream in(src("docs/passes.md"));
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Regenerate with: vrgraph passes --markdown > docs/passes.md
+  CHECK(doc == r.out);
+}

@@ -22,7 +22,7 @@ struct RunArgs {
 int cmd_check(const GraphArgs& args, bool json);
 int cmd_run(const RunArgs& args);
 int cmd_bench(const RunArgs& args);
-int cmd_passes(bool json);
+int cmd_passes(bool json, bool markdown);
 
 // Runs the check for validation messages a command left behind (every test run has validation on).
 int finish_with_validation(int status, int validation_errors);

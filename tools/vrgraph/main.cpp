@@ -62,7 +62,9 @@ int main(int argc, char** argv) {
 
   bool passes_json = false;
   CLI::App* passes = app.add_subcommand("passes", "list pass types, their slots and parameter schemas");
+  bool passes_markdown = false;
   passes->add_flag("--json", passes_json, "as JSON");
+  passes->add_flag("--markdown", passes_markdown, "as the Markdown of docs/passes.md");
 
   try {
     app.parse(argc, argv);
@@ -78,7 +80,7 @@ int main(int argc, char** argv) {
     if (*check) return tool::cmd_check(check_args, check_json);
     if (*run) return tool::cmd_run(run_args);
     if (*bench) return tool::cmd_bench(bench_args);
-    if (*passes) return tool::cmd_passes(passes_json);
+    if (*passes) return tool::cmd_passes(passes_json, passes_markdown);
   } catch (const InputError& e) {
     std::fputs(e.diagnostics().format().c_str(), stderr);
     std::fprintf(stderr, "vrgraph: %d error%s\n", e.diagnostics().error_count(),
