@@ -41,7 +41,7 @@ case "${1:-}" in
   demo)
     build
     mkdir -p out
-    ./build/release/tools/vrgraph/vrgraph run configs/graphs/demo.yaml --timings \
+    ./build/release/tools/vrgraph/vrgraph run configs/graphs/demo.yaml --frames 5 --timings \
       --output blurred=out/blurred.exr --output preview=out/preview.png
     ;;
   test)
