@@ -1,5 +1,7 @@
 #include "core/diagnostics.hpp"
 
+#include <algorithm>
+
 namespace vrg {
 
 std::string format_diagnostic(const Diagnostic& d) {
@@ -39,8 +41,20 @@ void Diagnostics::append(const Diagnostics& other) {
 }
 
 std::string Diagnostics::format() const {
+  // In reading order: by file (in order of first report), then line and column; reports without a line keep
+  // their place at the top of their file.
+  std::vector<std::string> files;
+  for (const Diagnostic& d : items_)
+    if (std::find(files.begin(), files.end(), d.loc.file) == files.end()) files.push_back(d.loc.file);
+  std::vector<Diagnostic> sorted = items_;
+  auto file_rank = [&](const Diagnostic& d) { return std::find(files.begin(), files.end(), d.loc.file) - files.begin(); };
+  std::stable_sort(sorted.begin(), sorted.end(), [&](const Diagnostic& a, const Diagnostic& b) {
+    if (file_rank(a) != file_rank(b)) return file_rank(a) < file_rank(b);
+    if (a.loc.line != b.loc.line) return a.loc.line < b.loc.line;
+    return a.loc.col < b.loc.col;
+  });
   std::string out;
-  for (const Diagnostic& d : items_) out += format_diagnostic(d) + '\n';
+  for (const Diagnostic& d : sorted) out += format_diagnostic(d) + '\n';
   return out;
 }
 

@@ -73,6 +73,7 @@ std::vector<std::string> known_resources(const Build& b) {
   std::vector<std::string> out;
   for (const auto& [name, _] : b.inputs) out.push_back(name);
   for (const auto& [name, _] : b.producer_of) out.push_back(name);
+  for (const std::string& name : b.unresolved_outputs) out.push_back(name);
   return out;
 }
 

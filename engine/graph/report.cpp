@@ -41,7 +41,8 @@ nlohmann::json barrier_json(const Barrier& b, const Plan& plan) {
 }  // namespace
 
 std::string plan_text(const Plan& plan) {
-  std::string out = "graph " + plan.graph_path + ": " + std::to_string(plan.passes.size()) + " passes run, " +
+  const size_t n = plan.passes.size();
+  std::string out = "graph " + plan.graph_path + ": " + std::to_string(n) + (n == 1 ? " pass runs, " : " passes run, ") +
                     std::to_string(plan.culled.size()) + " culled, " + std::to_string(plan.resources.size()) +
                     " images\n";
   for (const std::string& n : plan.notes) out += "note: " + n + "\n";
