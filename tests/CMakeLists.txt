@@ -4,6 +4,7 @@ set(VRG_TEST_ENV "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;V
 
 add_executable(vrg_unit_tests
   unit/compiler_test.cpp
+  unit/error_messages_test.cpp
   unit/fake_passes.cpp
   unit/io_test.cpp
   unit/loader_test.cpp
