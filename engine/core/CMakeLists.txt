@@ -4,6 +4,8 @@ add_library(vrg_core STATIC
   spelling.cpp
   stats.cpp
   text.cpp
+  yaml_util.cpp
 )
 target_include_directories(vrg_core PUBLIC ${CMAKE_SOURCE_DIR}/engine ${CMAKE_SOURCE_DIR})
 target_compile_features(vrg_core PUBLIC cxx_std_20)
+target_link_libraries(vrg_core PUBLIC yaml-cpp)

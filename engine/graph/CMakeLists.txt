@@ -13,7 +13,6 @@ add_library(vrg_graph STATIC
   report.cpp
   schedule.cpp
   shapes.cpp
-  yaml_util.cpp
 )
 target_link_libraries(vrg_graph PUBLIC vrg_core yaml-cpp nlohmann_json::nlohmann_json)
 

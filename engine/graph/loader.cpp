@@ -4,7 +4,7 @@
 
 #include "core/spelling.hpp"
 #include "core/text.hpp"
-#include "graph/yaml_util.hpp"
+#include "core/yaml_util.hpp"
 
 namespace vrg::graph {
 namespace {

@@ -1,7 +1,7 @@
 #include "graph/overrides.hpp"
 
 #include "core/spelling.hpp"
-#include "graph/yaml_util.hpp"
+#include "core/yaml_util.hpp"
 
 namespace vrg::graph {
 

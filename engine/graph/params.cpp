@@ -5,7 +5,7 @@
 
 #include "core/spelling.hpp"
 #include "core/text.hpp"
-#include "graph/yaml_util.hpp"
+#include "core/yaml_util.hpp"
 
 namespace vrg::graph {
 

@@ -9,7 +9,7 @@
 
 #include "core/diagnostics.hpp"
 
-namespace vrg::graph {
+namespace vrg {
 
 SourceLoc loc_of(const YAML::Node& node, const std::string& file);
 
@@ -39,4 +39,4 @@ std::optional<long long> as_integer(const YAML::Node& n, const std::string& file
 // Parses a scalar or flow sequence given on the command line (`--set k=v`).
 YAML::Node parse_yaml_value(const std::string& text);
 
-}  // namespace vrg::graph
+}  // namespace vrg

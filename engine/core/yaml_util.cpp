@@ -1,4 +1,4 @@
-#include "graph/yaml_util.hpp"
+#include "core/yaml_util.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include "core/spelling.hpp"
 
-namespace vrg::graph {
+namespace vrg {
 
 SourceLoc loc_of(const YAML::Node& node, const std::string& file) {
   const YAML::Mark m = node.Mark();
@@ -125,4 +125,4 @@ YAML::Node parse_yaml_value(const std::string& text) {
   }
 }
 
-}  // namespace vrg::graph
+}  // namespace vrg
