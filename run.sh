@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The entry point of the README's two commands, on a fresh Debian 12 machine (as root, or with sudo):
-#   ./run.sh demo    install what is missing, build, render the default demo into out/ and print per-pass times
+#   ./run.sh demo    install what is missing, build, render the anaglyph demo into out/ and print per-pass times
 #   ./run.sh test    install what is missing, build, run every test (lavapipe, validation on)
 #   ./run.sh build   install what is missing and build only
 set -euo pipefail
@@ -40,9 +40,7 @@ export VK_ICD_FILENAMES="${VK_ICD_FILENAMES:-/usr/share/vulkan/icd.d/lvp_icd.x86
 case "${1:-}" in
   demo)
     build
-    mkdir -p out
-    ./build/release/tools/vrgraph/vrgraph run configs/graphs/demo.yaml --frames 5 --timings \
-      --output blurred=out/blurred.exr --output preview=out/preview.png
+    ./build/release/tools/vrgraph/vrgraph run configs/graphs/anaglyph.yaml --frames 3 --timings --out-dir out --preview
     ;;
   test)
     build

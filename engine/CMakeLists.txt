@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(optics)
+add_subdirectory(scene)
 add_subdirectory(io)
 add_subdirectory(gpu)
 add_subdirectory(graph)

@@ -2,9 +2,12 @@
 add_library(vrg_passes STATIC
   builtin.cpp
   common.cpp
+  anaglyph/anaglyph.cpp
   convert/convert.cpp
   copy/copy.cpp
   gaussian/gaussian.cpp
   pattern/pattern.cpp
+  raster/camera.cpp
+  raster/raster.cpp
 )
-target_link_libraries(vrg_passes PUBLIC vrg_graph vrg_gpu vrg_optics vrg_shaders)
+target_link_libraries(vrg_passes PUBLIC vrg_graph vrg_gpu vrg_optics vrg_scene vrg_shaders)

@@ -9,6 +9,8 @@ const graph::PassRegistry& builtin_registry() {
     r.add(gaussian_pass());
     r.add(convert_pass());
     r.add(copy_pass());
+    r.add(anaglyph_pass());
+    r.add(raster_pass());
     return r;
   }();
   return registry;

@@ -12,5 +12,7 @@ graph::PassType pattern_pass();
 graph::PassType gaussian_pass();
 graph::PassType convert_pass();
 graph::PassType copy_pass();
+graph::PassType anaglyph_pass();
+graph::PassType raster_pass();
 
 }  // namespace vrg::passes

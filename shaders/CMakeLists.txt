@@ -4,6 +4,7 @@
 set(VRG_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(VRG_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${VRG_SPIRV_DIR})
+file(GLOB VRG_SHADER_INCLUDES ${VRG_SHADER_DIR}/*.glsl)
 set(VRG_SHADER_HEADERS "")
 set(VRG_SHADER_NAMES "")
 
@@ -19,7 +20,7 @@ function(vrg_shader name)
     OUTPUT ${header}
     COMMAND ${GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.3 ${defs} --vn spirv_${name}
             -o ${header} ${VRG_SHADER_DIR}/${S_SOURCE}
-    DEPENDS ${VRG_SHADER_DIR}/${S_SOURCE} ${VRG_SHADER_DIR}/common.glsl
+    DEPENDS ${VRG_SHADER_DIR}/${S_SOURCE} ${VRG_SHADER_INCLUDES}
     COMMENT "GLSL ${S_SOURCE} -> ${name}"
     VERBATIM)
   set(VRG_SHADER_HEADERS ${VRG_SHADER_HEADERS} ${header} PARENT_SCOPE)
@@ -35,12 +36,15 @@ foreach(pair ${VRG_READ_FORMATS})
   list(GET parts 1 qual)
   vrg_shader(copy_${fmt} SOURCE copy.comp DEFINES IN_FORMAT=${qual})
   vrg_shader(convert_${fmt} SOURCE convert.comp DEFINES IN_FORMAT=${qual})
+  vrg_shader(anaglyph_${fmt} SOURCE anaglyph.comp DEFINES IN_FORMAT=${qual})
   vrg_shader(gaussian_blocked_x_${fmt} SOURCE gaussian_blocked.comp DEFINES IN_FORMAT=${qual} AXIS_X=1)
   vrg_shader(gaussian_blocked_y_${fmt} SOURCE gaussian_blocked.comp DEFINES IN_FORMAT=${qual} AXIS_X=0)
   vrg_shader(gaussian_generic_x_${fmt} SOURCE gaussian_generic.comp DEFINES IN_FORMAT=${qual} AXIS_X=1)
   vrg_shader(gaussian_generic_y_${fmt} SOURCE gaussian_generic.comp DEFINES IN_FORMAT=${qual} AXIS_X=0)
 endforeach()
 vrg_shader(pattern SOURCE pattern.comp)
+vrg_shader(raster_vert SOURCE raster.vert)
+vrg_shader(raster_frag SOURCE raster.frag)
 
 # The table from shader name to SPIR-V words.
 set(table ${CMAKE_CURRENT_BINARY_DIR}/spirv_table.cpp)

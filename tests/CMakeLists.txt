@@ -8,13 +8,17 @@ add_executable(vrg_unit_tests
   unit/fake_passes.cpp
   unit/io_test.cpp
   unit/loader_test.cpp
+  unit/optics_test.cpp
+  unit/profile_test.cpp
+  unit/scene_test.cpp
   unit/support_test.cpp
 )
-target_link_libraries(vrg_unit_tests PRIVATE vrg_graph vrg_passes vrg_io vrg_optics Catch2::Catch2WithMain)
+target_link_libraries(vrg_unit_tests PRIVATE vrg_graph vrg_passes vrg_io vrg_optics vrg_scene Catch2::Catch2WithMain)
 target_compile_definitions(vrg_unit_tests PRIVATE VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(vrg_unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
 
 add_executable(vrg_gpu_tests
+  gpu/anaglyph_test.cpp
   gpu/context_test.cpp
   gpu/gaussian_test.cpp
   gpu/gpu_fixture.cpp

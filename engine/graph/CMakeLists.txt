@@ -3,6 +3,7 @@ add_library(vrg_graph STATIC
   access.cpp
   barrier_plan.cpp
   compiler.cpp
+  context.cpp
   loader.cpp
   memory_plan.cpp
   overrides.cpp
@@ -14,7 +15,8 @@ add_library(vrg_graph STATIC
   schedule.cpp
   shapes.cpp
 )
-target_link_libraries(vrg_graph PUBLIC vrg_core yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(vrg_graph PUBLIC vrg_core vrg_optics vrg_scene yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(vrg_graph PRIVATE VRGRAPH_CONFIG_DIR="${VRGRAPH_CONFIG_DIR}")
 
 add_library(vrg_executor STATIC
   executor.cpp

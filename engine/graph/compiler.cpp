@@ -146,6 +146,8 @@ std::optional<Plan> compile_graph(const GraphDesc& graph, const PassRegistry& re
   detail::Build b{graph, registry, options, diag};
   b.plan.graph_path = graph.path;
   b.plan.display = options.display;
+  b.plan.display_profile = options.display_profile;
+  b.plan.scene = options.scene;
   for (const NamedRef& o : graph.outputs) b.plan.outputs.push_back(o.name);
   detail::resolve_passes(b);
   if (!detail::check_cycles(b)) return std::nullopt;

@@ -48,6 +48,7 @@ struct Executor::Impl {
   VkQueryPool queries = VK_NULL_HANDLE;
   VkFence fence = VK_NULL_HANDLE;
   bool read_back = false;
+  long long frame = 0;
   std::map<std::string, io::ImageF> outputs;
 
   Impl(gpu::Context& c, const Plan& p) : ctx(c), plan(p) {}
@@ -200,6 +201,9 @@ FrameTiming Executor::run_frame() {
   if (m.read_back) throw std::logic_error("run_frame after read_output");
   FrameTiming t;
   t.pass_ms.assign(m.plan.passes.size(), 0.0);
+  for (size_t i = 0; i < m.plan.passes.size(); ++i)
+    m.kernels[i]->update(KernelContext{m.ctx, m.plan, m.plan.passes[i], m.image_ptrs}, m.frame);
+  ++m.frame;
   for (Segment& s : m.segments) {
     const double wall = m.submit_and_wait(s.cmd);
     t.frame_ms += wall;

@@ -36,6 +36,8 @@ class PassKernel {
   virtual ~PassKernel() = default;
   virtual void prepare(const KernelContext& k) = 0;
   virtual void record(const KernelContext& k, VkCommandBuffer cmd, int step) = 0;
+  // Before each frame is submitted (the frame's commands are recorded once): per-frame uniforms, such as a spin.
+  virtual void update(const KernelContext&, long long /*frame*/) {}
 };
 
 }  // namespace vrg::graph

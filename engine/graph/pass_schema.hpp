@@ -44,6 +44,7 @@ struct ShapeQuery {
   const ParamSet& params;
   const std::map<std::string, ImageShape>& inputs;
   std::optional<Extent> display;
+  bool has_scene = false;
 };
 
 struct ScratchSpec {

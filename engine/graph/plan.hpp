@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,13 @@
 #include "core/format.hpp"
 #include "graph/access.hpp"
 #include "graph/params.hpp"
+
+namespace vrg::optics {
+struct DisplayProfile;
+}
+namespace vrg::scene {
+struct Scene;
+}
 
 namespace vrg::graph {
 
@@ -79,7 +87,9 @@ struct MemoryBlock {
 
 struct Plan {
   std::string graph_path;
-  std::optional<Extent> display;
+  std::optional<Extent> display;                                // per-eye resolution of the display profile
+  std::shared_ptr<const optics::DisplayProfile> display_profile;  // the graph's `display:` (raster passes need it)
+  std::shared_ptr<const scene::Scene> scene;                      // the graph's `scene:`
   std::vector<PlannedResource> resources;
   std::vector<PlannedPass> passes;  // execution order
   std::vector<PlannedStep> steps;   // one frame, in order
@@ -100,6 +110,8 @@ struct Plan {
 struct CompileOptions {
   std::map<std::string, Extent> input_sizes;  // from the files bound with --input
   std::optional<Extent> display;              // the display profile's (per-eye) resolution
+  std::shared_ptr<const optics::DisplayProfile> display_profile;
+  std::shared_ptr<const scene::Scene> scene;
   Extent assumed_input_size{1920, 1080};      // for inputs whose size is not known yet (check without --input)
 };
 

@@ -1,5 +1,15 @@
 # Pure math, no Vulkan: the single place for every formula (DESIGN.md).
+find_package(glm CONFIG REQUIRED)
 add_library(vrg_optics STATIC
+  anaglyph.cpp
+  depth.cpp
+  display.cpp
   gaussian.cpp
+  hmd.cpp
+  profile_load.cpp
+  profile_overrides.cpp
+  profile_parse.cpp
+  projection.cpp
+  stereo.cpp
 )
-target_link_libraries(vrg_optics PUBLIC vrg_core)
+target_link_libraries(vrg_optics PUBLIC vrg_core glm::glm)

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "graph/compiler.hpp"
+#include "graph/context.hpp"
 #include "graph/executor.hpp"
 #include "graph/loader.hpp"
 #include "passes/builtin.hpp"
@@ -24,7 +25,7 @@ std::map<std::string, io::ImageF> run_graph(const std::string& yaml, const std::
                                             int frames) {
   Diagnostics d;
   const graph::GraphDesc g = graph::parse_graph(yaml, "test.yaml", d);
-  graph::CompileOptions opt;
+  graph::CompileOptions opt = graph::graph_context(g, passes::builtin_registry(), graph::default_config_dirs(), d);
   for (const auto& [name, img] : inputs) opt.input_sizes[name] = img.extent();
   auto plan = graph::compile_graph(g, passes::builtin_registry(), opt, d);
   INFO(d.format());

@@ -86,11 +86,20 @@ int cmd_run(const RunArgs& args) {
   }
   for (const auto& [name, path] : paths) {
     const io::ImageF img = ex.read_output(name);
-    if (ends_with(path, ".png")) io::write_png(path, img);
-    else io::write_exr(path, img);
     const graph::PlannedResource& r = s.plan.resources[size_t(s.plan.find_resource(name))];
-    std::fprintf(stderr, "wrote %s (%s %s)\n", path.c_str(), extent_string(r.size).c_str(),
-                 std::string(format_name(r.format)).c_str());
+    std::vector<std::string> written{path};
+    if (ends_with(path, ".png")) {
+      io::write_png(path, img);
+    } else {
+      io::write_exr(path, img);
+      if (args.preview) {
+        written.push_back(path.substr(0, path.size() - 4) + ".png");
+        io::write_png(written.back(), img);
+      }
+    }
+    for (const std::string& w : written)
+      std::fprintf(stderr, "wrote %s (%s %s)\n", w.c_str(), extent_string(r.size).c_str(),
+                   std::string(format_name(r.format)).c_str());
   }
   if (args.timings) print_timings(s.plan, ex, last, args.json);
   return finish_with_validation(0, ctx.validation_errors());

@@ -16,6 +16,7 @@ struct RunArgs {
   int warmup = 3;
   std::string device = "auto";
   bool timings = false;
+  bool preview = false;  // also write NAME.png next to every NAME.exr
   bool json = false;
 };
 

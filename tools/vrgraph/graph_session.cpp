@@ -4,6 +4,7 @@
 
 #include "core/spelling.hpp"
 #include "graph/compiler.hpp"
+#include "graph/context.hpp"
 #include "graph/loader.hpp"
 #include "graph/overrides.hpp"
 #include "io/exr.hpp"
@@ -25,7 +26,7 @@ GraphSession open_graph(const GraphArgs& args, bool read_pixels) {
   if (diag.has_errors()) throw InputError(diag);
   graph::apply_overrides(s.desc, args.sets, diag);
 
-  graph::CompileOptions options;
+  graph::CompileOptions options = graph::graph_context(s.desc, passes::builtin_registry(), graph::default_config_dirs(), diag);
   std::vector<std::string> input_names;
   for (const graph::InputDesc& in : s.desc.inputs) input_names.push_back(in.name);
   for (const std::string& binding : args.inputs) {

@@ -3,7 +3,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cmd_optics.hpp"
 #include "commands.hpp"
+#include "graph/context.hpp"
 #include "core/diagnostics.hpp"
 
 using namespace vrg;
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
   run->add_option("--frames", run_args.frames, "frames to run (outputs are of the last)")
       ->check(CLI::Range(1, 100000))->capture_default_str();
   run->add_flag("--timings", run_args.timings, "print per-pass times of the last frame");
+  run->add_flag("--preview", run_args.preview, "also write an 8-bit sRGB NAME.png beside every NAME.exr output");
   run->add_flag("--json", run_args.json, "with --timings: print them as JSON");
 
   tool::RunArgs bench_args;
@@ -66,6 +69,15 @@ int main(int argc, char** argv) {
   passes->add_flag("--json", passes_json, "as JSON");
   passes->add_flag("--markdown", passes_markdown, "as the Markdown of docs/passes.md");
 
+  std::string optics_profile;
+  std::vector<std::string> optics_sets;
+  bool optics_json = false;
+  CLI::App* optics = app.add_subcommand("optics", "what a display or headset profile implies (pitch, MAR, frusta, fields of view)");
+  optics->add_option("PROFILE", optics_profile, "a profile name from configs/displays or configs/headsets, or a path")
+      ->required();
+  optics->add_option("--set", optics_sets, "override a profile field: KEY=VALUE or display.KEY=VALUE")->type_name("K=V");
+  optics->add_flag("--json", optics_json, "as one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -81,6 +93,7 @@ int main(int argc, char** argv) {
     if (*run) return tool::cmd_run(run_args);
     if (*bench) return tool::cmd_bench(bench_args);
     if (*passes) return tool::cmd_passes(passes_json, passes_markdown);
+    if (*optics) return tool::cmd_optics(optics_profile, optics_sets, optics_json, graph::default_config_dirs());
   } catch (const InputError& e) {
     std::fputs(e.diagnostics().format().c_str(), stderr);
     std::fprintf(stderr, "vrgraph: %d error%s\n", e.diagnostics().error_count(),

@@ -1,0 +1,54 @@
+// A graphics pipeline for dynamic rendering (Vulkan 1.3), with one descriptor set of uniform buffers: the one way
+// raster passes draw. Viewport and scissor are dynamic; the y flip is in the projection matrix (engine/optics).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "gpu/compute_kernel.hpp"
+
+namespace vrg::gpu {
+
+class Context;
+class Buffer;
+
+struct GraphicsPipelineDesc {
+  std::string vertex_shader, fragment_shader;
+  uint32_t vertex_stride = 0;
+  std::vector<VkVertexInputAttributeDescription> attributes;  // binding 0
+  std::vector<VkFormat> color_formats;
+  VkFormat depth_format = VK_FORMAT_UNDEFINED;
+  VkCompareOp depth_compare = VK_COMPARE_OP_GREATER;
+  uint32_t uniform_buffers = 1;  // bindings 0..n-1, visible to both stages
+  uint32_t push_constant_bytes = 0;
+  std::vector<SpecConstant> spec;  // given to both stages
+};
+
+class GraphicsPipeline {
+ public:
+  GraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& desc, std::string_view name);
+  ~GraphicsPipeline();
+  GraphicsPipeline(const GraphicsPipeline&) = delete;
+  GraphicsPipeline& operator=(const GraphicsPipeline&) = delete;
+
+  void bind_uniform_buffer(uint32_t binding, const Buffer& buffer);
+  // Binds the pipeline and its descriptor set, and sets a full-image viewport and scissor.
+  void bind(VkCommandBuffer cmd, uint32_t width, uint32_t height) const;
+  void push(VkCommandBuffer cmd, const void* data) const;
+
+ private:
+  Context& ctx_;
+  uint32_t push_bytes_ = 0;
+  VkShaderModule vs_ = VK_NULL_HANDLE, fs_ = VK_NULL_HANDLE;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+};
+
+}  // namespace vrg::gpu

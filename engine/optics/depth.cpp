@@ -1,0 +1,33 @@
+#include "optics/depth.hpp"
+
+namespace vrg::optics {
+
+const char* depth_mode_name(DepthMode m) {
+  switch (m) {
+    case DepthMode::reversed: return "reversed";
+    case DepthMode::standard: return "standard";
+    case DepthMode::reversed_infinite: return "reversed_infinite";
+  }
+  return "reversed";
+}
+
+// REFERENCE.md section 6, Vulkan depth d in [0, 1] (no 2d - 1 step as in WebGL).
+double depth_from_view(double z, double n, double f, DepthMode mode) {
+  switch (mode) {
+    case DepthMode::standard: return f * (z - n) / (z * (f - n));  // d = f(z - n)/(z(f - n))
+    case DepthMode::reversed: return n * (f - z) / (z * (f - n));  // d = n(f - z)/(z(f - n))
+    case DepthMode::reversed_infinite: return n / z;               // d = n/z
+  }
+  return 0;
+}
+
+double view_from_depth(double d, double n, double f, DepthMode mode) {
+  switch (mode) {
+    case DepthMode::standard: return n * f / (f - d * (f - n));  // z = n·f/(f - d(f - n))
+    case DepthMode::reversed: return n * f / (n + d * (f - n));  // z = n·f/(n + d(f - n))
+    case DepthMode::reversed_infinite: return n / d;             // z = n/d
+  }
+  return 0;
+}
+
+}  // namespace vrg::optics

@@ -1,0 +1,76 @@
+// `anaglyph`: merges a left and a right eye image into one red-cyan image (REFERENCE.md section 7), in linear RGB,
+// clamped to [0, 1]. The matrices are engine/optics's; this pass only moves them into push constants.
+#include <memory>
+#include <optional>
+
+#include "gpu/compute_kernel.hpp"
+#include "graph/pass_kernel.hpp"
+#include "optics/anaglyph.hpp"
+#include "passes/builtin.hpp"
+#include "passes/common.hpp"
+
+namespace vrg::passes {
+namespace {
+
+using namespace graph;
+
+const std::vector<Format> kRgba{Format::rgba8, Format::rgba16f, Format::rgba32f};
+
+class AnaglyphKernel final : public PassKernel {
+ public:
+  void prepare(const KernelContext& k) override {
+    const optics::AnaglyphMatrices m =
+        optics::anaglyph_matrices(optics::parse_anaglyph_method(k.pass.params.choice("method")));
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        push_.left[i][j] = float(m.left[size_t(i)][size_t(j)]);
+        push_.right[i][j] = float(m.right[size_t(i)][size_t(j)]);
+      }
+    // Both eyes have one format (the schema checks it), so one shader variant reads both.
+    kernel_.emplace(k.gpu, shader_for("anaglyph", k.resource("left").format),
+                    std::vector<VkDescriptorType>(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE), uint32_t(sizeof push_),
+                    std::vector<gpu::SpecConstant>{}, k.name("anaglyph"));
+    kernel_->bind_storage_image(0, k.image("left"));
+    kernel_->bind_storage_image(1, k.image("right"));
+    kernel_->bind_storage_image(2, k.image("dst"));
+    size_ = k.resource("dst").size;
+  }
+  void record(const KernelContext&, VkCommandBuffer cmd, int) override {
+    kernel_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+  }
+
+ private:
+  struct {
+    float left[3][4];
+    float right[3][4];
+  } push_{};
+  Extent size_{};
+  std::optional<gpu::ComputeKernel> kernel_;
+};
+
+}  // namespace
+
+PassType anaglyph_pass() {
+  PassSchema s;
+  s.type = "anaglyph";
+  s.summary = "Red-cyan anaglyph of a left and a right eye image (linear RGB, clamped to [0, 1]).";
+  SlotSpec right{"right", Use::storage_read, kRgba, "the right eye's image (same size and format as left)"};
+  right.same_size_as = "left";
+  s.inputs = {{"left", Use::storage_read, kRgba, "the left eye's image"}, right};
+  s.outputs = {{"dst", Use::storage_write, kRgba, "the anaglyph (format of left unless declared)"}};
+  s.params = {{"method", ParamType::choice, "", 0, 0, ParamValue{std::string("dubois")}, "",
+               "gray (EE267), color, half_color, or dubois (least-squares red-cyan)", optics::anaglyph_method_names()}};
+  s.output_shape = [](const ShapeQuery& q, const std::string&) { return like_input(q, "left"); };
+  s.check = [](const ShapeQuery& q) {
+    std::vector<std::string> errors;
+    if (q.inputs.count("left") && q.inputs.count("right") &&
+        q.inputs.at("left").format != q.inputs.at("right").format)
+      errors.push_back("the left and right images must have one format, got " +
+                       std::string(format_name(q.inputs.at("left").format)) + " and " +
+                       std::string(format_name(q.inputs.at("right").format)));
+    return errors;
+  };
+  return {s, [] { return std::make_unique<AnaglyphKernel>(); }};
+}
+
+}  // namespace vrg::passes

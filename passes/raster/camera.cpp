@@ -1,0 +1,50 @@
+#include "passes/raster/camera.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace vrg::passes {
+
+EyeCamera eye_camera(const scene::Scene& s, const optics::DisplayProfile& display, optics::Eye eye,
+                     optics::DepthMode depth) {
+  EyeCamera c;
+  const glm::dmat4 head = optics::look_at(s.camera.eye, s.camera.target, s.camera.up);
+  c.view = optics::eye_view(head, eye, display.ipd_mm);
+  c.near_mm = s.camera.near_mm;
+  c.far_mm = s.camera.far_mm;
+  c.depth = depth;
+  c.frustum = optics::eye_frustum(display, eye, c.near_mm);
+  c.projection = optics::vulkan_projection(c.frustum, c.far_mm, depth);
+  c.eye_world = glm::dvec3(glm::inverse(c.view)[3]);
+  return c;
+}
+
+bool sphere_in_frustum(const EyeCamera& cam, const glm::dvec3& centre, double radius_mm) {
+  const glm::dvec3 p = glm::dvec3(cam.view * glm::dvec4(centre, 1.0));
+  const optics::Frustum& f = cam.frustum;
+  const double n = f.near;
+  // Inward normals of the four side planes through the eye (they contain the near-plane edges).
+  const glm::dvec3 normals[] = {{n, 0, f.left}, {-n, 0, -f.right}, {0, n, f.bottom}, {0, -n, -f.top}};
+  for (const glm::dvec3& normal : normals)
+    if (glm::dot(glm::normalize(normal), p) < -radius_mm) return false;
+  if (-p.z < n - radius_mm) return false;
+  if (cam.depth != optics::DepthMode::reversed_infinite && -p.z > cam.far_mm + radius_mm) return false;
+  return true;
+}
+
+optics::Eye parse_eye(const std::string& name) {
+  if (name == "left") return optics::Eye::left;
+  if (name == "right") return optics::Eye::right;
+  if (name == "mono") return optics::Eye::mono;
+  throw std::logic_error("unknown eye '" + name + "'");
+}
+
+optics::DepthMode parse_depth_mode(const std::string& name) {
+  if (name == "reversed") return optics::DepthMode::reversed;
+  if (name == "standard") return optics::DepthMode::standard;
+  if (name == "reversed_infinite") return optics::DepthMode::reversed_infinite;
+  throw std::logic_error("unknown depth mapping '" + name + "'");
+}
+
+}  // namespace vrg::passes

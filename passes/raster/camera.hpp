@@ -1,0 +1,32 @@
+// The camera of one eye for a raster pass: the scene's viewer, the display profile's frustum (REFERENCE.md
+// sections 3 and 4), and the Vulkan projection of the chosen depth mapping. Shared by the pass and its tests.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "optics/profile.hpp"
+#include "optics/projection.hpp"
+#include "optics/stereo.hpp"
+#include "scene/scene.hpp"
+
+namespace vrg::passes {
+
+struct EyeCamera {
+  glm::dmat4 view;        // world to eye
+  glm::dmat4 projection;  // eye to Vulkan clip space
+  optics::Frustum frustum;
+  glm::dvec3 eye_world;
+  double near_mm, far_mm;
+  optics::DepthMode depth;
+};
+
+EyeCamera eye_camera(const scene::Scene& s, const optics::DisplayProfile& display, optics::Eye eye,
+                     optics::DepthMode depth);
+
+// Whether a sphere (world centre, radius) can touch the eye's view frustum; objects that cannot are not drawn.
+bool sphere_in_frustum(const EyeCamera& cam, const glm::dvec3& centre, double radius_mm);
+
+optics::Eye parse_eye(const std::string& name);
+optics::DepthMode parse_depth_mode(const std::string& name);
+
+}  // namespace vrg::passes
