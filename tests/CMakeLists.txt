@@ -6,6 +6,7 @@ add_executable(vrg_unit_tests
   unit/compiler_test.cpp
   unit/error_messages_test.cpp
   unit/fake_passes.cpp
+  unit/frustum_cull_test.cpp
   unit/io_test.cpp
   unit/loader_test.cpp
   unit/optics_test.cpp
@@ -23,6 +24,7 @@ add_executable(vrg_gpu_tests
   gpu/gaussian_test.cpp
   gpu/gpu_fixture.cpp
   gpu/passes_test.cpp
+  gpu/raster_test.cpp
 )
 target_link_libraries(vrg_gpu_tests PRIVATE vrg_executor vrg_passes vrg_optics Catch2::Catch2WithMain)
 catch_discover_tests(vrg_gpu_tests TEST_PREFIX "gpu: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")

@@ -204,13 +204,18 @@ PassType raster_pass() {
        {"mono", "left", "right"}},
       {"shading", ParamType::choice, "", 0, 0, std::nullopt, "the scene's", "phong, gouraud or flat",
        {"phong", "gouraud", "flat"}},
+      {"size", ParamType::ivec2, "px", 1, 16384, std::nullopt, "the display's per-eye resolution",
+       "render resolution; the eye's frustum is the same at any size"},
       {"depth", ParamType::choice, "", 0, 0, ParamValue{std::string("reversed")}, "",
        "depth mapping: reversed (default), standard, or reversed_infinite (far plane at infinity)",
        {"reversed", "standard", "reversed_infinite"}},
   };
   s.output_shape = [](const ShapeQuery& q, const std::string& slot) {
     const Format f = slot == "depth" ? Format::d32 : slot == "view_depth" ? Format::r32f : Format::rgba16f;
-    return OutputShape{f, true, q.display.value_or(Extent{1920, 1080}), false};
+    // All attachments share one size: the `size` parameter, else the display's per-eye resolution.
+    Extent size = q.display.value_or(Extent{1920, 1080});
+    if (q.params.has("size")) size = {uint32_t(q.params.vec2("size")[0]), uint32_t(q.params.vec2("size")[1])};
+    return OutputShape{f, true, size, true};
   };
   s.check = [](const ShapeQuery& q) {
     std::vector<std::string> errors;

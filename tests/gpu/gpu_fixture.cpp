@@ -9,6 +9,7 @@
 #include "graph/context.hpp"
 #include "graph/executor.hpp"
 #include "graph/loader.hpp"
+#include "graph/overrides.hpp"
 #include "passes/builtin.hpp"
 
 namespace vrg::test {
@@ -22,9 +23,10 @@ gpu::Context& test_context() {
 }
 
 std::map<std::string, io::ImageF> run_graph(const std::string& yaml, const std::map<std::string, io::ImageF>& inputs,
-                                            int frames) {
+                                            int frames, const std::vector<std::string>& sets) {
   Diagnostics d;
-  const graph::GraphDesc g = graph::parse_graph(yaml, "test.yaml", d);
+  graph::GraphDesc g = graph::parse_graph(yaml, "test.yaml", d);
+  graph::apply_overrides(g, sets, d);
   graph::CompileOptions opt = graph::graph_context(g, passes::builtin_registry(), graph::default_config_dirs(), d);
   for (const auto& [name, img] : inputs) opt.input_sizes[name] = img.extent();
   auto plan = graph::compile_graph(g, passes::builtin_registry(), opt, d);
