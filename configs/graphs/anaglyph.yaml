@@ -1,7 +1,9 @@
 # The default demo: EE267's four lit teapots, rendered once per eye with off-axis frusta (parallel axes, no toe-in)
-# for a 24" 1080p monitor viewed from 600 mm, merged into a red-cyan anaglyph (view with red-cyan glasses).
+# for a 27" 1080p monitor viewed from 800 mm, merged into a red-cyan anaglyph (view with red-cyan glasses). The
+# viewer sits where EE267 puts it, 800 mm from the origin, so the screen plane passes through the middle of the
+# scene: the front teapot stands out of the screen, the back ones sink behind it.
 vrgraph: 1
-display: desktop_1080p_600mm
+display: monitor_27in_1080p_800mm
 scene:
   preset: ee267
   shading: phong

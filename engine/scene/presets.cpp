@@ -8,13 +8,18 @@
 namespace vrg::scene {
 namespace {
 
-// EE267's teapot material (REFERENCE.md §8): white, ambient 0.3, diffuse 1, specular 1, shininess 120.
-Material ee267_material() { return {glm::dvec3(0.3), glm::dvec3(1), glm::dvec3(1), 120.0}; }
+// EE267's teapot material (REFERENCE.md §8): ambient 0.3, diffuse 1, specular 1, shininess 120. The ambient and
+// diffuse coefficients scale a base color (white specular): with a white light, a white teapot would reach 1.3
+// where it faces the light and clip to flat white in an 8-bit preview; base colors of at most 0.7 keep the lit
+// side below 1 and tell the four teapots apart.
+Material ee267_material(const glm::dvec3& base_color) {
+  return {0.3 * base_color, 1.0 * base_color, glm::dvec3(1), 120.0};
+}
 
-Object teapot_at(const glm::dvec3& position_mm) {
+Object teapot_at(const glm::dvec3& position_mm, const glm::dvec3& base_color) {
   Object o;
   o.position = position_mm;
-  o.material = ee267_material();
+  o.material = ee267_material(base_color);
   return o;
 }
 
@@ -22,9 +27,11 @@ Object teapot_at(const glm::dvec3& position_mm) {
 Scene ee267() {
   Scene s;
   s.preset = "ee267";
-  for (const glm::dvec3& p : {glm::dvec3(-70, 10, 0), glm::dvec3(0, -30, 100), glm::dvec3(70, -10, -130),
-                              glm::dvec3(0, 60, -200)})
-    s.objects.push_back(teapot_at(p));
+  const std::pair<glm::dvec3, glm::dvec3> teapots[] = {{{-70, 10, 0}, {0.70, 0.45, 0.30}},
+                                                       {{0, -30, 100}, {0.60, 0.60, 0.60}},
+                                                       {{70, -10, -130}, {0.35, 0.55, 0.70}},
+                                                       {{0, 60, -200}, {0.50, 0.65, 0.40}}};
+  for (const auto& [position, color] : teapots) s.objects.push_back(teapot_at(position, color));
   s.lights.push_back(PointLight{glm::dvec3(100, 100, 200)});
   s.ambient_light = glm::dvec3(1);
   s.camera = Camera{glm::dvec3(0, 0, 800), glm::dvec3(0), glm::dvec3(0, 1, 0), 100.0, 100000.0};
@@ -39,7 +46,7 @@ Scene ee267() {
 Scene single() {
   Scene s;
   s.preset = "single";
-  s.objects.push_back(teapot_at(glm::dvec3(0)));
+  s.objects.push_back(teapot_at(glm::dvec3(0), glm::dvec3(0.6)));
   s.lights.push_back(PointLight{glm::dvec3(100, 100, 200)});
   s.ambient_light = glm::dvec3(1);
   s.camera = Camera{glm::dvec3(2.15, 15.75, 90), glm::dvec3(2.15, 15.75, 0), glm::dvec3(0, 1, 0), 10.0, 1000.0};
