@@ -1,6 +1,7 @@
 // Prints what a profile implies, every number from engine/optics (no formula is written here).
 #include "cmd_optics.hpp"
 
+#include <filesystem>
 #include <cstdio>
 #include <optional>
 
@@ -100,7 +101,8 @@ int cmd_optics(const std::string& profile, const std::vector<std::string>& sets,
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
-  std::printf("profile:            %s (%s)\n", p->name.c_str(), p->path.c_str());
+  // Relative to the working folder where that is shorter: the README shows what a user in the checkout sees.
+  std::printf("profile:            %s (%s)\n", p->name.c_str(), std::filesystem::proximate(p->path).string().c_str());
   std::printf("kind:               %s\n", display_kind_name(p->kind));
   std::printf("resolution:         %s (per eye %s)\n", extent_string({p->width_px, p->height_px}).c_str(),
               extent_string(eye_res).c_str());
