@@ -195,3 +195,45 @@ TEST_CASE("docs/passes.md is what vrgraph passes --markdown prints") {
   // Regenerate with: vrgraph passes --markdown > docs/passes.md
   CHECK(doc == r.out);
 }
+
+TEST_CASE("optics prints what a headset profile implies and reports bad profiles with exit 2") {
+  const Result r = vrgraph("optics rift_cv1 --json");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  // Thin lens (REFERENCE.md section 4): f = 40, d' = 38: M = f/(f - d') = 20, d = f·d'/(f - d') = 760 mm.
+  CHECK(j.dump().find("760") != std::string::npos);
+  CHECK(j["eye_resolution"][0] == 1080);
+  CHECK(j["eyes"]["left"]["center_uv"][1].get<double>() == 0.5);
+  Result bad = vrgraph("optics rift_cv2");
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("unknown display profile 'rift_cv2' (did you mean 'rift_cv1'?)") != std::string::npos);
+  bad = vrgraph("optics rift_cv1 --set lens_to_panel_mm=41");
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("lens_to_panel_mm (41) must be less than focal_length_mm (40)") != std::string::npos);
+}
+
+TEST_CASE("a raster pass without a scene and an unknown display are graph errors with exit 2") {
+  const fs::path dir = temp_dir("raster");
+  write_text(dir / "g.yaml", "vrgraph: 1\ndisplay: monitor_27in\npasses:\n  - {name: r, type: raster, out: {color: c}}\n"
+                             "outputs: [c]\n");
+  const Result r = vrgraph("check " + (dir / "g.yaml").string());
+  CHECK(r.status == 2);
+  CHECK(r.out.find("g.yaml:2:10: error: unknown display profile 'monitor_27in'") != std::string::npos);
+  CHECK(r.out.find("a raster pass needs a 'scene:' section") != std::string::npos);
+}
+
+TEST_CASE("the anaglyph demo renders both eyes and the merge with PNG previews") {
+  const fs::path dir = temp_dir("demo");
+  const Result r = vrgraph("run " + src("configs/graphs/anaglyph.yaml") + " --out-dir " + dir.string() +
+                           " --preview --set left.size=[192,108] --set right.size=[192,108]");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  for (const char* f : {"anaglyph.exr", "anaglyph.png", "left_eye.exr", "left_eye.png", "right_eye.exr", "right_eye.png"})
+    CHECK(fs::exists(dir / f));
+  const io::ImageF a = io::read_exr_rgba((dir / "anaglyph.exr").string());
+  CHECK(a.width == 192);
+  double lit = 0;
+  for (uint32_t y = 0; y < a.height; ++y)
+    for (uint32_t x = 0; x < a.width; ++x) lit += a.at(x, y, 0) > 0.05 ? 1 : 0;
+  CHECK(lit > 100);  // the teapots are there
+}

@@ -119,11 +119,12 @@ TEST_CASE("view_depth is the CPU view depth inside the silhouette") {
   CHECK(worst < 1e-6);  // float32 interpolation of a depth near 90 mm
 }
 
-TEST_CASE("Blinn-Phong colors match the CPU formula for Phong and Gouraud shading") {
+TEST_CASE("Blinn-Phong colors match the CPU formula for Phong Gouraud and flat shading") {
   // Tolerance, relative to 0.01 + the expected value, at every pixel inside one triangle's interior: 2e-3, about four
-  // rgba16f rounding steps (2^-11 relative each); measured max 9.4e-4 (Phong) and 9.1e-4 (Gouraud), median 3.5e-4.
+  // rgba16f rounding steps (2^-11 relative each); measured max 9.4e-4 (Phong), 9.1e-4 (Gouraud), 9.5e-4 (flat),
+  // median 3.5e-4.
   // The rest is float32 arithmetic and interpolation, which a shininess of 120 amplifies in highlights.
-  for (const std::string shading : {"phong", "gouraud"}) {
+  for (const std::string shading : {"phong", "gouraud", "flat"}) {
     // The single preset: one teapot large on screen, so many pixels lie inside one triangle. With several objects
     // each is rasterized and the nearest kept.
     const auto out = test::run_graph(raster_graph("single", "mono", shading));
@@ -147,9 +148,12 @@ TEST_CASE("Blinn-Phong colors match the CPU formula for Phong and Gouraud shadin
       for (size_t i : interior(p_img)) {
         if (p_img.depth[i] <= nearest[i]) continue;
         nearest[i] = p_img.depth[i];
-        expect[i] = shading == "phong"
-                        ? blinn_phong(r.scene, m, r.cam.eye_world, p_img.attribute[i], glm::normalize(n_img.attribute[i]))
-                        : g_img.attribute[i];
+        const size_t t = size_t(p_img.triangle[i]);
+        const glm::dvec3 a = pos[r.mesh.indices[3 * t]], b = pos[r.mesh.indices[3 * t + 1]], c = pos[r.mesh.indices[3 * t + 2]];
+        const glm::dvec3 face = glm::normalize(glm::cross(b - a, c - a));  // flat: the triangle's own normal
+        expect[i] = shading == "gouraud" ? g_img.attribute[i]
+                                         : blinn_phong(r.scene, m, r.cam.eye_world, p_img.attribute[i],
+                                                       shading == "flat" ? face : glm::normalize(n_img.attribute[i]));
         inside.push_back(i);
       }
     }
