@@ -28,9 +28,10 @@ VkImageUsageFlags usage_of(const PlannedResource& r) {
   return u;
 }
 
-// A run of steps recorded into one command buffer. Raster passes get a segment of their own, timed by wall clock.
+// A run of steps recorded into one command buffer. A raster step gets a segment of its own, timed by wall clock,
+// because lavapipe's timestamps end before its deferred rasterization does (PLATFORM.md).
 struct Segment {
-  std::vector<int> passes;
+  std::vector<int> steps;
   bool wall_clock = false;
   VkCommandBuffer cmd = VK_NULL_HANDLE;
 };
@@ -99,16 +100,16 @@ struct Executor::Impl {
   }
 
   void record_segments() {
-    for (int i = 0; i < int(plan.passes.size()); ++i) {
-      const bool raster = plan.passes[size_t(i)].pass_type->schema.kind == PassKind::raster;
+    for (int i = 0; i < int(plan.steps.size()); ++i) {
+      const bool raster = plan.steps[size_t(i)].raster;
       if (raster || segments.empty() || segments.back().wall_clock) segments.push_back({{}, raster});
-      segments.back().passes.push_back(i);
+      segments.back().steps.push_back(i);
     }
     VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    qi.queryCount = uint32_t(std::max<size_t>(1, 2 * plan.passes.size()));
+    qi.queryCount = uint32_t(std::max<size_t>(1, 2 * plan.steps.size()));
     VK_CHECK(vkCreateQueryPool(ctx.device(), &qi, nullptr, &queries));
-    ctx.name(queries, VK_OBJECT_TYPE_QUERY_POOL, "pass timestamps");
+    ctx.name(queries, VK_OBJECT_TYPE_QUERY_POOL, "step timestamps");
     VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     VK_CHECK(vkCreateFence(ctx.device(), &fi, nullptr, &fence));
     ctx.name(fence, VK_OBJECT_TYPE_FENCE, "frame fence");
@@ -121,22 +122,22 @@ struct Executor::Impl {
     ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     ai.commandBufferCount = 1;
     VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &ai, &s.cmd));
-    ctx.name(s.cmd, VK_OBJECT_TYPE_COMMAND_BUFFER, "frame segment from pass '" + plan.passes[size_t(s.passes[0])].name + "'");
+    const PlannedStep& first = plan.steps[size_t(s.steps[0])];
+    ctx.name(s.cmd, VK_OBJECT_TYPE_COMMAND_BUFFER, "frame from '" + plan.passes[size_t(first.pass)].name + "'");
     VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     VK_CHECK(vkBeginCommandBuffer(s.cmd, &bi));
-    const bool timestamps = ctx.timestamp_valid_bits() > 0;
-    for (int i : s.passes) {
-      const PlannedPass& p = plan.passes[size_t(i)];
+    const bool timestamps = ctx.timestamp_valid_bits() > 0 && !s.wall_clock;
+    for (int i : s.steps) {
+      const PlannedStep& step = plan.steps[size_t(i)];
+      const PlannedPass& p = plan.passes[size_t(step.pass)];
+      record_barriers(s.cmd, step.barriers, image_ptrs);
       if (timestamps) {
         vkCmdResetQueryPool(s.cmd, queries, uint32_t(2 * i), 2);
         vkCmdWriteTimestamp2(s.cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, queries, uint32_t(2 * i));
       }
-      ctx.begin_label(s.cmd, p.name + " (" + p.type + ")");
-      for (int k = 0; k < p.step_count; ++k) {
-        const PlannedStep& step = plan.steps[size_t(p.first_step + k)];
-        record_barriers(s.cmd, step.barriers, image_ptrs);
-        kernels[size_t(i)]->record(KernelContext{ctx, plan, p, image_ptrs}, s.cmd, k);
-      }
+      // A labelled region per step, named like the graph, so a capture reads like it.
+      ctx.begin_label(s.cmd, (p.step_count > 1 ? p.name + "/" + step.name : p.name) + " (" + p.type + ")");
+      kernels[size_t(step.pass)]->record(KernelContext{ctx, plan, p, image_ptrs}, s.cmd, i - p.first_step);
       ctx.end_label(s.cmd);
       if (timestamps) vkCmdWriteTimestamp2(s.cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, queries, uint32_t(2 * i + 1));
     }
@@ -204,20 +205,25 @@ FrameTiming Executor::run_frame() {
   for (size_t i = 0; i < m.plan.passes.size(); ++i)
     m.kernels[i]->update(KernelContext{m.ctx, m.plan, m.plan.passes[i], m.image_ptrs}, m.frame);
   ++m.frame;
+  t.step_ms.assign(m.plan.steps.size(), 0.0);
   for (Segment& s : m.segments) {
     const double wall = m.submit_and_wait(s.cmd);
     t.frame_ms += wall;
-    if (s.wall_clock) t.pass_ms[size_t(s.passes[0])] = wall;
+    if (s.wall_clock) t.step_ms[size_t(s.steps[0])] = wall;
   }
-  if (m.ctx.timestamp_valid_bits() > 0 && !m.plan.passes.empty()) {
-    std::vector<uint64_t> stamps(2 * m.plan.passes.size());
-    VK_CHECK(vkGetQueryPoolResults(m.ctx.device(), m.queries, 0, uint32_t(stamps.size()), stamps.size() * 8,
-                                   stamps.data(), 8, VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+  if (m.ctx.timestamp_valid_bits() > 0 && !m.plan.steps.empty()) {
     const uint64_t mask = m.ctx.timestamp_valid_bits() >= 64 ? ~0ull : (1ull << m.ctx.timestamp_valid_bits()) - 1;
-    for (size_t i = 0; i < m.plan.passes.size(); ++i)
-      if (!timed_by_wall_clock(int(i)))
-        t.pass_ms[i] = double((stamps[2 * i + 1] - stamps[2 * i]) & mask) * m.ctx.timestamp_period_ns() * 1e-6;
+    for (const Segment& s : m.segments) {
+      if (s.wall_clock) continue;
+      for (int i : s.steps) {
+        uint64_t stamps[2];
+        VK_CHECK(vkGetQueryPoolResults(m.ctx.device(), m.queries, uint32_t(2 * i), 2, sizeof stamps, stamps, 8,
+                                       VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+        t.step_ms[size_t(i)] = double((stamps[1] - stamps[0]) & mask) * m.ctx.timestamp_period_ns() * 1e-6;
+      }
+    }
   }
+  for (size_t i = 0; i < m.plan.steps.size(); ++i) t.pass_ms[size_t(m.plan.steps[i].pass)] += t.step_ms[i];
   return t;
 }
 
@@ -255,7 +261,10 @@ io::ImageF Executor::read_output(const std::string& name) {
 }
 
 bool Executor::timed_by_wall_clock(int pass) const {
-  return impl_->plan.passes[size_t(pass)].pass_type->schema.kind == PassKind::raster;
+  const PlannedPass& p = impl_->plan.passes[size_t(pass)];
+  for (int k = 0; k < p.step_count; ++k)
+    if (impl_->plan.steps[size_t(p.first_step + k)].raster) return true;
+  return false;
 }
 
 uint64_t Executor::bytes_of(int resource) const {

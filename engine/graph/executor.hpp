@@ -17,7 +17,8 @@ class Context;
 namespace vrg::graph {
 
 struct FrameTiming {
-  std::vector<double> pass_ms;  // by plan pass index
+  std::vector<double> pass_ms;  // by plan pass index: the sum of its steps
+  std::vector<double> step_ms;  // by plan step index
   double frame_ms = 0;          // wall time, submit to fence
 };
 
@@ -34,8 +35,8 @@ class Executor {
   // After the last frame: the output's pixels as floats (4 channels, or 1 for r32f and d32).
   io::ImageF read_output(const std::string& name);
 
-  // How a pass is timed: GPU timestamps (compute), or fence wall time (raster, PLATFORM.md).
-  bool timed_by_wall_clock(int pass) const;
+  // How a pass is timed: GPU timestamps (compute steps), or fence wall time (raster steps, PLATFORM.md).
+  bool timed_by_wall_clock(int pass) const;  // true when any of its steps draws
   uint64_t bytes_of(int resource) const;  // the device's real size of an image
 
  private:

@@ -60,6 +60,7 @@ struct StepUse {
 struct StepSpec {
   std::string name;
   std::vector<StepUse> uses;
+  bool raster = false;  // draws (timed by fence wall clock on lavapipe); otherwise compute (timestamps)
 };
 
 class PassKernel;

@@ -59,6 +59,7 @@ struct StepResourceUse {
 struct PlannedStep {
   int pass = -1;
   std::string name;
+  bool raster = false;
   std::vector<StepResourceUse> uses;
   std::vector<Barrier> barriers;  // recorded before the step
 };

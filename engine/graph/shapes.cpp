@@ -160,7 +160,7 @@ void add_steps(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pass_in
   if (schema.steps) {
     steps = schema.steps(q);
   } else {
-    StepSpec one{"main", {}};
+    StepSpec one{"main", {}, schema.kind == PassKind::raster};
     for (const SlotSpec& s : schema.inputs)
       if (pp.inputs.count(s.name)) one.uses.push_back({s.name, s.use});
     for (const SlotSpec& s : schema.outputs)
@@ -173,6 +173,7 @@ void add_steps(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pass_in
     PlannedStep ps;
     ps.pass = pass_index;
     ps.name = s.name;
+    ps.raster = s.raster;
     for (const StepUse& u : s.uses) {
       int r = -1;
       for (const auto* m : {&pp.inputs, &pp.outputs, &pp.scratch})
