@@ -6,6 +6,7 @@ add_executable(vrg_unit_tests
   unit/compiler_test.cpp
   unit/error_messages_test.cpp
   unit/fake_passes.cpp
+  unit/foveation_test.cpp
   unit/frustum_cull_test.cpp
   unit/io_test.cpp
   unit/loader_test.cpp

@@ -52,7 +52,9 @@ struct Executor::Impl {
   long long frame = 0;
   std::map<std::string, io::ImageF> outputs;
 
-  Impl(gpu::Context& c, const Plan& p) : ctx(c), plan(p) {}
+  ExecutorOptions options;
+
+  Impl(gpu::Context& c, const Plan& p, ExecutorOptions o) : ctx(c), plan(p), options(o) {}
 
   ~Impl() {
     const VkDevice dev = ctx.device();
@@ -101,7 +103,7 @@ struct Executor::Impl {
 
   void record_segments() {
     for (int i = 0; i < int(plan.steps.size()); ++i) {
-      const bool raster = plan.steps[size_t(i)].raster;
+      const bool raster = plan.steps[size_t(i)].raster || options.wall_clock_all;
       if (raster || segments.empty() || segments.back().wall_clock) segments.push_back({{}, raster});
       segments.back().steps.push_back(i);
     }
@@ -159,7 +161,8 @@ struct Executor::Impl {
   }
 };
 
-Executor::Executor(gpu::Context& ctx, const Plan& plan) : impl_(std::make_unique<Impl>(ctx, plan)) {
+Executor::Executor(gpu::Context& ctx, const Plan& plan, ExecutorOptions options)
+    : impl_(std::make_unique<Impl>(ctx, plan, options)) {
   impl_->allocate();
   impl_->build_kernels();
   impl_->record_segments();
@@ -261,6 +264,7 @@ io::ImageF Executor::read_output(const std::string& name) {
 }
 
 bool Executor::timed_by_wall_clock(int pass) const {
+  if (impl_->options.wall_clock_all) return true;
   const PlannedPass& p = impl_->plan.passes[size_t(pass)];
   for (int k = 0; k < p.step_count; ++k)
     if (impl_->plan.steps[size_t(p.first_step + k)].raster) return true;

@@ -22,9 +22,15 @@ struct FrameTiming {
   double frame_ms = 0;          // wall time, submit to fence
 };
 
+struct ExecutorOptions {
+  // Time every step by submit-to-fence wall clock, each in a submission of its own, instead of trusting GPU
+  // timestamps for compute steps (costs one submit and wait per step, about 0.06 ms on lavapipe).
+  bool wall_clock_all = false;
+};
+
 class Executor {
  public:
-  Executor(gpu::Context& ctx, const Plan& plan);
+  Executor(gpu::Context& ctx, const Plan& plan, ExecutorOptions options = {});
   ~Executor();
   Executor(const Executor&) = delete;
   Executor& operator=(const Executor&) = delete;

@@ -4,6 +4,8 @@ add_library(vrg_optics STATIC
   anaglyph.cpp
   depth.cpp
   display.cpp
+  foveation.cpp
+  foveation_optimize.cpp
   gaussian.cpp
   hmd.cpp
   profile_load.cpp

@@ -77,7 +77,9 @@ int cmd_bench(const RunArgs& args) {
 
   gpu::Context ctx({args.device, false});
   std::fprintf(stderr, "device: %s\n", ctx.description().c_str());
-  graph::Executor ex(ctx, s.plan), copy(ctx, reference);
+  // The reference copy is timed by wall clock: on lavapipe, compute timestamps read short once a draw has run in
+  // the process, and a copy alone in its submission costs only the ~0.06 ms of a submit and wait on top.
+  graph::Executor ex(ctx, s.plan, {args.wall_clock}), copy(ctx, reference, {true});
   ex.upload_inputs(s.input_images);
   copy.upload_inputs({});
   std::vector<std::vector<double>> pass_ms(s.plan.passes.size());

@@ -16,6 +16,7 @@ struct RunArgs {
   int warmup = 3;
   std::string device = "auto";
   bool timings = false;
+  bool wall_clock = false;  // bench: time every step by submit-to-fence wall clock
   bool preview = false;  // also write NAME.png next to every NAME.exr
   bool json = false;
 };

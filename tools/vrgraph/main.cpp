@@ -62,6 +62,8 @@ int main(int argc, char** argv) {
   bench->add_option("--warmup", bench_args.warmup, "untimed frames first")->check(CLI::Range(0, 1000))
       ->capture_default_str();
   bench->add_flag("--json", bench_args.json, "print the results as JSON");
+  bench->add_flag("--wall-clock", bench_args.wall_clock,
+                  "time every step by submit-to-fence wall clock instead of GPU timestamps (each step submitted alone)");
 
   bool passes_json = false;
   CLI::App* passes = app.add_subcommand("passes", "list pass types, their slots and parameter schemas");
