@@ -9,5 +9,6 @@ add_library(vrg_passes STATIC
   pattern/pattern.cpp
   raster/camera.cpp
   raster/raster.cpp
+  raster/scene_renderer.cpp
 )
 target_link_libraries(vrg_passes PUBLIC vrg_graph vrg_gpu vrg_optics vrg_scene vrg_shaders)

@@ -33,6 +33,26 @@ bool sphere_in_frustum(const EyeCamera& cam, const glm::dvec3& centre, double ra
   return true;
 }
 
+EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, int x0, int y0, int x1, int y1) {
+  EyeCamera c = full;
+  const optics::Frustum& f = full.frustum;
+  const double w = f.right - f.left, h = f.top - f.bottom;
+  // Display x grows right from the frustum's left edge; display y grows down from its top edge.
+  c.frustum.left = f.left + w * x0 / display.width;
+  c.frustum.right = f.left + w * x1 / display.width;
+  c.frustum.top = f.top - h * y0 / display.height;
+  c.frustum.bottom = f.top - h * y1 / display.height;
+  c.projection = optics::vulkan_projection(c.frustum, c.far_mm, c.depth);
+  return c;
+}
+
+scene::Shading parse_shading(const std::string& name) {
+  if (name == "gouraud") return scene::Shading::gouraud;
+  if (name == "flat") return scene::Shading::flat;
+  if (name == "phong") return scene::Shading::phong;
+  throw std::logic_error("unknown shading '" + name + "'");
+}
+
 optics::Eye parse_eye(const std::string& name) {
   if (name == "left") return optics::Eye::left;
   if (name == "right") return optics::Eye::right;

@@ -4,6 +4,8 @@
 
 #include <glm/glm.hpp>
 
+#include "core/format.hpp"
+
 #include "optics/profile.hpp"
 #include "optics/projection.hpp"
 #include "optics/stereo.hpp"
@@ -26,7 +28,13 @@ EyeCamera eye_camera(const scene::Scene& s, const optics::DisplayProfile& displa
 // Whether a sphere (world centre, radius) can touch the eye's view frustum; objects that cannot are not drawn.
 bool sphere_in_frustum(const EyeCamera& cam, const glm::dvec3& centre, double radius_mm);
 
+// The camera of a sub-rectangle [x0, x1) x [y0, y1) of a `display`-sized image seen through `full`: the same eye,
+// an off-axis sub-frustum, so each pixel of a render of the rectangle at its own size has the ray of that display
+// pixel (a foveation layer, REFERENCE.md section 2).
+EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, int x0, int y0, int x1, int y1);
+
 optics::Eye parse_eye(const std::string& name);
+scene::Shading parse_shading(const std::string& name);
 optics::DepthMode parse_depth_mode(const std::string& name);
 
 }  // namespace vrg::passes
