@@ -5,6 +5,8 @@ add_library(vrg_passes STATIC
   anaglyph/anaglyph.cpp
   convert/convert.cpp
   copy/copy.cpp
+  foveated_raster/foveated_raster.cpp
+  foveated_raster/layers.cpp
   gaussian/gaussian.cpp
   pattern/pattern.cpp
   raster/camera.cpp

@@ -11,6 +11,7 @@ const graph::PassRegistry& builtin_registry() {
     r.add(copy_pass());
     r.add(anaglyph_pass());
     r.add(raster_pass());
+    r.add(foveated_raster_pass());
     return r;
   }();
   return registry;

@@ -14,5 +14,6 @@ graph::PassType convert_pass();
 graph::PassType copy_pass();
 graph::PassType anaglyph_pass();
 graph::PassType raster_pass();
+graph::PassType foveated_raster_pass();
 
 }  // namespace vrg::passes

@@ -43,6 +43,7 @@ foreach(pair ${VRG_READ_FORMATS})
   vrg_shader(gaussian_generic_y_${fmt} SOURCE gaussian_generic.comp DEFINES IN_FORMAT=${qual} AXIS_X=0)
 endforeach()
 vrg_shader(pattern SOURCE pattern.comp)
+vrg_shader(foveate_composite SOURCE foveate_composite.comp)
 vrg_shader(raster_vert SOURCE raster.vert)
 vrg_shader(raster_frag SOURCE raster.frag)
 

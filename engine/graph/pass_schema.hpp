@@ -13,6 +13,10 @@
 #include "graph/access.hpp"
 #include "graph/params.hpp"
 
+namespace vrg::optics {
+struct DisplayProfile;
+}
+
 namespace vrg::graph {
 
 enum class PassKind { compute, raster };
@@ -45,6 +49,7 @@ struct ShapeQuery {
   const std::map<std::string, ImageShape>& inputs;
   std::optional<Extent> display;
   bool has_scene = false;
+  const optics::DisplayProfile* profile = nullptr;  // the graph's display profile, when it has one
 };
 
 struct ScratchSpec {

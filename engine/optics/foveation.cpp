@@ -174,14 +174,6 @@ PixelSquare layer_square(const FoveationGeometry& g, double eccentricity_deg) {
   return sq;
 }
 
-uint32_t render_size(int size_px, double sampling_factor) {
-  if (size_px <= 0) return 0;
-  const double q = double(size_px) / sampling_factor;
-  const double r = std::round(q);
-  const double n = std::abs(q - r) < 1e-9 * std::max(1.0, q) ? r : std::ceil(q);
-  return std::max<uint32_t>(1, uint32_t(n));
-}
-
 void validate_geometry(const FoveationGeometry& g, const AcuityModel& a) {
   if (!(g.pixel_pitch_mm > 0) || !std::isfinite(g.pixel_pitch_mm))
     fail("pixel pitch must be positive and finite, got " + number(g.pixel_pitch_mm) + " mm");

@@ -24,7 +24,7 @@
 //   becomes the outermost (eccentricity_deg = ∞) and the layers outside it are dropped. The outermost kept layer
 //   always covers the whole display. Hence m → 0 leaves one full-density layer (savings exactly 1) and a huge m
 //   leaves only the outer layer (savings about s_n²).
-// - render_px = ceil(size/s) per axis (quotients within 1e-9 of an integer count as that integer), at least 1.
+// - render_px = ceil(size/s) per axis (a quotient within 1e-9, relative, above an integer counts as it), at least 1.
 // - Factors for guenter: PlanOptions::sampling_factors if given and optimize is false; otherwise
 //   optimal_sampling_factors (given factors are still validated). fixed_split derives its own factors and rejects
 //   sampling_factors and optimize.
@@ -33,6 +33,7 @@
 //   a non-finite gaze or acuity parameter.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -108,7 +109,14 @@ struct PixelSquare {
   bool covers(Extent d) const { return x0 == 0 && y0 == 0 && x1 == int(d.width) && y1 == int(d.height); }
 };
 PixelSquare layer_square(const FoveationGeometry& g, double eccentricity_deg);  // rounded outward, clipped
-uint32_t render_size(int size_px, double sampling_factor);                      // ceil(size/s), at least 1
+// ceil(size/s), at least 1 for a non-empty span; a quotient within 1e-9 (relative) above an integer counts as it.
+// Inline: the optimiser calls it millions of times.
+inline uint32_t render_size(int size_px, double sampling_factor) {
+  if (size_px <= 0) return 0;
+  const double q = double(size_px) / sampling_factor;
+  const double n = std::ceil(q - 1e-9 * (q > 1 ? q : 1.0));
+  return n < 1 ? 1u : uint32_t(n);
+}
 void validate_geometry(const FoveationGeometry& g, const AcuityModel& a);
 }  // namespace detail
 

@@ -41,8 +41,9 @@ std::vector<double> optimal_sampling_factors(const FoveationGeometry& g, const A
 
   const double w_star = display_mar_deg(g.pixel_pitch_mm, g.viewer_distance_mm);  // section 2: ω* = 2·VA
   const int count = grid_steps + 1;
-  std::vector<Boundary> bound(size_t(count));
-  std::vector<uint64_t> whole(size_t(count));  // the whole display rendered at 1/s
+  const size_t n_grid = size_t(count);
+  std::vector<Boundary> bound(n_grid);
+  std::vector<uint64_t> whole(n_grid);  // the whole display rendered at 1/s
   for (int k = 0; k < count; ++k) {
     const double s = grid_factor(k);
     const detail::PixelSquare sq = detail::layer_square(g, layer_eccentricity_deg(a, w_star, s));
@@ -52,8 +53,8 @@ std::vector<double> optimal_sampling_factors(const FoveationGeometry& g, const A
   }
 
   // next[j]: least cost of layers i+1..n given layer i+1 samples at grid_factor(j); choice[i][j]: the argmin.
-  std::vector<uint64_t> next(whole), cost(size_t(count));
-  std::vector<std::vector<int>> choice(size_t(layers), std::vector<int>(size_t(count), -1));
+  std::vector<uint64_t> next(whole), cost(n_grid);
+  std::vector<std::vector<int>> choice(size_t(layers), std::vector<int>(n_grid, -1));
   for (int i = layers - 1; i >= 1; --i) {  // layer i (1-based) with factor grid_factor(j)
     std::fill(cost.begin(), cost.end(), unreachable);
     const int j_first = i == 1 ? 0 : 1, j_last = i == 1 ? 0 : grid_steps;
@@ -65,8 +66,12 @@ std::vector<double> optimal_sampling_factors(const FoveationGeometry& g, const A
         uint64_t c;
         if (b.empty) {
           c = next[size_t(k)];  // layer i is dropped
-        } else if (b.covers) {
-          c = whole[size_t(j)];  // layer i is the outermost; the rest are dropped
+        } else if (b.covers) {  // layer i is the outermost; the rest are dropped
+          if (whole[size_t(j)] < cost[size_t(j)]) {
+            cost[size_t(j)] = whole[size_t(j)];
+            choice[size_t(i)][size_t(j)] = k;
+          }
+          break;  // squares grow with k: every larger k covers too, at this same cost
         } else {
           const uint64_t w = detail::render_size(b.square.x1 - b.square.x0, s);
           const uint64_t h = detail::render_size(b.square.y1 - b.square.y0, s);

@@ -1,0 +1,147 @@
+// `foveated_raster`: real per-layer downsampled rendering (Guenter et al. 2012, REFERENCE.md section 2). Each layer
+// of the foveation plan is drawn as its own raster step, at its own resolution, through the off-axis sub-frustum of
+// its square, drawing only the objects inside that sub-frustum; one compute step then composites the layers into a
+// full-resolution image (upsample, blend across each boundary). The fovea (factor 1) sees exactly the rays of a
+// full-resolution render of the same eye.
+#include <memory>
+#include <optional>
+
+#include "gpu/compute_kernel.hpp"
+#include "graph/pass_kernel.hpp"
+#include "passes/builtin.hpp"
+#include "passes/common.hpp"
+#include "passes/foveated_raster/layers.hpp"
+#include "passes/raster/camera.hpp"
+#include "passes/raster/scene_renderer.hpp"
+
+namespace vrg::passes {
+namespace {
+
+using namespace graph;
+
+std::string color_name(size_t i) { return "layer" + std::to_string(i); }
+std::string depth_name(size_t i) { return "layer" + std::to_string(i) + "_depth"; }
+
+class FoveatedRasterKernel final : public PassKernel {
+ public:
+  void prepare(const KernelContext& k) override {
+    const ParamSet& p = k.pass.params;
+    const Extent display = k.resource("dst").size;
+    plan_ = foveated_layers(p, *k.plan.display_profile, display);
+    scene::Scene s = *k.plan.scene;
+    if (p.has("shading")) s.shading = parse_shading(p.choice("shading"));
+    const EyeCamera full =
+        eye_camera(s, *k.plan.display_profile, parse_eye(p.choice("eye")), parse_depth_mode(p.choice("depth")));
+    for (size_t i = 0; i < plan_.layers.size(); ++i) {
+      const optics::LayerPlan& l = plan_.layers[i];
+      renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, s, sub_camera(full, display, l.x0, l.y0, l.x1, l.y1),
+                                                              l.render_px, false, k.name(color_name(i))));
+    }
+    std::vector<VkDescriptorType> bindings(5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+    composite_.emplace(k.gpu, "foveate_composite", bindings, uint32_t(sizeof push_), std::vector<gpu::SpecConstant>{},
+                       k.name("composite"));
+    const size_t n = plan_.layers.size();
+    for (size_t j = 0; j < 4; ++j) composite_->bind_storage_image(uint32_t(j), k.image(color_name(std::min(j, n - 1))));
+    composite_->bind_storage_image(4, k.image("dst"));
+    for (size_t j = 0; j < n; ++j) {
+      const optics::LayerPlan& l = plan_.layers[j];
+      push_.rect[j][0] = l.x0, push_.rect[j][1] = l.y0, push_.rect[j][2] = l.x1, push_.rect[j][3] = l.y1;
+    }
+    push_.count = int32_t(n);
+    push_.blend_px = float(p.number("blend_px"));
+    size_ = display;
+  }
+
+  void update(const KernelContext&, long long frame) override {
+    for (auto& r : renderers_) r->update(frame);
+  }
+
+  void record(const KernelContext& k, VkCommandBuffer cmd, int step) override {
+    if (size_t(step) < renderers_.size()) {
+      renderers_[size_t(step)]->record(cmd, k.image(color_name(size_t(step))), k.image(depth_name(size_t(step))), nullptr);
+      return;
+    }
+    composite_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+  }
+
+ private:
+  optics::FoveationPlan plan_;
+  std::vector<std::unique_ptr<SceneRenderer>> renderers_;
+  std::optional<gpu::ComputeKernel> composite_;
+  struct {
+    int32_t rect[4][4];
+    int32_t count;
+    float blend_px;
+  } push_{};
+  Extent size_{};
+};
+
+optics::FoveationPlan plan_of(const ShapeQuery& q) {
+  return foveated_layers(q.params, *q.profile, q.display.value_or(Extent{1920, 1080}));
+}
+
+}  // namespace
+
+PassType foveated_raster_pass() {
+  PassSchema s;
+  s.type = "foveated_raster";
+  s.summary = "Foveated rendering: each layer drawn at its own resolution through its sub-frustum, then composited.";
+  s.kind = PassKind::raster;
+  s.outputs = {{"dst", Use::storage_write, {Format::rgba16f}, "the composited full-resolution image, rgba16f"}};
+  s.params = foveation_params();
+  s.params.push_back({"blend_px", ParamType::number, "px", 0, 1024, ParamValue{16.0}, "",
+                      "width of the blend band inside each inner layer's boundary"});
+  s.params.push_back({"eye", ParamType::choice, "", 0, 0, ParamValue{std::string("mono")}, "", "mono, left or right eye",
+                      {"mono", "left", "right"}});
+  s.params.push_back({"shading", ParamType::choice, "", 0, 0, std::nullopt, "the scene's", "phong, gouraud or flat",
+                      {"phong", "gouraud", "flat"}});
+  s.params.push_back({"depth", ParamType::choice, "", 0, 0, ParamValue{std::string("reversed")}, "",
+                      "depth mapping of every layer", {"reversed", "standard", "reversed_infinite"}});
+  s.output_shape = [](const ShapeQuery& q, const std::string&) {
+    return OutputShape{Format::rgba16f, true, q.display.value_or(Extent{1920, 1080}), true};
+  };
+  s.check = [](const ShapeQuery& q) {
+    std::vector<std::string> errors;
+    if (!q.has_scene) errors.push_back("a foveated_raster pass needs a 'scene:' section in the graph");
+    if (!q.profile) errors.push_back("a foveated_raster pass needs a display profile");
+    if (!errors.empty()) return errors;
+    try {
+      plan_of(q);
+    } catch (const InputError& e) {
+      errors.push_back(e.what());
+    }
+    return errors;
+  };
+  s.scratch = [](const ShapeQuery& q) {
+    std::vector<ScratchSpec> out;
+    if (!q.profile) return out;
+    try {
+      const optics::FoveationPlan plan = plan_of(q);
+      for (size_t i = 0; i < plan.layers.size(); ++i) {
+        out.push_back({color_name(i), {Format::rgba16f, plan.layers[i].render_px}});
+        out.push_back({depth_name(i), {Format::d32, plan.layers[i].render_px}});
+      }
+    } catch (const InputError&) {  // reported by check
+    }
+    return out;
+  };
+  s.steps = [](const ShapeQuery& q) {
+    std::vector<StepSpec> steps;
+    size_t n = 0;
+    if (q.profile) try {
+        n = plan_of(q).layers.size();
+      } catch (const InputError&) {
+      }
+    StepSpec composite{"composite", {}, false};
+    for (size_t i = 0; i < n; ++i) {
+      steps.push_back({color_name(i), {{color_name(i), Use::color_attachment}, {depth_name(i), Use::depth_attachment}}, true});
+      composite.uses.push_back({color_name(i), Use::storage_read});
+    }
+    composite.uses.push_back({"dst", Use::storage_write});
+    steps.push_back(composite);
+    return steps;
+  };
+  return {s, [] { return std::make_unique<FoveatedRasterKernel>(); }};
+}
+
+}  // namespace vrg::passes

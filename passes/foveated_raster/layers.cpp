@@ -1,0 +1,49 @@
+#include "passes/foveated_raster/layers.hpp"
+
+#include <limits>
+
+#include "core/diagnostics.hpp"
+
+namespace vrg::passes {
+
+using namespace graph;
+
+std::vector<ParamSpec> foveation_params() {
+  return {
+      {"m", ParamType::number, "deg/deg", 0, 10, ParamValue{0.0275}, "",
+       "acuity slope: MAR grows by m degrees per cycle per degree of eccentricity (EE267 0.0275)"},
+      {"w0", ParamType::number, "deg", 0, 1, ParamValue{1.0 / 48.0}, "", "MAR at the fovea, degrees per cycle"},
+      {"gaze", ParamType::vec2, "px", -1e6, 1e6, std::nullopt, "the image centre",
+       "gaze point in the eye's image, pixels from its top-left corner; may lie off the image"},
+      {"layers", ParamType::integer, "", 1, 4, ParamValue{3LL}, "", "layer count, the fovea included"},
+      {"scheme", ParamType::choice, "", 0, 0, ParamValue{std::string("guenter")}, "",
+       "guenter (acuity-derived bounds for the sampling factors) or fixed_split (lecture 4)",
+       {"guenter", "fixed_split"}},
+      {"s2", ParamType::number, "", 1, 16, std::nullopt, "optimised", "guenter: sampling factor of layer 2"},
+      {"s3", ParamType::number, "", 1, 16, std::nullopt, "optimised", "guenter: sampling factor of layer 3"},
+      {"s4", ParamType::number, "", 1, 16, std::nullopt, "optimised", "guenter: sampling factor of layer 4"},
+  };
+}
+
+optics::FoveationPlan foveated_layers(const ParamSet& p, const optics::DisplayProfile& profile, Extent display) {
+  const double gx = p.has("gaze") ? p.vec2("gaze")[0] : display.width / 2.0;
+  const double gy = p.has("gaze") ? p.vec2("gaze")[1] : display.height / 2.0;
+  optics::FoveationGeometry g = optics::foveation_geometry(profile, gx, gy);
+  g.display_px = display;
+  const optics::AcuityModel a{p.number("m"), p.number("w0")};
+  optics::PlanOptions o;
+  o.layers = int(p.integer("layers"));
+  o.scheme = p.choice("scheme") == "fixed_split" ? optics::LayerScheme::fixed_split : optics::LayerScheme::guenter;
+  const char* names[] = {"s2", "s3", "s4"};
+  int given = 0;
+  for (int i = 0; i < o.layers - 1; ++i) given += p.has(names[i]);
+  if (given > 0 && o.scheme == optics::LayerScheme::guenter) {
+    if (given != o.layers - 1)
+      throw InputError("give all of s2.." + std::string(names[o.layers - 2]) + " or none (optimised)");
+    o.sampling_factors.push_back(1.0);
+    for (int i = 0; i < o.layers - 1; ++i) o.sampling_factors.push_back(p.number(names[i]));
+  }
+  return optics::plan_foveation(g, a, o);
+}
+
+}  // namespace vrg::passes
