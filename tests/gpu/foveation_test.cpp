@@ -1,0 +1,103 @@
+// foveated_raster against a full-resolution render of the same eye, on lavapipe with validation.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "../support/reference.hpp"
+#include "gpu_fixture.hpp"
+#include "graph/context.hpp"
+#include "graph/params.hpp"
+#include "optics/profile.hpp"
+#include "passes/foveated_raster/layers.hpp"
+
+using namespace vrg;
+
+namespace {
+
+constexpr int W = 768, H = 432;
+
+std::string foveated_graph(const std::string& fovea_params) {
+  return "vrgraph: 1\ndisplay: guenter_1080p_590mm\nscene: {preset: single, tessellation: 8}\npasses:\n"
+         "  - {name: full, type: raster, out: {color: full}}\n"
+         "  - {name: fov, type: foveated_raster, out: {dst: fov}, params: {" + fovea_params + "}}\n"
+         "outputs: [full, fov]\n";
+}
+
+const std::vector<std::string> kSmallDisplay{"display.resolution=[768,432]"};
+
+// The plan the pass used, recomputed from the same parameters (the pass and this test call one planner).
+optics::FoveationPlan plan_for(double m, const std::vector<double>& s, double blend) {
+  Diagnostics d;
+  auto profile = optics::load_profile("guenter_1080p_590mm", graph::default_config_dirs(),
+                                      {{"resolution", YAML::Load("[768, 432]"), {}}}, d);
+  REQUIRE(profile);
+  graph::ParamSet p;
+  p.set("m", m);
+  p.set("w0", 1.0 / 48.0);
+  p.set("layers", (long long)(s.size()));
+  p.set("scheme", std::string("guenter"));
+  p.set("blend_px", blend);
+  const char* names[] = {"s2", "s3", "s4"};
+  for (size_t i = 1; i < s.size(); ++i) p.set(names[i - 1], s[i]);
+  return passes::foveated_layers(p, *profile, Extent{W, H});
+}
+
+std::string params(double m, const std::vector<double>& s, double blend) {
+  std::string out = "m: " + std::to_string(m) + ", layers: " + std::to_string(s.size()) + ", blend_px: " + std::to_string(blend);
+  const char* names[] = {"s2", "s3", "s4"};
+  for (size_t i = 1; i < s.size(); ++i) out += ", " + std::string(names[i - 1]) + ": " + std::to_string(s[i]);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("foveated_raster equals the full-resolution render inside the inner layer") {
+  const double m = 0.05, blend = 8;
+  const std::vector<double> s{1, 2, 4};
+  const auto out = test::run_graph(foveated_graph(params(m, s, blend)), {}, 1, kSmallDisplay);
+  const optics::FoveationPlan plan = plan_for(m, s, blend);
+  REQUIRE(plan.layers.size() == 3);
+  const optics::LayerPlan& fovea = plan.layers[0];
+  const io::ImageF &full = out.at("full"), &fov = out.at("fov");
+  size_t compared = 0, identical = 0;
+  double worst_ulps = 0;
+  // Outside the blend band, which lies inside the square's edges (edges on the display border are not blended).
+  for (int y = fovea.y0 + int(blend) + 1; y < fovea.y1 - int(blend) - 1; ++y)
+    for (int x = fovea.x0 + int(blend) + 1; x < fovea.x1 - int(blend) - 1; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double a = full.at(uint32_t(x), uint32_t(y), c), b = fov.at(uint32_t(x), uint32_t(y), c);
+        ++compared;
+        identical += a == b;
+        worst_ulps = std::max(worst_ulps, std::fabs(a - b) / test::half_ulp(a));
+      }
+  INFO(compared << " values inside the fovea, " << identical << " identical, worst " << worst_ulps << " half ulp");
+  REQUIRE(compared > 3000);
+  // The layer's sub-frustum gives each of its pixels the ray of that display pixel; only float rounding in the
+  // two projection matrices can differ: within 2 rgba16f ulps, nearly all bit-identical.
+  CHECK(worst_ulps <= 2.0);
+  CHECK(double(identical) / double(compared) >= 0.99);
+}
+
+TEST_CASE("foveated_raster periphery error decreases as the sampling factors decrease") {
+  const double m = 0.05;
+  double previous_mean = 1e30;
+  for (const std::vector<double>& s : {std::vector<double>{1, 4, 8}, std::vector<double>{1, 2, 4}, std::vector<double>{1, 1.5, 2}}) {
+    const auto out = test::run_graph(foveated_graph(params(m, s, 0)), {}, 1, kSmallDisplay);
+    const optics::FoveationPlan plan = plan_for(m, s, 0);
+    const optics::LayerPlan& fovea = plan.layers[0];
+    const io::ImageF &full = out.at("full"), &fov = out.at("fov");
+    double sum = 0;
+    size_t n = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        if (x >= fovea.x0 && x < fovea.x1 && y >= fovea.y0 && y < fovea.y1) continue;
+        for (int c = 0; c < 3; ++c) sum += std::fabs(full.at(uint32_t(x), uint32_t(y), c) - fov.at(uint32_t(x), uint32_t(y), c));
+        n += 3;
+      }
+    const double mean = sum / double(n);
+    INFO("factors 1, " << s[1] << ", " << s[2] << ": periphery mean abs error " << mean);
+    CHECK(mean < previous_mean);
+    CHECK(mean > 0);
+    previous_mean = mean;
+  }
+}
