@@ -20,7 +20,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   vec4 light_position[MAX_LIGHTS];
   vec4 light_color[MAX_LIGHTS];          // I_light
   vec4 light_attenuation[MAX_LIGHTS];    // k_c, k_l, k_q
-  ivec4 counts;                          // x: lights
+  ivec4 counts;                          // x: lights, y: procedural texture octaves (shading cost)
   ObjectData objects[MAX_OBJECTS];
 } frame;
 
@@ -28,10 +28,49 @@ layout(push_constant) uniform Push { int object; } pc;
 
 layout(constant_id = 0) const int SHADING = 0;  // 0 phong, 1 gouraud, 2 flat
 
+// Value noise on the integer lattice with a PCG hash, smoothly interpolated: one octave of a procedural texture.
+float lattice(ivec3 p) {
+  uint v = uint(p.x) * 73856093u ^ uint(p.y) * 19349663u ^ uint(p.z) * 83492791u;
+  v = v * 747796405u + 2891336453u;
+  v = ((v >> ((v >> 28u) + 4u)) ^ v) * 277803737u;
+  return float((v >> 22u) ^ v) / 4294967295.0;
+}
+
+float value_noise(vec3 x) {
+  const ivec3 i = ivec3(floor(x));
+  const vec3 f = x - floor(x);
+  const vec3 u = f * f * (3.0 - 2.0 * f);
+  float n = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    const ivec3 o = ivec3(k & 1, (k >> 1) & 1, k >> 2);
+    const vec3 w = mix(1.0 - u, u, vec3(o));
+    n += w.x * w.y * w.z * lattice(i + o);
+  }
+  return n;
+}
+
+// `octaves` octaves of fractal noise in [0, 1] at world position p (mm): the shading-cost knob.
+float procedural_texture(vec3 p, int octaves) {
+  float sum = 0.0, amplitude = 0.5, norm = 0.0;
+  vec3 q = p / 8.0;
+  for (int i = 0; i < octaves; ++i) {
+    sum += amplitude * value_noise(q);
+    norm += amplitude;
+    amplitude *= 0.5;
+    q *= 2.03;
+  }
+  return norm > 0.0 ? sum / norm : 1.0;
+}
+
 // I = k_e + k_a·I_a + Σ att(dist)·(k_d·max(0, N·L) + k_s·max(0, N·H)^s)·I_light, H = normalize(L + V),
 // att = 1/(k_c + k_l·dist + k_q·dist²). Two-sided: a normal facing away from the viewer is flipped, because the
 // teapot's inside shows through its openings.
 vec3 blinn_phong(ObjectData o, vec3 p, vec3 n) {
+  if (frame.counts.y > 0) {  // the texture darkens the diffuse and ambient color by up to half
+    const float t = 0.5 + 0.5 * procedural_texture(p, frame.counts.y);
+    o.diffuse.rgb *= t;
+    o.ambient.rgb *= t;
+  }
   const vec3 v = normalize(frame.eye_world.xyz - p);
   if (dot(n, v) < 0.0) n = -n;
   vec3 c = o.emission.rgb + o.ambient.rgb * frame.ambient_light.rgb;

@@ -8,6 +8,8 @@ UseInfo use_info(Use u) {
   switch (u) {
     case Use::storage_read: return {Layout::general, stage_compute, access_storage_read, access_none};
     case Use::storage_write: return {Layout::general, stage_compute, access_none, access_storage_write};
+    case Use::storage_read_write:
+      return {Layout::general, stage_compute, access_storage_read, access_storage_write};
     case Use::sampled_read:
       return {Layout::shader_read_only, stage_compute | stage_fragment, access_sampled_read, access_none};
     case Use::color_attachment: return {Layout::color_attachment, stage_color_output, access_none, access_color_write};
@@ -25,6 +27,7 @@ std::string_view use_name(Use u) {
   switch (u) {
     case Use::storage_read: return "storage-read";
     case Use::storage_write: return "storage-write";
+    case Use::storage_read_write: return "storage-read-write";
     case Use::sampled_read: return "sampled-read";
     case Use::color_attachment: return "color-attachment";
     case Use::depth_attachment: return "depth-attachment";

@@ -9,6 +9,7 @@ namespace vrg::graph {
 enum class Use : unsigned char {
   storage_read,      // imageLoad in a compute shader (GENERAL)
   storage_write,     // imageStore in a compute shader (GENERAL)
+  storage_read_write,  // imageLoad and imageStore of the same image in one step (GENERAL)
   sampled_read,      // texelFetch / texture in a compute or fragment shader (SHADER_READ_ONLY)
   color_attachment,  // written by a raster pass (COLOR_ATTACHMENT)
   depth_attachment,  // written and tested by a raster pass (DEPTH_ATTACHMENT)

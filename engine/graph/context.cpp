@@ -2,6 +2,9 @@
 
 #include <cstdlib>
 
+#include "graph/compiler.hpp"
+#include "graph/loader.hpp"
+#include "graph/overrides.hpp"
 #include "optics/display.hpp"
 #include "optics/profile.hpp"
 #include "scene/scene.hpp"
@@ -44,6 +47,18 @@ CompileOptions graph_context(const GraphDesc& graph, const PassRegistry& registr
       diag.error(o.loc, "the graph has no 'scene:' section to override");
   }
   return options;
+}
+
+std::optional<Plan> compile_graph_text(const std::string& yaml, const std::string& name,
+                                       const std::vector<std::string>& sets, const PassRegistry& registry,
+                                       Diagnostics& diag, const std::map<std::string, Extent>& input_sizes) {
+  GraphDesc g = parse_graph(yaml, name, diag);
+  if (diag.has_errors()) return std::nullopt;
+  apply_overrides(g, sets, diag);
+  CompileOptions options = graph_context(g, registry, default_config_dirs(), diag);
+  options.input_sizes = input_sizes;
+  if (diag.has_errors()) return std::nullopt;
+  return compile_graph(g, registry, options, diag);
 }
 
 }  // namespace vrg::graph

@@ -2,6 +2,8 @@
 // raster pass needs one) and the scene (`scene:`), with their `--set display.K=V` / `--set scene.K=V` overrides.
 #pragma once
 
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,5 +22,11 @@ std::vector<std::string> default_config_dirs();
 // Loads the profile and scene into compile options; every problem goes to `diag`.
 CompileOptions graph_context(const GraphDesc& graph, const PassRegistry& registry,
                              const std::vector<std::string>& config_dirs, Diagnostics& diag);
+
+// Parses, overrides, resolves the profile and scene, and compiles a graph given as YAML text (tools that make
+// graphs, and tests). Every problem goes to `diag`; nothing is returned when there are errors.
+std::optional<Plan> compile_graph_text(const std::string& yaml, const std::string& name,
+                                       const std::vector<std::string>& sets, const PassRegistry& registry,
+                                       Diagnostics& diag, const std::map<std::string, Extent>& input_sizes = {});
 
 }  // namespace vrg::graph

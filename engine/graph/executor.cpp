@@ -19,7 +19,8 @@ namespace {
 
 VkImageUsageFlags usage_of(const PlannedResource& r) {
   VkImageUsageFlags u = 0;
-  if (r.uses(Use::storage_read) || r.uses(Use::storage_write)) u |= VK_IMAGE_USAGE_STORAGE_BIT;
+  if (r.uses(Use::storage_read) || r.uses(Use::storage_write) || r.uses(Use::storage_read_write))
+    u |= VK_IMAGE_USAGE_STORAGE_BIT;
   if (r.uses(Use::sampled_read)) u |= VK_IMAGE_USAGE_SAMPLED_BIT;
   if (r.uses(Use::color_attachment)) u |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
   if (r.uses(Use::depth_attachment)) u |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
@@ -102,8 +103,14 @@ struct Executor::Impl {
   }
 
   void record_segments() {
+    // On lavapipe compute timestamps read short too, not only raster ones (PLATFORM.md): a 266x266 composite
+    // dispatch reads 0.03 ms by timestamps and 1.2 ms submit-to-fence, and once anything has been drawn even large
+    // dispatches after the first of a submission read a fraction of their time. So on a CPU device every step gets
+    // a submission of its own, timed by wall clock (about 0.06 ms of submit and wait each); a GPU records compute
+    // steps back to back and times them with timestamps.
+    const bool wall_clock_everything = options.wall_clock_all || ctx.is_cpu();
     for (int i = 0; i < int(plan.steps.size()); ++i) {
-      const bool raster = plan.steps[size_t(i)].raster || options.wall_clock_all;
+      const bool raster = plan.steps[size_t(i)].raster || wall_clock_everything;
       if (raster || segments.empty() || segments.back().wall_clock) segments.push_back({{}, raster});
       segments.back().steps.push_back(i);
     }
@@ -264,7 +271,7 @@ io::ImageF Executor::read_output(const std::string& name) {
 }
 
 bool Executor::timed_by_wall_clock(int pass) const {
-  if (impl_->options.wall_clock_all) return true;
+  if (impl_->options.wall_clock_all || impl_->ctx.is_cpu()) return true;
   const PlannedPass& p = impl_->plan.passes[size_t(pass)];
   for (int k = 0; k < p.step_count; ++k)
     if (impl_->plan.steps[size_t(p.first_step + k)].raster) return true;

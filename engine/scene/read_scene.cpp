@@ -23,7 +23,7 @@ std::string join(const std::vector<std::string>& names) {
   return s;
 }
 
-const std::vector<std::string> keys{"preset", "shading", "tessellation", "spin", "frame_time_s"};
+const std::vector<std::string> keys{"preset", "shading", "tessellation", "spin", "frame_time_s", "shading_cost"};
 
 void read_shading(const Value& v, Scene& s, Diagnostics& diag) {
   const std::vector<std::string> names{"phong", "gouraud", "flat"};
@@ -69,6 +69,16 @@ void read_frame_time(const Value& v, Scene& s, Diagnostics& diag) {
   s.frame_time_s = *t;
 }
 
+void read_shading_cost(const Value& v, Scene& s, Diagnostics& diag) {
+  const auto n = as_integer(v.node, v.file, "scene shading_cost (procedural texture octaves)", diag);
+  if (!n) return;
+  if (*n < 0 || *n > 64) {
+    diag.error(loc_of(v.node, v.file), "scene shading_cost must be 0..64 octaves, got " + std::to_string(*n));
+    return;
+  }
+  s.shading_cost = int(*n);
+}
+
 // The file's values, then the overrides on top; unknown keys reported with a did-you-mean.
 std::map<std::string, Value> gather(const YAML::Node& node, const std::string& file,
                                     const std::vector<SceneOverride>& overrides, Diagnostics& diag) {
@@ -111,7 +121,7 @@ std::optional<Scene> read_scene(const YAML::Node& node, const std::string& file,
   }
   const std::vector<std::pair<std::string, std::function<void(const Value&, Scene&, Diagnostics&)>>> readers{
       {"shading", read_shading}, {"tessellation", read_tessellation}, {"spin", read_spin},
-      {"frame_time_s", read_frame_time}};
+      {"frame_time_s", read_frame_time}, {"shading_cost", read_shading_cost}};
   for (const auto& [key, read] : readers)
     if (const auto it = values.find(key); it != values.end()) read(it->second, scene, diag);
   if (diag.error_count() > errors_before) return std::nullopt;

@@ -55,6 +55,10 @@ struct Scene {
   int tessellation = 16;           // patch subdivision level, 1..64
   bool tessellation_auto = false;  // choose per object with auto_tessellation instead
   double frame_time_s = 1.0 / 60.0;
+  // Octaves of a procedural value-noise texture modulating each teapot's diffuse color, evaluated per fragment:
+  // a knob for how heavy each shaded pixel is (0: plain Blinn-Phong), so foveation's speedup can be measured
+  // against the cost per pixel.
+  int shading_cost = 0;
 };
 
 // ee267: EE267's demo scene with the numbers of REFERENCE.md §8. single: one teapot filling a 16:9 view of 30°

@@ -6,7 +6,10 @@
 #include <memory>
 #include <optional>
 
+#include "gpu/check.hpp"
 #include "gpu/compute_kernel.hpp"
+#include "gpu/context.hpp"
+#include "gpu/resources.hpp"
 #include "graph/pass_kernel.hpp"
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
@@ -24,6 +27,10 @@ std::string depth_name(size_t i) { return "layer" + std::to_string(i) + "_depth"
 
 class FoveatedRasterKernel final : public PassKernel {
  public:
+  ~FoveatedRasterKernel() override {
+    if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
+  }
+
   void prepare(const KernelContext& k) override {
     const ParamSet& p = k.pass.params;
     const Extent display = k.resource("dst").size;
@@ -32,24 +39,30 @@ class FoveatedRasterKernel final : public PassKernel {
     if (p.has("shading")) s.shading = parse_shading(p.choice("shading"));
     const EyeCamera full =
         eye_camera(s, *k.plan.display_profile, parse_eye(p.choice("eye")), parse_depth_mode(p.choice("depth")));
-    for (size_t i = 0; i < plan_.layers.size(); ++i) {
+    const size_t n = plan_.layers.size();
+    for (size_t i = 0; i < n; ++i) {
       const optics::LayerPlan& l = plan_.layers[i];
       renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, s, sub_camera(full, display, l.x0, l.y0, l.x1, l.y1),
                                                               l.render_px, false, k.name(color_name(i))));
     }
-    std::vector<VkDescriptorType> bindings(5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
-    composite_.emplace(k.gpu, "foveate_composite", bindings, uint32_t(sizeof push_), std::vector<gpu::SpecConstant>{},
-                       k.name("composite"));
-    const size_t n = plan_.layers.size();
-    for (size_t j = 0; j < 4; ++j) composite_->bind_storage_image(uint32_t(j), k.image(color_name(std::min(j, n - 1))));
-    composite_->bind_storage_image(4, k.image("dst"));
-    for (size_t j = 0; j < n; ++j) {
-      const optics::LayerPlan& l = plan_.layers[j];
-      push_.rect[j][0] = l.x0, push_.rect[j][1] = l.y0, push_.rect[j][2] = l.x1, push_.rect[j][3] = l.y1;
+    device_ = k.gpu.device();
+    VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    si.magFilter = si.minFilter = VK_FILTER_LINEAR;
+    si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VK_CHECK(vkCreateSampler(device_, &si, nullptr, &sampler_));
+    k.gpu.name(sampler_, VK_OBJECT_TYPE_SAMPLER, k.name("layer sampler"));
+    // Composite steps run from the outermost layer inward (see steps in the schema below).
+    const std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
+    for (size_t c = 0; c < n; ++c) {
+      const size_t layer = n - 1 - c;
+      const optics::LayerPlan& l = plan_.layers[layer];
+      composites_.emplace_back(std::make_unique<gpu::ComputeKernel>(k.gpu, "foveate_composite", bindings,
+                                                                    uint32_t(sizeof(Push)), std::vector<gpu::SpecConstant>{},
+                                                                    k.name("composite " + color_name(layer))));
+      composites_.back()->bind_sampled_image(0, k.image(color_name(layer)), sampler_);
+      composites_.back()->bind_storage_image(1, k.image("dst"));
+      pushes_.push_back({{l.x0, l.y0, l.x1, l.y1}, c == 0 ? 0.0f : float(p.number("blend_px"))});
     }
-    push_.count = int32_t(n);
-    push_.blend_px = float(p.number("blend_px"));
-    size_ = display;
   }
 
   void update(const KernelContext&, long long frame) override {
@@ -57,23 +70,28 @@ class FoveatedRasterKernel final : public PassKernel {
   }
 
   void record(const KernelContext& k, VkCommandBuffer cmd, int step) override {
-    if (size_t(step) < renderers_.size()) {
+    const size_t n = renderers_.size();
+    if (size_t(step) < n) {
       renderers_[size_t(step)]->record(cmd, k.image(color_name(size_t(step))), k.image(depth_name(size_t(step))), nullptr);
       return;
     }
-    composite_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+    const size_t c = size_t(step) - n;
+    const Push& push = pushes_[c];
+    composites_[c]->dispatch(cmd, groups(uint32_t(push.rect[2] - push.rect[0]), 8),
+                             groups(uint32_t(push.rect[3] - push.rect[1]), 8), &push);
   }
 
  private:
+  struct Push {
+    int32_t rect[4];
+    float blend_px;
+  };
   optics::FoveationPlan plan_;
   std::vector<std::unique_ptr<SceneRenderer>> renderers_;
-  std::optional<gpu::ComputeKernel> composite_;
-  struct {
-    int32_t rect[4][4];
-    int32_t count;
-    float blend_px;
-  } push_{};
-  Extent size_{};
+  std::vector<std::unique_ptr<gpu::ComputeKernel>> composites_;
+  std::vector<Push> pushes_;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkSampler sampler_ = VK_NULL_HANDLE;
 };
 
 optics::FoveationPlan plan_of(const ShapeQuery& q) {
@@ -132,13 +150,15 @@ PassType foveated_raster_pass() {
         n = plan_of(q).layers.size();
       } catch (const InputError&) {
       }
-    StepSpec composite{"composite", {}, false};
-    for (size_t i = 0; i < n; ++i) {
+    for (size_t i = 0; i < n; ++i)
       steps.push_back({color_name(i), {{color_name(i), Use::color_attachment}, {depth_name(i), Use::depth_attachment}}, true});
-      composite.uses.push_back({color_name(i), Use::storage_read});
+    // Composite from the outermost layer (written over the whole image) inward, each blended over what is there.
+    for (size_t c = 0; c < n; ++c) {
+      const size_t layer = n - 1 - c;
+      steps.push_back({"composite " + color_name(layer),
+                       {{color_name(layer), Use::sampled_read}, {"dst", c == 0 ? Use::storage_write : Use::storage_read_write}},
+                       false});
     }
-    composite.uses.push_back({"dst", Use::storage_write});
-    steps.push_back(composite);
     return steps;
   };
   return {s, [] { return std::make_unique<FoveatedRasterKernel>(); }};

@@ -49,6 +49,7 @@ void SceneRenderer::update(long long frame) {
   store(u->eye_world, cam_.eye_world, 1.0);
   store(u->ambient_light, scene_.ambient_light);
   u->counts[0] = int32_t(scene_.lights.size());
+  u->counts[1] = int32_t(scene_.shading_cost);
   for (size_t i = 0; i < scene_.lights.size(); ++i) {
     const scene::PointLight& l = scene_.lights[i];
     store(u->light_position[i], l.position, 1.0);

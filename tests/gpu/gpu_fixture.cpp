@@ -25,11 +25,9 @@ gpu::Context& test_context() {
 std::map<std::string, io::ImageF> run_graph(const std::string& yaml, const std::map<std::string, io::ImageF>& inputs,
                                             int frames, const std::vector<std::string>& sets) {
   Diagnostics d;
-  graph::GraphDesc g = graph::parse_graph(yaml, "test.yaml", d);
-  graph::apply_overrides(g, sets, d);
-  graph::CompileOptions opt = graph::graph_context(g, passes::builtin_registry(), graph::default_config_dirs(), d);
-  for (const auto& [name, img] : inputs) opt.input_sizes[name] = img.extent();
-  auto plan = graph::compile_graph(g, passes::builtin_registry(), opt, d);
+  std::map<std::string, Extent> sizes;
+  for (const auto& [name, img] : inputs) sizes[name] = img.extent();
+  auto plan = graph::compile_graph_text(yaml, "test.yaml", sets, passes::builtin_registry(), d, sizes);
   INFO(d.format());
   REQUIRE(plan);
   gpu::Context& ctx = test_context();

@@ -10,6 +10,7 @@
 #include "core/stats.hpp"
 #include "gpu/context.hpp"
 #include "graph/compiler.hpp"
+#include "graph/context.hpp"
 #include "graph/executor.hpp"
 #include "graph/loader.hpp"
 #include "passes/builtin.hpp"
@@ -41,8 +42,7 @@ graph::Plan copy_plan(Extent size) {
                            "  - {name: copy, type: copy, in: {src: image}, out: {dst: copied}}\n"
                            "outputs: [copied]\n";
   Diagnostics diag;
-  const graph::GraphDesc desc = graph::parse_graph(text, "<copy reference>", diag);
-  auto plan = graph::compile_graph(desc, passes::builtin_registry(), {}, diag);
+  auto plan = graph::compile_graph_text(text, "<copy reference>", {}, passes::builtin_registry(), diag);
   if (!plan) throw std::logic_error("copy reference graph: " + diag.format());
   return std::move(*plan);
 }
@@ -77,12 +77,10 @@ int cmd_bench(const RunArgs& args) {
 
   gpu::Context ctx({args.device, false});
   std::fprintf(stderr, "device: %s\n", ctx.description().c_str());
-  // The reference copy is timed by wall clock: on lavapipe, compute timestamps read short once a draw has run in
-  // the process, and a copy alone in its submission costs only the ~0.06 ms of a submit and wait on top.
-  graph::Executor ex(ctx, s.plan, {args.wall_clock}), copy(ctx, reference, {true});
+  graph::Executor ex(ctx, s.plan, {args.wall_clock}), copy(ctx, reference, {args.wall_clock});
   ex.upload_inputs(s.input_images);
   copy.upload_inputs({});
-  std::vector<std::vector<double>> pass_ms(s.plan.passes.size());
+  std::vector<std::vector<double>> pass_ms(s.plan.passes.size()), step_ms(s.plan.steps.size());
   std::vector<double> frame_ms, copy_ms;
   const int copy_pass = reference.find_pass("copy");
   for (int f = 0; f < args.warmup + args.frames; ++f) {
@@ -91,6 +89,7 @@ int cmd_bench(const RunArgs& args) {
     const graph::FrameTiming c = copy.run_frame();
     if (f < args.warmup) continue;
     for (size_t i = 0; i < pass_ms.size(); ++i) pass_ms[i].push_back(t.pass_ms[i]);
+    for (size_t i = 0; i < step_ms.size(); ++i) step_ms[i].push_back(t.step_ms[i]);
     frame_ms.push_back(t.frame_ms);
     copy_ms.push_back(c.pass_ms[size_t(copy_pass)]);
     if (args.frames >= 20 && (f - args.warmup + 1) % (args.frames / 4) == 0)
@@ -117,6 +116,15 @@ int cmd_bench(const RunArgs& args) {
       jp["pixels_written"] = ps.pixels_written;
       jp["bandwidth_gb_s"] = gb_per_s(ps.bytes_touched, ps.ms.median);
       jp["copy_ratio"] = cp.median > 0 ? ps.ms.median / cp.median : 0.0;
+      const graph::PlannedPass& p = s.plan.passes[i];
+      if (p.step_count > 1)
+        for (int k = 0; k < p.step_count; ++k) {
+          const size_t st = size_t(p.first_step + k);
+          nlohmann::json js = summary_json(summarize(step_ms[st]));
+          js["name"] = s.plan.steps[st].name;
+          js["timed_by"] = ex.timed_by_wall_clock(s.plan.steps[st].pass) ? "wall clock" : "timestamps";
+          jp["steps"].push_back(js);
+        }
       j["passes"].push_back(jp);
     }
     j["frame"] = summary_json(frame);
@@ -137,6 +145,15 @@ int cmd_bench(const RunArgs& args) {
                 s.plan.passes[i].type.c_str(), ps.ms.median, ps.ms.p95, ps.ms.min, ps.ms.max,
                 static_cast<unsigned long long>(ps.pixels_written), gb_per_s(ps.bytes_touched, ps.ms.median),
                 cp.median > 0 ? ps.ms.median / cp.median : 0.0, ex.timed_by_wall_clock(int(i)) ? " (wall)" : "");
+    const graph::PlannedPass& p = s.plan.passes[i];
+    if (p.step_count > 1)
+      for (int k = 0; k < p.step_count; ++k) {
+        const size_t st = size_t(p.first_step + k);
+        const Summary x = summarize(step_ms[st]);
+        std::printf("  %-25s %9.3f %9.3f %9.3f %9.3f %29.2f%s\n", s.plan.steps[st].name.c_str(), x.median, x.p95, x.min,
+                    x.max, cp.median > 0 ? x.median / cp.median : 0.0,
+                    ex.timed_by_wall_clock(s.plan.steps[st].pass) ? " (wall)" : "");
+      }
   }
   std::printf("%-27s %9.3f %9.3f %9.3f %9.3f   (submit to fence)\n", "frame", frame.median, frame.p95, frame.min,
               frame.max);
