@@ -1,1 +1,2 @@
 add_subdirectory(vrgraph)
+add_subdirectory(foveabench)

@@ -5,6 +5,7 @@ add_library(vrg_io STATIC
   image.cpp
   pixels.cpp
   png.cpp
+  svg_plot.cpp
 )
 # OpenEXR is public so tests can build EXR files with layouts the writer never makes (offset data windows, half Z,
 # missing channels). stb is header-only and used in png.cpp alone, so it needs no target.

@@ -1,0 +1,40 @@
+// What foveabench computes for one value of the acuity slope m: the analytic plan and, when measured, the timings
+// and image errors of real layered rendering against a full-resolution render of the same frame.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "optics/foveation.hpp"
+
+namespace vrg::fovea {
+
+struct Options {
+  std::string display = "guenter_1080p_590mm";
+  std::vector<double> m_values;
+  int layers = 3;
+  std::string scheme = "guenter";
+  std::optional<std::pair<double, double>> gaze;  // default: the image centre
+  std::vector<std::string> sets;                   // applied to both graphs (scene.*, display.*, fov.*)
+  bool measure = true;
+  int frames = 10, warmup = 2;
+  std::string device = "auto";
+  std::string csv, json, plot;
+};
+
+struct Measurement {
+  double full_ms = 0, foveated_ms = 0, composite_ms = 0;  // medians over the frames
+  double fovea_max_abs = 0;                               // inside the inner layer, outside its blend band
+  double periphery_psnr_db = 0, periphery_mean_abs = 0;   // outside the inner layer (NaN when there is none)
+  std::vector<double> layer_ms;                           // median per layer render, inner first
+};
+
+struct Row {
+  double m = 0;
+  optics::FoveationPlan plan;
+  std::optional<Measurement> measured;
+  double speedup() const { return measured ? measured->full_ms / measured->foveated_ms : 0; }
+};
+
+}  // namespace vrg::fovea

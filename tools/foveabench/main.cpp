@@ -1,0 +1,125 @@
+// foveabench: the pixel savings of foveated rendering against the acuity slope m, analytic (the layer planner)
+// and measured (real layered rendering against a full-resolution render of the same frame, frames alternated).
+#include <cstdio>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "core/diagnostics.hpp"
+#include "io/atomic_file.hpp"
+#include "measure.hpp"
+#include "report.hpp"
+
+using namespace vrg;
+
+namespace {
+
+std::vector<double> parse_list(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || item.empty()) throw InputError("--m " + text + ": '" + item + "' is not a number");
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<double> parse_range(const std::string& text) {
+  double a = 0, b = 0, step = 0;
+  char c1 = 0, c2 = 0;
+  std::stringstream ss(text);
+  if (!(ss >> a >> c1 >> b >> c2 >> step) || c1 != ':' || c2 != ':' || !ss.eof())
+    throw InputError("--m-range " + text + ": expected FIRST:LAST:STEP, for example 0.005:0.05:0.0025");
+  if (step <= 0 || b < a) throw InputError("--m-range " + text + ": needs FIRST <= LAST and STEP > 0");
+  std::vector<double> out;
+  for (int i = 0; a + i * step <= b + 1e-9 * step; ++i) out.push_back(a + i * step);
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"foveabench: pixel savings of foveated rendering against the acuity slope m, analytic and measured."};
+  fovea::Options o;
+  std::string m_list, m_range = "0.005:0.05:0.0025", gaze;
+  bool no_measure = false;
+  app.add_option("--display", o.display, "display or headset profile")->capture_default_str();
+  app.add_option("--m", m_list, "comma-separated slopes, for example 0.02,0.0275");
+  app.add_option("--m-range", m_range, "FIRST:LAST:STEP")->capture_default_str();
+  app.add_option("--layers", o.layers, "layers, the fovea included")->check(CLI::Range(1, 4))->capture_default_str();
+  app.add_option("--scheme", o.scheme, "guenter or fixed_split")->check(CLI::IsMember({"guenter", "fixed_split"}))
+      ->capture_default_str();
+  app.add_option("--gaze", gaze, "gaze point X,Y in pixels (default: the image centre)");
+  app.add_option("--set", o.sets, "override: scene.KEY=V (for example scene.shading_cost=8), display.KEY=V, fov.PARAM=V")
+      ->type_name("K=V");
+  app.add_flag("--no-measure", no_measure, "analytic figures only (no rendering)");
+  app.add_option("--frames", o.frames, "measured frames per m")->check(CLI::Range(1, 10000))->capture_default_str();
+  app.add_option("--warmup", o.warmup, "untimed frames first")->check(CLI::Range(0, 1000))->capture_default_str();
+  app.add_option("--device", o.device, "auto, cpu, gpu or a device index")->capture_default_str();
+  app.add_option("--csv", o.csv, "write the table as CSV");
+  app.add_option("--json", o.json, "write the table as JSON");
+  app.add_option("--plot", o.plot, "write the savings-vs-m curves as SVG");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "foveabench: error: %s\nRun 'foveabench --help' for usage.\n", e.what());
+    return 2;
+  }
+  try {
+    o.measure = !no_measure;
+    o.m_values = m_list.empty() ? parse_range(m_range) : parse_list(m_list);
+    for (double m : o.m_values)
+      if (!(m >= 0)) throw InputError("m must be >= 0, got " + std::to_string(m));
+    if (!gaze.empty()) {
+      const std::vector<double> g = parse_list(gaze);
+      if (g.size() != 2) throw InputError("--gaze " + gaze + ": expected X,Y");
+      o.gaze = std::pair{g[0], g[1]};
+    }
+    std::vector<fovea::Row> rows;
+    std::optional<gpu::Context> ctx;
+    std::string device;
+    if (o.measure) {
+      ctx.emplace(gpu::ContextOptions{o.device, false});
+      device = ctx->description();
+      std::fprintf(stderr, "device: %s\n", device.c_str());
+    }
+    for (size_t i = 0; i < o.m_values.size(); ++i) {
+      fovea::Row r;
+      r.m = o.m_values[i];
+      r.plan = fovea::plan_for(o, r.m);
+      if (o.measure) {
+        std::fprintf(stderr, "m = %g (%zu/%zu)\n", r.m, i + 1, o.m_values.size());
+        r.measured = fovea::measure(*ctx, o, r.m, r.plan);
+      }
+      rows.push_back(std::move(r));
+    }
+    fovea::print_table(o, rows, device);
+    if (!o.csv.empty()) io::write_bytes_atomically(o.csv, fovea::csv(rows));
+    if (!o.json.empty()) io::write_bytes_atomically(o.json, fovea::json(o, rows, device));
+    if (!o.plot.empty()) fovea::write_plot(o.plot, o, rows);
+    if (ctx && ctx->validation_errors() > 0) {
+      std::fprintf(stderr, "foveabench: error: %d Vulkan validation errors\n", ctx->validation_errors());
+      return 1;
+    }
+  } catch (const InputError& e) {
+    std::fputs(e.diagnostics().format().c_str(), stderr);
+    return 2;
+  } catch (const RuntimeFailure& e) {
+    std::fprintf(stderr, "foveabench: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "foveabench: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,16 @@
+// Real layered rendering against full resolution, frames alternated so machine drift affects both alike.
+#pragma once
+
+#include <string>
+
+#include "bench_types.hpp"
+#include "gpu/context.hpp"
+
+namespace vrg::fovea {
+
+// The plan the foveated_raster pass of `options` uses for slope m (the pass's own planner).
+optics::FoveationPlan plan_for(const Options& options, double m);
+
+Measurement measure(gpu::Context& ctx, const Options& options, double m, const optics::FoveationPlan& plan);
+
+}  // namespace vrg::fovea

@@ -1,0 +1,136 @@
+#include "report.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "core/text.hpp"
+#include "io/svg_plot.hpp"
+
+namespace vrg::fovea {
+namespace {
+
+std::string list(const std::vector<double>& v, int decimals) {
+  std::vector<std::string> parts;
+  for (double x : v) parts.push_back(std::isinf(x) ? "inf" : fixed(x, decimals));
+  return join(parts, "/");
+}
+
+std::vector<double> factors(const Row& r) {
+  std::vector<double> out;
+  for (const auto& l : r.plan.layers) out.push_back(l.sampling_factor);
+  return out;
+}
+
+std::vector<double> bounds(const Row& r) {
+  std::vector<double> out;
+  for (const auto& l : r.plan.layers) out.push_back(l.eccentricity_deg);
+  return out;
+}
+
+std::string sizes(const Row& r, bool render) {
+  std::vector<std::string> out;
+  for (const auto& l : r.plan.layers)
+    out.push_back(render ? extent_string(l.render_px) : std::to_string(l.x1 - l.x0) + "x" + std::to_string(l.y1 - l.y0));
+  return join(out, "/");
+}
+
+}  // namespace
+
+void print_table(const Options& o, const std::vector<Row>& rows, const std::string& device) {
+  std::printf("foveabench: %s, %d layers (%s), %s\n", o.display.c_str(), o.layers, o.scheme.c_str(),
+              o.measure ? ("measured on " + device + ", medians of " + std::to_string(o.frames) + " frames").c_str()
+                        : "analytic only");
+  std::printf("%-8s %-16s %-18s %-24s %-22s %8s", "m", "factors", "bounds (deg)", "squares (px)", "render (px)",
+              "savings");
+  if (o.measure)
+    std::printf(" %9s %9s %6s %8s %7s %9s %8s %9s", "full ms", "fov ms", "comp%", "speedup", "meas/an", "fovea max",
+                "PSNR dB", "mean abs");
+  std::printf("\n");
+  for (const Row& r : rows) {
+    std::printf("%-8.4f %-16s %-18s %-24s %-22s %8.2f", r.m, list(factors(r), 2).c_str(), list(bounds(r), 1).c_str(),
+                sizes(r, false).c_str(), sizes(r, true).c_str(), r.plan.savings);
+    if (r.measured) {
+      const Measurement& x = *r.measured;
+      std::printf(" %9.2f %9.2f %6.1f %8.2f %7.2f %9.2g %8.2f %9.2g", x.full_ms, x.foveated_ms,
+                  100 * x.composite_ms / x.foveated_ms, r.speedup(), r.speedup() / r.plan.savings, x.fovea_max_abs,
+                  x.periphery_psnr_db, x.periphery_mean_abs);
+    }
+    std::printf("\n");
+  }
+}
+
+std::string csv(const std::vector<Row>& rows) {
+  std::string out = "m,layers,sampling_factors,bounds_deg,squares_px,render_px,analytic_savings,full_ms,foveated_ms,"
+                    "composite_ms,measured_speedup,measured_over_analytic,fovea_max_abs,periphery_psnr_db,"
+                    "periphery_mean_abs\n";
+  for (const Row& r : rows) {
+    out += fixed(r.m, 6) + "," + std::to_string(r.plan.layers.size()) + "," + list(factors(r), 3) + "," +
+           list(bounds(r), 3) + "," + sizes(r, false) + "," + sizes(r, true) + "," + fixed(r.plan.savings, 4);
+    if (r.measured) {
+      const Measurement& x = *r.measured;
+      out += "," + fixed(x.full_ms, 3) + "," + fixed(x.foveated_ms, 3) + "," + fixed(x.composite_ms, 3) + "," +
+             fixed(r.speedup(), 4) + "," + fixed(r.speedup() / r.plan.savings, 4) + "," + fixed(x.fovea_max_abs, 6) +
+             "," + fixed(x.periphery_psnr_db, 3) + "," + fixed(x.periphery_mean_abs, 6);
+    } else {
+      out += ",,,,,,,,";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string json(const Options& o, const std::vector<Row>& rows, const std::string& device) {
+  nlohmann::json j;
+  j["display"] = o.display;
+  j["layers"] = o.layers;
+  j["scheme"] = o.scheme;
+  j["device"] = o.measure ? device : "";
+  j["frames"] = o.frames;
+  j["rows"] = nlohmann::json::array();
+  for (const Row& r : rows) {
+    nlohmann::json jr{{"m", r.m}, {"analytic_savings", r.plan.savings}, {"rendered_pixels", r.plan.rendered_pixels},
+                      {"display_pixels", r.plan.display_pixels}};
+    for (const auto& l : r.plan.layers)
+      jr["layers"].push_back({{"sampling_factor", l.sampling_factor},
+                              {"eccentricity_deg", std::isinf(l.eccentricity_deg) ? nlohmann::json(nullptr)
+                                                                                  : nlohmann::json(l.eccentricity_deg)},
+                              {"square_px", {l.x0, l.y0, l.x1, l.y1}},
+                              {"render_px", {l.render_px.width, l.render_px.height}}});
+    if (r.measured) {
+      const Measurement& x = *r.measured;
+      jr["measured"] = {{"full_ms", x.full_ms}, {"foveated_ms", x.foveated_ms}, {"composite_ms", x.composite_ms},
+                        {"layer_ms", x.layer_ms}, {"speedup", r.speedup()},
+                        {"measured_over_analytic", r.speedup() / r.plan.savings}, {"fovea_max_abs", x.fovea_max_abs},
+                        {"periphery_psnr_db", std::isfinite(x.periphery_psnr_db) ? nlohmann::json(x.periphery_psnr_db)
+                                                                                 : nlohmann::json(nullptr)},
+                        {"periphery_mean_abs", std::isfinite(x.periphery_mean_abs) ? nlohmann::json(x.periphery_mean_abs)
+                                                                                   : nlohmann::json(nullptr)}};
+    }
+    j["rows"].push_back(jr);
+  }
+  return j.dump(2) + "\n";
+}
+
+void write_plot(const std::string& path, const Options& o, const std::vector<Row>& rows) {
+  io::Plot p;
+  p.title = "Foveation savings against the acuity slope m (" + o.display + ", " + std::to_string(o.layers) + " layers)";
+  p.x_label = "m (MAR slope, degrees per cycle per degree)";
+  p.y_label = "savings (x)";
+  p.log_y = true;
+  io::PlotSeries analytic{"analytic pixel savings", {}, {}, false}, measured{"measured speedup", {}, {}, true};
+  for (const Row& r : rows) {
+    analytic.x.push_back(r.m);
+    analytic.y.push_back(r.plan.savings);
+    if (r.measured) {
+      measured.x.push_back(r.m);
+      measured.y.push_back(r.speedup());
+    }
+  }
+  p.series.push_back(analytic);
+  if (!measured.x.empty()) p.series.push_back(measured);
+  io::write_plot_svg(path, p);
+}
+
+}  // namespace vrg::fovea
