@@ -44,6 +44,7 @@ foreach(pair ${VRG_READ_FORMATS})
 endforeach()
 vrg_shader(pattern SOURCE pattern.comp)
 vrg_shader(foveate_composite SOURCE foveate_composite.comp)
+vrg_shader(foveate_upsample SOURCE foveate_upsample.comp)
 vrg_shader(raster_vert SOURCE raster.vert)
 vrg_shader(raster_frag SOURCE raster.frag)
 

@@ -3,12 +3,12 @@
 // One layer of the foveation composite (REFERENCE.md section 2), dispatched over that layer's square: the layers
 // are composited from the outermost (over the whole image) inward, each inner layer blended over what the outer
 // ones wrote, across a band of blend_px inside its edges (edges on the image border are not boundaries). A layer
-// with one texel per display pixel is read exactly (texelFetch), so the fovea passes through unchanged; coarser
-// layers are upsampled with the sampler's bilinear filter (on lavapipe one filtered fetch costs less than four
-// imageLoads).
+// with one texel per display pixel is read exactly, so the fovea passes through unchanged; coarser layers are
+// upsampled bilinearly from four imageLoads (on lavapipe a filtered texture fetch in a compute shader costs about
+// 70 ns per pixel, four loads about a quarter of that).
 #include "common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0) uniform sampler2D layer;
+layout(set = 0, binding = 0, rgba16f) uniform readonly image2D layer;
 layout(set = 0, binding = 1, rgba16f) uniform image2D dst;
 layout(push_constant) uniform Push {
   ivec4 rect;      // x0, y0, x1, y1 of the layer's square in display pixels
@@ -19,14 +19,20 @@ void main() {
   const ivec2 display = imageSize(dst);
   const ivec2 p = pc.rect.xy + ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(p, pc.rect.zw))) return;
-  const ivec2 size = textureSize(layer, 0);
+  const ivec2 size = imageSize(layer);
   const ivec2 extent = pc.rect.zw - pc.rect.xy;
   vec4 c;
   if (size == extent) {
-    c = texelFetch(layer, p - pc.rect.xy, 0);
+    c = imageLoad(layer, p - pc.rect.xy);
   } else {
-    const vec2 uv = (vec2(p - pc.rect.xy) + 0.5) / vec2(extent);
-    c = textureLod(layer, uv, 0.0);
+    const vec2 t = (vec2(p - pc.rect.xy) + 0.5) * vec2(size) / vec2(extent) - 0.5;
+    const ivec2 i = ivec2(floor(t));
+    const vec2 f = t - vec2(i);
+    const vec4 a = imageLoad(layer, clamp_to_image(i, size));
+    const vec4 b = imageLoad(layer, clamp_to_image(i + ivec2(1, 0), size));
+    const vec4 d = imageLoad(layer, clamp_to_image(i + ivec2(0, 1), size));
+    const vec4 e = imageLoad(layer, clamp_to_image(i + ivec2(1, 1), size));
+    c = mix(mix(a, b, f.x), mix(d, e, f.x), f.y);
   }
   if (pc.blend_px > 0.0) {
     const vec2 q = vec2(p) + 0.5;

@@ -57,7 +57,7 @@ float procedural_texture(vec3 p, int octaves) {
     sum += amplitude * value_noise(q);
     norm += amplitude;
     amplitude *= 0.5;
-    q *= 2.03;
+    q = mod(q * 2.03, 4096.0);  // stays finite at any octave count (the lattice hash repeats every 4096 cells)
   }
   return norm > 0.0 ? sum / norm : 1.0;
 }

@@ -50,6 +50,7 @@ Scene single() {
   s.lights.push_back(PointLight{glm::dvec3(100, 100, 200)});
   s.ambient_light = glm::dvec3(1);
   s.camera = Camera{glm::dvec3(2.15, 15.75, 90), glm::dvec3(2.15, 15.75, 0), glm::dvec3(0, 1, 0), 10.0, 1000.0};
+  s.backdrop_z_mm = -60;
   return s;
 }
 

@@ -23,7 +23,7 @@ std::string join(const std::vector<std::string>& names) {
   return s;
 }
 
-const std::vector<std::string> keys{"preset", "shading", "tessellation", "spin", "frame_time_s", "shading_cost"};
+const std::vector<std::string> keys{"preset", "shading", "tessellation", "spin", "frame_time_s", "shading_cost", "backdrop"};
 
 void read_shading(const Value& v, Scene& s, Diagnostics& diag) {
   const std::vector<std::string> names{"phong", "gouraud", "flat"};
@@ -72,11 +72,25 @@ void read_frame_time(const Value& v, Scene& s, Diagnostics& diag) {
 void read_shading_cost(const Value& v, Scene& s, Diagnostics& diag) {
   const auto n = as_integer(v.node, v.file, "scene shading_cost (procedural texture octaves)", diag);
   if (!n) return;
-  if (*n < 0 || *n > 64) {
-    diag.error(loc_of(v.node, v.file), "scene shading_cost must be 0..64 octaves, got " + std::to_string(*n));
+  if (*n < 0 || *n > 1024) {
+    diag.error(loc_of(v.node, v.file), "scene shading_cost must be 0..1024 octaves, got " + std::to_string(*n));
     return;
   }
   s.shading_cost = int(*n);
+}
+
+void read_backdrop(const Value& v, Scene& s, Diagnostics& diag) {
+  if (!v.node.IsScalar() || (v.node.Scalar() != "true" && v.node.Scalar() != "false")) {
+    diag.error(loc_of(v.node, v.file), "scene backdrop must be true or false");
+    return;
+  }
+  if (v.node.Scalar() == "false") return;
+  Object b;
+  b.shape = Shape::backdrop;
+  b.position = glm::dvec3(0, 0, s.backdrop_z_mm);
+  // Ambient 0.3 and diffuse 1 of a mid-gray base, as the teapots (presets.cpp), with a dull specular.
+  b.material = {glm::dvec3(0.3 * 0.5), glm::dvec3(0.5), glm::dvec3(0.2), 20.0};
+  s.objects.push_back(b);
 }
 
 // The file's values, then the overrides on top; unknown keys reported with a did-you-mean.
@@ -121,7 +135,7 @@ std::optional<Scene> read_scene(const YAML::Node& node, const std::string& file,
   }
   const std::vector<std::pair<std::string, std::function<void(const Value&, Scene&, Diagnostics&)>>> readers{
       {"shading", read_shading}, {"tessellation", read_tessellation}, {"spin", read_spin},
-      {"frame_time_s", read_frame_time}, {"shading_cost", read_shading_cost}};
+      {"frame_time_s", read_frame_time}, {"shading_cost", read_shading_cost}, {"backdrop", read_backdrop}};
   for (const auto& [key, read] : readers)
     if (const auto it = values.find(key); it != values.end()) read(it->second, scene, diag);
   if (diag.error_count() > errors_before) return std::nullopt;

@@ -31,7 +31,12 @@ struct PointLight {
 };
 
 // A teapot (the only model): the mesh's origin, the centre of its base, goes to `position`.
+// A teapot, or a backdrop: a square 4 m across facing +z through `position`, behind the scene, so every pixel of the
+// view is shaded (foveation's savings are in pixels; an empty background costs nothing to shade).
+enum class Shape { teapot, backdrop };
+
 struct Object {
+  Shape shape = Shape::teapot;
   glm::dvec3 position;
   double spin_deg_per_s = 0;
   glm::dvec3 spin_axis{0, 1, 0};
@@ -59,6 +64,7 @@ struct Scene {
   // a knob for how heavy each shaded pixel is (0: plain Blinn-Phong), so foveation's speedup can be measured
   // against the cost per pixel.
   int shading_cost = 0;
+  double backdrop_z_mm = -300;  // where `backdrop: true` puts the backdrop (behind the preset's objects)
 };
 
 // ee267: EE267's demo scene with the numbers of REFERENCE.md §8. single: one teapot filling a 16:9 view of 30°

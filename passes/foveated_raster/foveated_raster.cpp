@@ -3,6 +3,7 @@
 // its square, drawing only the objects inside that sub-frustum; one compute step then composites the layers into a
 // full-resolution image (upsample, blend across each boundary). The fovea (factor 1) sees exactly the rays of a
 // full-resolution render of the same eye.
+#include <cmath>
 #include <memory>
 #include <optional>
 
@@ -24,13 +25,10 @@ using namespace graph;
 
 std::string color_name(size_t i) { return "layer" + std::to_string(i); }
 std::string depth_name(size_t i) { return "layer" + std::to_string(i) + "_depth"; }
+constexpr uint32_t kUpsampleBlock = 8;  // BLOCK in shaders/foveate_upsample.comp
 
 class FoveatedRasterKernel final : public PassKernel {
  public:
-  ~FoveatedRasterKernel() override {
-    if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
-  }
-
   void prepare(const KernelContext& k) override {
     const ParamSet& p = k.pass.params;
     const Extent display = k.resource("dst").size;
@@ -45,23 +43,34 @@ class FoveatedRasterKernel final : public PassKernel {
       renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, s, sub_camera(full, display, l.x0, l.y0, l.x1, l.y1),
                                                               l.render_px, false, k.name(color_name(i))));
     }
-    device_ = k.gpu.device();
-    VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    si.magFilter = si.minFilter = VK_FILTER_LINEAR;
-    si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    VK_CHECK(vkCreateSampler(device_, &si, nullptr, &sampler_));
-    k.gpu.name(sampler_, VK_OBJECT_TYPE_SAMPLER, k.name("layer sampler"));
+    size_ = display;
     // Composite steps run from the outermost layer inward (see steps in the schema below).
-    const std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
+    const std::vector<VkDescriptorType> bindings(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+    // The outermost layer covers the whole image: the register-blocked upsample. When it has one texel per pixel
+    // (a single layer) the general composite reads it exactly instead.
+    const optics::LayerPlan& outer = plan_.layers.back();
+    if (outer.render_px.width < display.width) {
+      const double texels_per_px = double(outer.render_px.width) / display.width;
+      const int window = int(std::ceil(kUpsampleBlock * texels_per_px)) + 2;
+      upsample_.emplace(k.gpu, "foveate_upsample",
+                        std::vector<VkDescriptorType>{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                        0u, std::vector<gpu::SpecConstant>{{0, window}}, k.name("upsample " + color_name(n - 1)));
+      upsample_->bind_storage_image(0, k.image(color_name(n - 1)));
+      upsample_->bind_storage_image(1, k.image("dst"));
+    }
     for (size_t c = 0; c < n; ++c) {
       const size_t layer = n - 1 - c;
       const optics::LayerPlan& l = plan_.layers[layer];
+      pushes_.push_back({{l.x0, l.y0, l.x1, l.y1}, c == 0 ? 0.0f : float(p.number("blend_px"))});
+      if (c == 0 && upsample_) {
+        composites_.emplace_back(nullptr);  // the upsample stands in for it
+        continue;
+      }
       composites_.emplace_back(std::make_unique<gpu::ComputeKernel>(k.gpu, "foveate_composite", bindings,
                                                                     uint32_t(sizeof(Push)), std::vector<gpu::SpecConstant>{},
                                                                     k.name("composite " + color_name(layer))));
-      composites_.back()->bind_sampled_image(0, k.image(color_name(layer)), sampler_);
+      composites_.back()->bind_storage_image(0, k.image(color_name(layer)));
       composites_.back()->bind_storage_image(1, k.image("dst"));
-      pushes_.push_back({{l.x0, l.y0, l.x1, l.y1}, c == 0 ? 0.0f : float(p.number("blend_px"))});
     }
   }
 
@@ -76,6 +85,10 @@ class FoveatedRasterKernel final : public PassKernel {
       return;
     }
     const size_t c = size_t(step) - n;
+    if (c == 0 && upsample_) {
+      upsample_->dispatch(cmd, groups(groups(size_.width, kUpsampleBlock), 8), groups(size_.height, 8));
+      return;
+    }
     const Push& push = pushes_[c];
     composites_[c]->dispatch(cmd, groups(uint32_t(push.rect[2] - push.rect[0]), 8),
                              groups(uint32_t(push.rect[3] - push.rect[1]), 8), &push);
@@ -90,8 +103,8 @@ class FoveatedRasterKernel final : public PassKernel {
   std::vector<std::unique_ptr<SceneRenderer>> renderers_;
   std::vector<std::unique_ptr<gpu::ComputeKernel>> composites_;
   std::vector<Push> pushes_;
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkSampler sampler_ = VK_NULL_HANDLE;
+  std::optional<gpu::ComputeKernel> upsample_;
+  Extent size_{};
 };
 
 optics::FoveationPlan plan_of(const ShapeQuery& q) {
@@ -145,18 +158,21 @@ PassType foveated_raster_pass() {
   };
   s.steps = [](const ShapeQuery& q) {
     std::vector<StepSpec> steps;
-    size_t n = 0;
+    optics::FoveationPlan plan;
     if (q.profile) try {
-        n = plan_of(q).layers.size();
+        plan = plan_of(q);
       } catch (const InputError&) {
       }
+    const size_t n = plan.layers.size();
     for (size_t i = 0; i < n; ++i)
       steps.push_back({color_name(i), {{color_name(i), Use::color_attachment}, {depth_name(i), Use::depth_attachment}}, true});
     // Composite from the outermost layer (written over the whole image) inward, each blended over what is there.
     for (size_t c = 0; c < n; ++c) {
       const size_t layer = n - 1 - c;
-      steps.push_back({"composite " + color_name(layer),
-                       {{color_name(layer), Use::sampled_read}, {"dst", c == 0 ? Use::storage_write : Use::storage_read_write}},
+      const bool upsample = c == 0 && plan.layers[layer].render_px.width < q.display.value_or(Extent{}).width;  // see prepare
+      steps.push_back({(upsample ? "upsample " : "composite ") + color_name(layer),
+                       {{color_name(layer), Use::storage_read},
+                        {"dst", c == 0 ? Use::storage_write : Use::storage_read_write}},
                        false});
     }
     return steps;

@@ -1,5 +1,6 @@
 #include "passes/raster/scene_renderer.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -18,6 +19,18 @@ void store(float* dst, const glm::dmat4& m) {
 }
 void store(float* dst, const glm::dvec3& v, double w = 0.0) {
   dst[0] = float(v.x), dst[1] = float(v.y), dst[2] = float(v.z), dst[3] = float(w);
+}
+
+constexpr double kBackdropHalfSize = 2000;  // mm: the backdrop is 4 m across (scene/scene.hpp)
+
+// Two triangles facing +z, counter-clockwise seen from the front.
+scene::Mesh backdrop_mesh() {
+  scene::Mesh m;
+  const float h = float(kBackdropHalfSize);
+  m.positions = {{-h, -h, 0}, {h, -h, 0}, {h, h, 0}, {-h, h, 0}};
+  m.normals.assign(4, glm::vec3(0, 0, 1));
+  m.indices = {0, 1, 2, 0, 2, 3};
+  return m;
 }
 
 }  // namespace
@@ -124,8 +137,26 @@ void SceneRenderer::build_geometry(gpu::Context& ctx, const std::string& name) {
   const scene::Mesh probe = scene::tessellate_teapot(1);
   double model_radius = 0;
   for (const glm::vec3& v : probe.positions) model_radius = std::max(model_radius, double(glm::length(v)));
+  auto add_mesh = [&](int key, const scene::Mesh& m) {
+    Draw d{0, uint32_t(index_data.size()), uint32_t(m.indices.size()), int32_t(vertex_data.size() / 2)};
+    for (size_t v = 0; v < m.positions.size(); ++v) {
+      vertex_data.push_back(m.positions[v]);
+      vertex_data.push_back(m.normals[v]);
+    }
+    index_data.insert(index_data.end(), m.indices.begin(), m.indices.end());
+    meshes[key] = d;
+  };
   for (size_t i = 0; i < scene_.objects.size(); ++i) {
     const scene::Object& o = scene_.objects[i];
+    if (o.shape == scene::Shape::backdrop) {
+      constexpr int kBackdropKey = -1;
+      if (!sphere_in_frustum(cam_, o.position, kBackdropHalfSize * std::sqrt(2.0))) continue;
+      if (!meshes.count(kBackdropKey)) add_mesh(kBackdropKey, backdrop_mesh());
+      Draw d = meshes[kBackdropKey];
+      d.object = int(i);
+      draws_.push_back(d);
+      continue;
+    }
     // The convex hull of the control points contains the patch, so the level-1 mesh radius (corner control
     // points) is exact only at the corners; pad it for the curved interior.
     const double radius = model_radius * o.scale * 1.1;
@@ -133,16 +164,7 @@ void SceneRenderer::build_geometry(gpu::Context& ctx, const std::string& name) {
     const double distance = glm::length(glm::dvec3(cam_.view * glm::dvec4(o.position, 1.0)));
     const int level = scene_.tessellation_auto ? scene::auto_tessellation(radius, distance, focal_px)
                                                : scene_.tessellation;
-    if (!meshes.count(level)) {
-      const scene::Mesh m = scene::tessellate_teapot(level);
-      Draw d{0, uint32_t(index_data.size()), uint32_t(m.indices.size()), int32_t(vertex_data.size() / 2)};
-      for (size_t v = 0; v < m.positions.size(); ++v) {
-        vertex_data.push_back(m.positions[v]);
-        vertex_data.push_back(m.normals[v]);
-      }
-      index_data.insert(index_data.end(), m.indices.begin(), m.indices.end());
-      meshes[level] = d;
-    }
+    if (!meshes.count(level)) add_mesh(level, scene::tessellate_teapot(level));
     Draw d = meshes[level];
     d.object = int(i);
     draws_.push_back(d);
