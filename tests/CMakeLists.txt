@@ -34,6 +34,7 @@ catch_discover_tests(vrg_gpu_tests TEST_PREFIX "gpu: " PROPERTIES ENVIRONMENT "$
 add_executable(vrg_cli_tests cli/cli_test.cpp)
 target_link_libraries(vrg_cli_tests PRIVATE vrg_io Catch2::Catch2WithMain)
 target_compile_definitions(vrg_cli_tests PRIVATE VRGRAPH_EXE="$<TARGET_FILE:vrgraph>"
+                                                 FOVEABENCH_EXE="$<TARGET_FILE:foveabench>"
                                                  VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(vrg_cli_tests vrgraph)
+add_dependencies(vrg_cli_tests vrgraph foveabench)
 catch_discover_tests(vrg_cli_tests TEST_PREFIX "cli: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")

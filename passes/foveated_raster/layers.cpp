@@ -10,7 +10,7 @@ using namespace graph;
 
 std::vector<ParamSpec> foveation_params() {
   return {
-      {"m", ParamType::number, "deg/deg", 0, 10, ParamValue{0.0275}, "",
+      {"m", ParamType::number, "deg/deg", 0, 1e9, ParamValue{0.0275}, "",
        "acuity slope: MAR grows by m degrees per cycle per degree of eccentricity (EE267 0.0275)"},
       {"w0", ParamType::number, "deg", 0, 1, ParamValue{1.0 / 48.0}, "", "MAR at the fovea, degrees per cycle"},
       {"gaze", ParamType::vec2, "px", -1e6, 1e6, std::nullopt, "the image centre",

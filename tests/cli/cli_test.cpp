@@ -23,8 +23,8 @@ struct Result {
   std::string out;  // stdout and stderr together
 };
 
-Result vrgraph(const std::string& args) {
-  const std::string cmd = std::string(VRGRAPH_EXE) + " " + args + " 2>&1";
+Result run_tool(const std::string& exe, const std::string& args) {
+  const std::string cmd = exe + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   REQUIRE(p);
   std::string out;
@@ -33,6 +33,9 @@ Result vrgraph(const std::string& args) {
   const int st = pclose(p);
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
 }
+
+Result vrgraph(const std::string& args) { return run_tool(VRGRAPH_EXE, args); }
+Result foveabench(const std::string& args) { return run_tool(FOVEABENCH_EXE, args); }
 
 std::string src(const std::string& rel) { return std::string(VRGRAPH_SOURCE_DIR) + "/" + rel; }
 
@@ -236,4 +239,46 @@ TEST_CASE("the anaglyph demo renders both eyes and the merge with PNG previews")
   for (uint32_t y = 0; y < a.height; ++y)
     for (uint32_t x = 0; x < a.width; ++x) lit += a.at(x, y, 0) > 0.05 ? 1 : 0;
   CHECK(lit > 100);  // the teapots are there
+}
+
+TEST_CASE("foveabench reports analytic savings from no foveation to collapsed inner layers") {
+  const fs::path dir = temp_dir("fovea");
+  const Result r = foveabench("--no-measure --m 0,0.0275,1000000 --csv " + (dir / "a.csv").string() + " --json " +
+                              (dir / "a.json").string() + " --plot " + (dir / "a.svg").string());
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(std::ifstream(dir / "a.json"));
+  REQUIRE(j["rows"].size() == 3);
+  CHECK(j["rows"][0]["analytic_savings"].get<double>() == 1.0);  // m = 0: the fovea covers everything
+  CHECK(j["rows"][0]["layers"].size() == 1);
+  CHECK(j["rows"][1]["analytic_savings"].get<double>() > 1.0);
+  CHECK(j["rows"][2]["layers"].size() == 1);  // a huge m leaves only the outer layer
+  CHECK(j["rows"][2]["analytic_savings"].get<double>() > j["rows"][1]["analytic_savings"].get<double>());
+  CHECK(fs::file_size(dir / "a.csv") > 100);
+  std::ifstream svg(dir / "a.svg");
+  const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  CHECK(text.find("<svg") == 0);
+  CHECK(text.find("analytic pixel savings") != std::string::npos);
+}
+
+TEST_CASE("foveabench measures layered rendering against full resolution") {
+  const fs::path dir = temp_dir("fovea_measure");
+  const Result r = foveabench("--m 0.05 --frames 1 --warmup 0 --set display.resolution=[384,216] --json " +
+                              (dir / "m.json").string());
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(std::ifstream(dir / "m.json"));
+  const auto& m = j["rows"][0]["measured"];
+  CHECK(m["full_ms"].get<double>() > 0);
+  CHECK(m["foveated_ms"].get<double>() > 0);
+  CHECK(m["fovea_max_abs"].get<double>() <= 1.0 / 1024);  // the fovea is the full-resolution render to rounding
+}
+
+TEST_CASE("foveabench rejects bad arguments with exit 2") {
+  CHECK(foveabench("--m abc --no-measure").status == 2);
+  CHECK(foveabench("--m-range 0.05:0.01:0.01 --no-measure").status == 2);
+  CHECK(foveabench("--layers 9 --no-measure").status == 2);
+  const Result r = foveabench("--display nowhere --no-measure --m 0.02");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("unknown display profile 'nowhere'") != std::string::npos);
 }

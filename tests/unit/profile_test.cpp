@@ -43,7 +43,7 @@ ProfileOverride set(const std::string& key, const std::string& value) {
 
 TEST_CASE("every shipped profile loads without errors") {
   const std::vector<std::string> expected{"cardboard_v1", "desktop_1080p_600mm", "guenter_1080p_590mm",
-                                          "laptop_13in_2560x1600_500mm", "monitor_27in_1080p_800mm", "rift_cv1",
+                                          "laptop_13in_2560x1600_500mm", "monitor_27in_1080p_800mm", "retina_150x135deg", "rift_cv1",
                                           "rift_dk1", "rift_dk2", "viewmaster_ee267"};
   CHECK(profile_names(kDirs) == expected);
   for (const std::string& name : expected) {
@@ -114,7 +114,7 @@ TEST_CASE("an unknown profile name is reported where it was written with a did-y
   CHECK(d.format() ==
         "g.yaml:2:10: error: unknown display profile 'desktop_1080p_60mm' (did you mean 'desktop_1080p_600mm'?); "
         "profiles: cardboard_v1, desktop_1080p_600mm, guenter_1080p_590mm, laptop_13in_2560x1600_500mm, "
-        "monitor_27in_1080p_800mm, rift_cv1, rift_dk1, rift_dk2, viewmaster_ee267\n");
+        "monitor_27in_1080p_800mm, retina_150x135deg, rift_cv1, rift_dk1, rift_dk2, viewmaster_ee267\n");
 }
 
 TEST_CASE("each profile error is reported at its line and column naming the field") {

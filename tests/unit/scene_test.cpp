@@ -274,7 +274,7 @@ TEST_CASE("an unknown preset is named with a did you mean") {
 TEST_CASE("the scene reader reports each bad key and value at its line and column") {
   CHECK(first_error(read("scene:\n  preset: ee267\n  shadin: flat\n")) ==
         "graph.yaml:3:3: error: unknown key 'shadin' in scene (did you mean 'shading'?); expected one of: preset, "
-        "shading, tessellation, spin, frame_time_s, shading_cost");
+        "shading, tessellation, spin, frame_time_s, shading_cost, backdrop");
   CHECK(first_error(read("scene:\n  shading: flat\n")) ==
         "graph.yaml:2:3: error: scene has no 'preset'; presets: ee267, single");
   CHECK(first_error(read("scene:\n  preset: ee267\n  shading: gourad\n")) ==
@@ -307,7 +307,7 @@ TEST_CASE("scene overrides replace the file's values and report at their --set t
   for (const Object& o : s->objects) CHECK(o.spin_deg_per_s == 30);
   CHECK(first_error(read("scene:\n  preset: ee267\n", {{"spinn", YAML::Node(3), {"--set scene.spinn=3", 0, 0}}})) ==
         "--set scene.spinn=3: error: unknown scene key 'spinn' (did you mean 'spin'?); expected one of: preset, "
-        "shading, tessellation, spin, frame_time_s, shading_cost");
+        "shading, tessellation, spin, frame_time_s, shading_cost, backdrop");
   const SceneOverride zero{"tessellation", YAML::Node(0), {"--set scene.tessellation=0", 0, 0}};
   CHECK(first_error(read("scene:\n  preset: ee267\n", {zero})) ==
         "--set scene.tessellation=0: error: scene tessellation must be a whole number from 1 to 64 or 'auto', got '0'");
