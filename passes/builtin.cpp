@@ -12,6 +12,7 @@ const graph::PassRegistry& builtin_registry() {
     r.add(anaglyph_pass());
     r.add(raster_pass());
     r.add(foveated_raster_pass());
+    r.add(foveate_pass());
     return r;
   }();
   return registry;

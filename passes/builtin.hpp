@@ -15,5 +15,6 @@ graph::PassType copy_pass();
 graph::PassType anaglyph_pass();
 graph::PassType raster_pass();
 graph::PassType foveated_raster_pass();
+graph::PassType foveate_pass();
 
 }  // namespace vrg::passes

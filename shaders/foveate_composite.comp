@@ -8,11 +8,13 @@
 // 70 ns per pixel, four loads about a quarter of that).
 #include "common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0, rgba16f) uniform readonly image2D layer;
+layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D layer;
 layout(set = 0, binding = 1, rgba16f) uniform image2D dst;
 layout(push_constant) uniform Push {
   ivec4 rect;      // x0, y0, x1, y1 of the layer's square in display pixels
+  ivec2 origin;    // exact != 0: where the square starts in `layer` (a full-size source image)
   float blend_px;  // 0 for the outermost layer: it is written, not blended
+  int exact;       // read `layer` one texel per pixel at origin + (p - rect.xy) (the post-process fovea)
 } pc;
 
 void main() {
@@ -22,7 +24,9 @@ void main() {
   const ivec2 size = imageSize(layer);
   const ivec2 extent = pc.rect.zw - pc.rect.xy;
   vec4 c;
-  if (size == extent) {
+  if (pc.exact != 0) {
+    c = imageLoad(layer, pc.origin + p - pc.rect.xy);
+  } else if (size == extent) {
     c = imageLoad(layer, p - pc.rect.xy);
   } else {
     const vec2 t = (vec2(p - pc.rect.xy) + 0.5) * vec2(size) / vec2(extent) - 0.5;

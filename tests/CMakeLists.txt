@@ -24,6 +24,7 @@ add_executable(vrg_gpu_tests
   gpu/context_test.cpp
   gpu/gaussian_test.cpp
   gpu/gpu_fixture.cpp
+  gpu/foveate_test.cpp
   gpu/foveation_test.cpp
   gpu/passes_test.cpp
   gpu/raster_test.cpp

@@ -10,7 +10,7 @@
 namespace vrg::io {
 namespace {
 
-constexpr double kWidth = 760, kHeight = 460, kLeft = 80, kRight = 170, kTop = 50, kBottom = 60;
+constexpr double kWidth = 800, kHeight = 460, kLeft = 80, kRight = 200, kTop = 50, kBottom = 60;
 const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
 std::string num(double v) {

@@ -21,4 +21,19 @@ std::vector<double> gaussian_half_kernel(double sigma_px, int radius_px) {
   return w;
 }
 
+std::vector<double> binomial_half_kernel(int radius) {
+  std::vector<double> w(size_t(radius) + 1);
+  // C(2r, r + d) / 4^r, computed as a product to stay exact in double for small r.
+  for (int d = 0; d <= radius; ++d) {
+    double c = 1;
+    for (int k = 1; k <= radius - d; ++k) c = c * (2 * radius - k + 1) / k;
+    w[size_t(d)] = c / std::pow(4.0, radius);
+  }
+  return w;
+}
+
+double gaussian_sigma_for_half_response(double cutoff_cycles_per_px) {
+  return std::sqrt(std::log(2.0) / 2.0) / (M_PI * cutoff_cycles_per_px);
+}
+
 }  // namespace vrg::optics

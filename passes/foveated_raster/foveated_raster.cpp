@@ -61,12 +61,12 @@ class FoveatedRasterKernel final : public PassKernel {
     for (size_t c = 0; c < n; ++c) {
       const size_t layer = n - 1 - c;
       const optics::LayerPlan& l = plan_.layers[layer];
-      pushes_.push_back({{l.x0, l.y0, l.x1, l.y1}, c == 0 ? 0.0f : float(p.number("blend_px"))});
+      pushes_.push_back({{l.x0, l.y0, l.x1, l.y1}, {0, 0}, c == 0 ? 0.0f : float(p.number("blend_px")), 0});
       if (c == 0 && upsample_) {
         composites_.emplace_back(nullptr);  // the upsample stands in for it
         continue;
       }
-      composites_.emplace_back(std::make_unique<gpu::ComputeKernel>(k.gpu, "foveate_composite", bindings,
+      composites_.emplace_back(std::make_unique<gpu::ComputeKernel>(k.gpu, "foveate_composite_rgba16f", bindings,
                                                                     uint32_t(sizeof(Push)), std::vector<gpu::SpecConstant>{},
                                                                     k.name("composite " + color_name(layer))));
       composites_.back()->bind_storage_image(0, k.image(color_name(layer)));
@@ -95,10 +95,7 @@ class FoveatedRasterKernel final : public PassKernel {
   }
 
  private:
-  struct Push {
-    int32_t rect[4];
-    float blend_px;
-  };
+  using Push = CompositePush;
   optics::FoveationPlan plan_;
   std::vector<std::unique_ptr<SceneRenderer>> renderers_;
   std::vector<std::unique_ptr<gpu::ComputeKernel>> composites_;

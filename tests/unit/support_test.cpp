@@ -50,3 +50,23 @@ TEST_CASE("timing summaries: median nearest-rank p95 min and max") {
   CHECK(summarize(hundred).p95 == 95);
   CHECK(summarize({}).count == 0);
 }
+
+TEST_CASE("the binomial kernels are EE267's and are normalised") {
+  const auto w2 = optics::binomial_half_kernel(2);  // [1 4 6 4 1]/16
+  CHECK(w2 == std::vector<double>{6.0 / 16, 4.0 / 16, 1.0 / 16});
+  const auto w4 = optics::binomial_half_kernel(4);  // [1 8 28 56 70 56 28 8 1]/256
+  CHECK(w4 == std::vector<double>{70.0 / 256, 56.0 / 256, 28.0 / 256, 8.0 / 256, 1.0 / 256});
+  for (const auto& w : {w2, w4, optics::binomial_half_kernel(7)}) {
+    double sum = w[0];
+    for (size_t d = 1; d < w.size(); ++d) sum += 2 * w[d];
+    CHECK(sum == Approx(1.0).epsilon(1e-15));
+  }
+}
+
+TEST_CASE("the half-response sigma halves a sine at the cutoff frequency") {
+  for (double f : {0.5, 0.25, 0.1}) {
+    const double sigma = optics::gaussian_sigma_for_half_response(f);
+    CHECK(std::exp(-2 * M_PI * M_PI * sigma * sigma * f * f) == Approx(0.5).epsilon(1e-12));
+  }
+  CHECK(optics::gaussian_sigma_for_half_response(0.5) == Approx(0.37478).epsilon(1e-4));
+}

@@ -1,0 +1,217 @@
+// `foveate`: foveation as a post-process (EE267 style, REFERENCE.md section 2). The layers of the same plan as
+// foveated_raster are made from the finished image instead of rendered: for each peripheral layer, its square of
+// the source is box-downsampled to the layer's resolution and blurred there; then the layers are composited like
+// foveated_raster's, outermost first, and the fovea is copied from the source exactly. Work follows need: each
+// layer costs its own square at its own resolution, so the pass gets cheaper as m grows.
+//
+// Blur criterion (kernel: gaussian): a layer sampled s times more coarsely than the display resolves s·ω*, a
+// frequency of 1/(2s) cycles per display pixel, which is 0.5 cycles per layer texel; the Gaussian is chosen so
+// its response exp(−2π²σ²f²) is one half there: σ = sqrt(ln 2 / 2)/(π·0.5) = 0.375 texels, on top of the box
+// filter of the downsample. With the fixed split the layer's own blur radius (lecture 4) is used as σ in display
+// pixels, divided by s. kernel: ee267 uses the binomial kernels [1 4 6 4 1]/16 (first peripheral layer) and
+// [1 8 28 56 70 56 28 8 1]/256 (the others) at the layer's resolution.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <optional>
+
+#include "gpu/compute_kernel.hpp"
+#include "gpu/resources.hpp"
+#include "graph/pass_kernel.hpp"
+#include "optics/gaussian.hpp"
+#include "passes/builtin.hpp"
+#include "passes/common.hpp"
+#include "passes/foveated_raster/layers.hpp"
+
+namespace vrg::passes {
+namespace {
+
+using namespace graph;
+
+constexpr int kMaxBlurRadius = 32;  // the register-blocked blur (shaders/gaussian_blocked.comp)
+constexpr uint32_t kBlurBlock = 4;  // BLOCK there
+constexpr uint32_t kUpsampleBlock = 8;  // BLOCK in shaders/foveate_upsample.comp
+
+std::string layer_name(size_t i) { return "layer" + std::to_string(i); }
+std::string temp_name(size_t i) { return "layer" + std::to_string(i) + "_blur"; }
+
+// The blur of peripheral layer i (1-based among layers), as w(0..radius) in layer texels.
+std::vector<double> layer_kernel(const ParamSet& p, const optics::LayerPlan& l, size_t i) {
+  if (p.choice("kernel") == "ee267") return optics::binomial_half_kernel(i == 1 ? 2 : 4);
+  double sigma = optics::gaussian_sigma_for_half_response(0.5);
+  if (l.blur_radius_px > 0) sigma = l.blur_radius_px / l.sampling_factor;  // fixed split (lecture 4)
+  return optics::gaussian_half_kernel(sigma, std::min(optics::default_gaussian_radius(sigma), kMaxBlurRadius));
+}
+
+optics::FoveationPlan plan_of(const ShapeQuery& q) {
+  return foveated_layers(q.params, *q.profile, q.inputs.at("src").size);
+}
+
+class FoveateKernel final : public PassKernel {
+ public:
+  void prepare(const KernelContext& k) override {
+    const ParamSet& p = k.pass.params;
+    const Extent display = k.resource("src").size;
+    plan_ = foveated_layers(p, *k.plan.display_profile, display);
+    const Format src = k.resource("src").format;
+    const size_t n = plan_.layers.size();
+    const std::vector<VkDescriptorType> two(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+    const std::vector<VkDescriptorType> blur{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                             VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
+    for (size_t i = 1; i < n; ++i) {
+      const optics::LayerPlan& l = plan_.layers[i];
+      Layer L;
+      L.rect = {l.x0, l.y0, l.x1, l.y1};
+      L.size = l.render_px;
+      L.downsample = std::make_unique<gpu::ComputeKernel>(k.gpu, shader_for("foveate_downsample", src), two,
+                                                          uint32_t(sizeof L.rect), std::vector<gpu::SpecConstant>{},
+                                                          k.name("downsample " + layer_name(i)));
+      L.downsample->bind_storage_image(0, k.image("src"));
+      L.downsample->bind_storage_image(1, k.image(layer_name(i)));
+      const std::vector<double> w = layer_kernel(p, l, i);
+      const int radius = int(w.size()) - 1;
+      L.weights = std::make_unique<gpu::Buffer>(k.gpu, 1024 * 16, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                                k.name("weights " + layer_name(i)));
+      std::vector<float> packed(4096, 0.0f);  // tap t = w(|t - radius|) in the x of vec4 t (gaussian_blocked.comp)
+      for (int t = 0; t <= 2 * radius; ++t) packed[size_t(4 * t)] = float(w[size_t(std::abs(t - radius))]);
+      std::memcpy(L.weights->mapped(), packed.data(), packed.size() * sizeof(float));
+      const std::vector<gpu::SpecConstant> spec{{0, radius}};
+      L.blur_x = std::make_unique<gpu::ComputeKernel>(k.gpu, "gaussian_blocked_x_rgba16f", blur, 0u, spec,
+                                                      k.name("blur x " + layer_name(i)));
+      L.blur_y = std::make_unique<gpu::ComputeKernel>(k.gpu, "gaussian_blocked_y_rgba16f", blur, 0u, spec,
+                                                      k.name("blur y " + layer_name(i)));
+      L.blur_x->bind_storage_image(0, k.image(layer_name(i)));
+      L.blur_x->bind_storage_image(1, k.image(temp_name(i)));
+      L.blur_x->bind_uniform_buffer(2, *L.weights);
+      L.blur_y->bind_storage_image(0, k.image(temp_name(i)));
+      L.blur_y->bind_storage_image(1, k.image(layer_name(i)));
+      L.blur_y->bind_uniform_buffer(2, *L.weights);
+      layers_.push_back(std::move(L));
+    }
+    // Composite from the outermost layer inward; the fovea (layer 0) is the source itself, read exactly.
+    for (size_t c = 0; c < n; ++c) {
+      const size_t i = n - 1 - c;
+      const optics::LayerPlan& l = plan_.layers[i];
+      const bool fovea = i == 0;
+      const std::string image = fovea ? "src" : layer_name(i);
+      pushes_.push_back({{l.x0, l.y0, l.x1, l.y1}, {l.x0, l.y0}, c == 0 ? 0.0f : float(p.number("blend_px")), fovea ? 1 : 0});
+      if (c == 0 && !fovea) {  // the outermost layer over the whole image: the register-blocked upsample
+        const int window = int(std::ceil(kUpsampleBlock * double(l.render_px.width) / display.width)) + 2;
+        composites_.push_back(std::make_unique<gpu::ComputeKernel>(k.gpu, "foveate_upsample", two, 0u,
+                                                                   std::vector<gpu::SpecConstant>{{0, window}},
+                                                                   k.name("upsample " + layer_name(i))));
+        composites_.back()->bind_storage_image(0, k.image(image));
+        composites_.back()->bind_storage_image(1, k.image("dst"));
+        upsampled_outer_ = true;
+        continue;
+      }
+      composites_.push_back(std::make_unique<gpu::ComputeKernel>(
+          k.gpu, shader_for("foveate_composite", fovea ? src : Format::rgba16f), two, uint32_t(sizeof(CompositePush)),
+          std::vector<gpu::SpecConstant>{}, k.name("composite " + layer_name(i))));
+      composites_.back()->bind_storage_image(0, k.image(image));
+      composites_.back()->bind_storage_image(1, k.image("dst"));
+    }
+    size_ = display;
+  }
+
+  void record(const KernelContext&, VkCommandBuffer cmd, int step) override {
+    const size_t per_layer = 3, blur_steps = per_layer * layers_.size();
+    if (size_t(step) < blur_steps) {
+      const Layer& L = layers_[size_t(step) / per_layer];
+      const int kind = step % int(per_layer);
+      if (kind == 0) L.downsample->dispatch(cmd, groups(L.size.width, 8), groups(L.size.height, 8), L.rect.data());
+      if (kind == 1) L.blur_x->dispatch(cmd, groups(groups(L.size.width, kBlurBlock), 8), groups(L.size.height, 8));
+      if (kind == 2) L.blur_y->dispatch(cmd, groups(L.size.width, 8), groups(groups(L.size.height, kBlurBlock), 8));
+      return;
+    }
+    const size_t c = size_t(step) - blur_steps;
+    if (c == 0 && upsampled_outer_) {
+      composites_[0]->dispatch(cmd, groups(groups(size_.width, kUpsampleBlock), 8), groups(size_.height, 8));
+      return;
+    }
+    const CompositePush& push = pushes_[c];
+    composites_[c]->dispatch(cmd, groups(uint32_t(push.rect[2] - push.rect[0]), 8),
+                             groups(uint32_t(push.rect[3] - push.rect[1]), 8), &push);
+  }
+
+ private:
+  struct Layer {
+    std::array<int32_t, 4> rect{};
+    Extent size{};
+    std::unique_ptr<gpu::ComputeKernel> downsample, blur_x, blur_y;
+    std::unique_ptr<gpu::Buffer> weights;
+  };
+  optics::FoveationPlan plan_;
+  std::vector<Layer> layers_;
+  std::vector<std::unique_ptr<gpu::ComputeKernel>> composites_;
+  std::vector<CompositePush> pushes_;
+  bool upsampled_outer_ = false;
+  Extent size_{};
+};
+
+}  // namespace
+
+PassType foveate_pass() {
+  PassSchema s;
+  s.type = "foveate";
+  s.summary = "Foveation as a post-process: peripheral layers downsampled and blurred from the image, then composited.";
+  s.inputs = {{"src", Use::storage_read, color_formats(), "the full-resolution image (one eye)"}};
+  s.outputs = {{"dst", Use::storage_write, {Format::rgba16f}, "the foveated image, rgba16f"}};
+  s.params = foveation_params();
+  s.params.push_back({"kernel", ParamType::choice, "", 0, 0, ParamValue{std::string("gaussian")}, "",
+                      "gaussian (half response at the layer's resolvable frequency) or ee267 (binomial kernels)",
+                      {"gaussian", "ee267"}});
+  s.params.push_back({"blend_px", ParamType::number, "px", 0, 1024, ParamValue{16.0}, "",
+                      "width of the blend band inside each inner layer's boundary"});
+  s.output_shape = [](const ShapeQuery& q, const std::string&) {
+    return OutputShape{Format::rgba16f, true, q.inputs.at("src").size, true};
+  };
+  s.check = [](const ShapeQuery& q) {
+    std::vector<std::string> errors;
+    if (!q.profile) return std::vector<std::string>{"a foveate pass needs a display profile ('display:')"};
+    try {
+      plan_of(q);
+    } catch (const InputError& e) {
+      errors.push_back(e.what());
+    }
+    return errors;
+  };
+  s.scratch = [](const ShapeQuery& q) {
+    std::vector<ScratchSpec> out;
+    if (!q.profile) return out;
+    try {
+      const optics::FoveationPlan plan = plan_of(q);
+      for (size_t i = 1; i < plan.layers.size(); ++i) {
+        out.push_back({layer_name(i), {Format::rgba16f, plan.layers[i].render_px}});
+        out.push_back({temp_name(i), {Format::rgba16f, plan.layers[i].render_px}});
+      }
+    } catch (const InputError&) {  // reported by check
+    }
+    return out;
+  };
+  s.steps = [](const ShapeQuery& q) {
+    std::vector<StepSpec> steps;
+    optics::FoveationPlan plan;
+    if (q.profile) try {
+        plan = plan_of(q);
+      } catch (const InputError&) {
+      }
+    const size_t n = plan.layers.size();
+    for (size_t i = 1; i < n; ++i) {
+      steps.push_back({"downsample " + layer_name(i), {{"src", Use::storage_read}, {layer_name(i), Use::storage_write}}});
+      steps.push_back({"blur x " + layer_name(i), {{layer_name(i), Use::storage_read}, {temp_name(i), Use::storage_write}}});
+      steps.push_back({"blur y " + layer_name(i), {{temp_name(i), Use::storage_read}, {layer_name(i), Use::storage_write}}});
+    }
+    for (size_t c = 0; c < n; ++c) {
+      const size_t i = n - 1 - c;
+      steps.push_back({"composite " + layer_name(i),
+                       {{i == 0 ? std::string("src") : layer_name(i), Use::storage_read},
+                        {"dst", c == 0 ? Use::storage_write : Use::storage_read_write}}});
+    }
+    return steps;
+  };
+  return {s, [] { return std::make_unique<FoveateKernel>(); }};
+}
+
+}  // namespace vrg::passes
