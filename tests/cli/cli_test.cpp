@@ -272,6 +272,9 @@ TEST_CASE("foveabench measures layered rendering against full resolution") {
   CHECK(m["full_ms"].get<double>() > 0);
   CHECK(m["foveated_ms"].get<double>() > 0);
   CHECK(m["fovea_max_abs"].get<double>() <= 1.0 / 1024);  // the fovea is the full-resolution render to rounding
+  const auto& post = j["rows"][0]["post_process"];
+  CHECK(post["ms"].get<double>() > 0);
+  CHECK(post["fovea_max_abs"].get<double>() == 0.0);  // the post-process passes its input through in the fovea
 }
 
 TEST_CASE("foveabench rejects bad arguments with exit 2") {

@@ -28,6 +28,8 @@ struct Measurement {
   double fovea_max_abs = 0;                               // inside the inner layer, outside its blend band
   double periphery_psnr_db = 0, periphery_mean_abs = 0;   // outside the inner layer (NaN when there is none)
   std::vector<double> layer_ms;                           // median per layer render, inner first
+  // The foveate post-process pass on the full-resolution render: its own cost, and its errors against that render.
+  double post_ms = 0, post_fovea_max_abs = 0, post_psnr_db = 0, post_mean_abs = 0;
 };
 
 struct Row {

@@ -18,71 +18,49 @@ std::string number(double v) {
   return buf;
 }
 
-std::string graph_text(const Options& o, double m, bool foveated) {
+enum class Kind { full, layered, post };
+
+std::string graph_text(const Options& o, double m, Kind kind) {
   std::string g = "vrgraph: 1\ndisplay: " + o.display + "\nscene: {preset: ee267, tessellation: auto}\npasses:\n";
-  if (!foveated) return g + "  - {name: full, type: raster, out: {color: image}}\noutputs: [image]\n";
-  g += "  - {name: fov, type: foveated_raster, out: {dst: image}, params: {m: " + number(m) +
-       ", layers: " + std::to_string(o.layers) + ", scheme: " + o.scheme;
-  if (o.gaze) g += ", gaze: [" + number(o.gaze->first) + ", " + number(o.gaze->second) + "]";
-  return g + "}}\noutputs: [image]\n";
+  if (kind == Kind::full) return g + "  - {name: full, type: raster, out: {color: image}}\noutputs: [image]\n";
+  std::string params = "m: " + number(m) + ", layers: " + std::to_string(o.layers) + ", scheme: " + o.scheme;
+  if (o.gaze) params += ", gaze: [" + number(o.gaze->first) + ", " + number(o.gaze->second) + "]";
+  if (kind == Kind::layered)
+    return g + "  - {name: fov, type: foveated_raster, out: {dst: image}, params: {" + params + "}}\noutputs: [image]\n";
+  return g + "  - {name: full, type: raster, out: {color: full}}\n"
+             "  - {name: post, type: foveate, in: {src: full}, out: {dst: image}, params: {" + params +
+             "}}\noutputs: [image, full]\n";
 }
 
-// --set entries for a pass the graph lacks are left out (fov.* for the full-resolution graph).
-std::vector<std::string> sets_for(const Options& o, bool foveated) {
+// --set entries for a pass the graph lacks are left out (fov.* and post.* go to their own graphs).
+std::vector<std::string> sets_for(const Options& o, Kind kind) {
   std::vector<std::string> out;
-  for (const std::string& s : o.sets)
-    if (foveated || s.rfind("fov.", 0) != 0) out.push_back(s);
+  for (const std::string& s : o.sets) {
+    const bool fov = s.rfind("fov.", 0) == 0, post = s.rfind("post.", 0) == 0;
+    if ((!fov && !post) || (fov && kind == Kind::layered) || (post && kind == Kind::post)) out.push_back(s);
+  }
   return out;
 }
 
-graph::Plan compile(const Options& o, double m, bool foveated) {
+graph::Plan compile(const Options& o, double m, Kind kind) {
   Diagnostics d;
-  auto plan = graph::compile_graph_text(graph_text(o, m, foveated), foveated ? "<foveated graph>" : "<full graph>",
-                                        sets_for(o, foveated), passes::builtin_registry(), d);
+  const char* names[] = {"<full graph>", "<foveated graph>", "<post-process graph>"};
+  auto plan = graph::compile_graph_text(graph_text(o, m, kind), names[int(kind)], sets_for(o, kind),
+                                        passes::builtin_registry(), d);
   if (!plan) throw InputError(d);
   return std::move(*plan);
 }
 
-}  // namespace
+struct ImageError {
+  double fovea_max_abs = 0, psnr_db = 0, mean_abs = 0;
+};
 
-optics::FoveationPlan plan_for(const Options& o, double m) {
-  const graph::Plan p = compile(o, m, true);
-  // The same function the pass plans with, on the same parameters, profile and image size.
-  const graph::PlannedPass& pass = p.passes.at(0);
-  return passes::foveated_layers(pass.params, *p.display_profile, p.resources[size_t(pass.outputs.at("dst"))].size);
-}
-
-Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics::FoveationPlan& plan) {
-  const graph::Plan full_plan = compile(o, m, false), fov_plan = compile(o, m, true);
-  graph::Executor full(ctx, full_plan), fov(ctx, fov_plan);
-  full.upload_inputs({});
-  fov.upload_inputs({});
-  std::vector<double> full_ms, fov_ms, composite_ms;
-  std::vector<std::vector<double>> layer_ms(plan.layers.size());
-  const graph::PlannedPass& fp = fov_plan.passes.at(0);
-  for (int f = 0; f < o.warmup + o.frames; ++f) {
-    const graph::FrameTiming a = full.run_frame();
-    const graph::FrameTiming b = fov.run_frame();
-    if (f < o.warmup) continue;
-    full_ms.push_back(a.pass_ms[0]);
-    fov_ms.push_back(b.pass_ms[0]);
-    double composite = 0;
-    for (int k = 0; k < fp.step_count; ++k) {
-      const size_t st = size_t(fp.first_step + k);
-      if (fov_plan.steps[st].raster) layer_ms[size_t(k)].push_back(b.step_ms[st]);
-      else composite += b.step_ms[st];
-    }
-    composite_ms.push_back(composite);
-  }
-  Measurement r;
-  r.full_ms = summarize(full_ms).median;
-  r.foveated_ms = summarize(fov_ms).median;
-  r.composite_ms = summarize(composite_ms).median;
-  for (const auto& l : layer_ms) r.layer_ms.push_back(summarize(l).median);
-
-  const io::ImageF a = full.read_output("image"), b = fov.read_output("image");
+// Against the full-resolution image: max abs inside the fovea outside its blend band, PSNR and mean abs outside
+// the fovea, on values clamped to [0, 1].
+ImageError compare(const io::ImageF& a, const io::ImageF& b, const optics::FoveationPlan& plan, double blend_px) {
+  ImageError r;
   const optics::LayerPlan& fovea = plan.layers.front();
-  const int band = plan.layers.size() > 1 ? int(std::ceil(fp.params.number("blend_px"))) + 1 : 0;
+  const int band = plan.layers.size() > 1 ? int(std::ceil(blend_px)) + 1 : 0;
   double sq = 0, abs_sum = 0;
   size_t n = 0;
   for (uint32_t y = 0; y < a.height; ++y)
@@ -101,8 +79,63 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
         }
       }
     }
-  r.periphery_mean_abs = n ? abs_sum / double(n) : std::nan("");
-  r.periphery_psnr_db = n ? (sq > 0 ? 10 * std::log10(double(n) / sq) : INFINITY) : std::nan("");
+  r.mean_abs = n ? abs_sum / double(n) : std::nan("");
+  r.psnr_db = n ? (sq > 0 ? 10 * std::log10(double(n) / sq) : INFINITY) : std::nan("");
+  return r;
+}
+
+}  // namespace
+
+optics::FoveationPlan plan_for(const Options& o, double m) {
+  const graph::Plan p = compile(o, m, Kind::layered);
+  // The same function the pass plans with, on the same parameters, profile and image size.
+  const graph::PlannedPass& pass = p.passes.at(0);
+  return passes::foveated_layers(pass.params, *p.display_profile, p.resources[size_t(pass.outputs.at("dst"))].size);
+}
+
+Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics::FoveationPlan& plan) {
+  const graph::Plan full_plan = compile(o, m, Kind::full), fov_plan = compile(o, m, Kind::layered),
+                    post_plan = compile(o, m, Kind::post);
+  graph::Executor full(ctx, full_plan), fov(ctx, fov_plan), post(ctx, post_plan);
+  full.upload_inputs({});
+  fov.upload_inputs({});
+  post.upload_inputs({});
+  std::vector<double> full_ms, fov_ms, composite_ms, post_ms;
+  std::vector<std::vector<double>> layer_ms(plan.layers.size());
+  const graph::PlannedPass& fp = fov_plan.passes.at(0);
+  const int post_pass = post_plan.find_pass("post");
+  for (int f = 0; f < o.warmup + o.frames; ++f) {
+    const graph::FrameTiming a = full.run_frame();
+    const graph::FrameTiming b = fov.run_frame();
+    const graph::FrameTiming c = post.run_frame();
+    if (f < o.warmup) continue;
+    full_ms.push_back(a.pass_ms[0]);
+    fov_ms.push_back(b.pass_ms[0]);
+    post_ms.push_back(c.pass_ms[size_t(post_pass)]);
+    double composite = 0;
+    for (int k = 0; k < fp.step_count; ++k) {
+      const size_t st = size_t(fp.first_step + k);
+      if (fov_plan.steps[st].raster) layer_ms[size_t(k)].push_back(b.step_ms[st]);
+      else composite += b.step_ms[st];
+    }
+    composite_ms.push_back(composite);
+  }
+  Measurement r;
+  r.full_ms = summarize(full_ms).median;
+  r.foveated_ms = summarize(fov_ms).median;
+  r.composite_ms = summarize(composite_ms).median;
+  r.post_ms = summarize(post_ms).median;
+  for (const auto& l : layer_ms) r.layer_ms.push_back(summarize(l).median);
+  const io::ImageF reference = full.read_output("image");
+  const ImageError layered = compare(reference, fov.read_output("image"), plan, fp.params.number("blend_px"));
+  const ImageError pp = compare(post.read_output("full"), post.read_output("image"), plan,
+                                post_plan.passes[size_t(post_pass)].params.number("blend_px"));
+  r.fovea_max_abs = layered.fovea_max_abs;
+  r.periphery_psnr_db = layered.psnr_db;
+  r.periphery_mean_abs = layered.mean_abs;
+  r.post_fovea_max_abs = pp.fovea_max_abs;
+  r.post_psnr_db = pp.psnr_db;
+  r.post_mean_abs = pp.mean_abs;
   return r;
 }
 

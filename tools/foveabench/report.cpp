@@ -45,8 +45,8 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
   std::printf("%-8s %-16s %-18s %-24s %-22s %8s", "m", "factors", "bounds (deg)", "squares (px)", "render (px)",
               "savings");
   if (o.measure)
-    std::printf(" %9s %9s %6s %8s %7s %9s %8s %9s", "full ms", "fov ms", "comp%", "speedup", "meas/an", "fovea max",
-                "PSNR dB", "mean abs");
+    std::printf(" %9s %9s %6s %8s %7s %9s %8s %9s | %8s %9s %8s", "full ms", "fov ms", "comp%", "speedup", "meas/an",
+                "fovea max", "PSNR dB", "mean abs", "post ms", "fovea max", "PSNR dB");
   std::printf("\n");
   for (const Row& r : rows) {
     std::printf("%-8.4f %-16s %-18s %-24s %-22s %8.2f", r.m, list(factors(r), 2).c_str(), list(bounds(r), 1).c_str(),
@@ -56,6 +56,7 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
       std::printf(" %9.2f %9.2f %6.1f %8.2f %7.2f %9.2g %8.2f %9.2g", x.full_ms, x.foveated_ms,
                   100 * x.composite_ms / x.foveated_ms, r.speedup(), r.speedup() / r.plan.savings, x.fovea_max_abs,
                   x.periphery_psnr_db, x.periphery_mean_abs);
+      std::printf(" | %8.2f %9.2g %8.2f", x.post_ms, x.post_fovea_max_abs, x.post_psnr_db);
     }
     std::printf("\n");
   }
@@ -64,7 +65,7 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
 std::string csv(const std::vector<Row>& rows) {
   std::string out = "m,layers,sampling_factors,bounds_deg,squares_px,render_px,analytic_savings,full_ms,foveated_ms,"
                     "composite_ms,measured_speedup,measured_over_analytic,fovea_max_abs,periphery_psnr_db,"
-                    "periphery_mean_abs\n";
+                    "periphery_mean_abs,post_ms,post_fovea_max_abs,post_periphery_psnr_db,post_periphery_mean_abs\n";
   for (const Row& r : rows) {
     out += fixed(r.m, 6) + "," + std::to_string(r.plan.layers.size()) + "," + list(factors(r), 3) + "," +
            list(bounds(r), 3) + "," + sizes(r, false) + "," + sizes(r, true) + "," + fixed(r.plan.savings, 4);
@@ -72,9 +73,10 @@ std::string csv(const std::vector<Row>& rows) {
       const Measurement& x = *r.measured;
       out += "," + fixed(x.full_ms, 3) + "," + fixed(x.foveated_ms, 3) + "," + fixed(x.composite_ms, 3) + "," +
              fixed(r.speedup(), 4) + "," + fixed(r.speedup() / r.plan.savings, 4) + "," + fixed(x.fovea_max_abs, 6) +
-             "," + fixed(x.periphery_psnr_db, 3) + "," + fixed(x.periphery_mean_abs, 6);
+             "," + fixed(x.periphery_psnr_db, 3) + "," + fixed(x.periphery_mean_abs, 6) + "," + fixed(x.post_ms, 3) + "," +
+             fixed(x.post_fovea_max_abs, 6) + "," + fixed(x.post_psnr_db, 3) + "," + fixed(x.post_mean_abs, 6);
     } else {
-      out += ",,,,,,,,";
+      out += ",,,,,,,,,,,,";
     }
     out += "\n";
   }
@@ -107,6 +109,11 @@ std::string json(const Options& o, const std::vector<Row>& rows, const std::stri
                                                                                  : nlohmann::json(nullptr)},
                         {"periphery_mean_abs", std::isfinite(x.periphery_mean_abs) ? nlohmann::json(x.periphery_mean_abs)
                                                                                    : nlohmann::json(nullptr)}};
+      jr["post_process"] = {{"ms", x.post_ms}, {"fovea_max_abs", x.post_fovea_max_abs},
+                            {"periphery_psnr_db", std::isfinite(x.post_psnr_db) ? nlohmann::json(x.post_psnr_db)
+                                                                                : nlohmann::json(nullptr)},
+                            {"periphery_mean_abs", std::isfinite(x.post_mean_abs) ? nlohmann::json(x.post_mean_abs)
+                                                                                  : nlohmann::json(nullptr)}};
     }
     j["rows"].push_back(jr);
   }
