@@ -44,10 +44,6 @@ std::vector<double> layer_kernel(const ParamSet& p, const optics::LayerPlan& l, 
   return optics::gaussian_half_kernel(sigma, std::min(optics::default_gaussian_radius(sigma), kMaxBlurRadius));
 }
 
-optics::FoveationPlan plan_of(const ShapeQuery& q) {
-  return foveated_layers(q.params, *q.profile, q.inputs.at("src").size);
-}
-
 class FoveateKernel final : public PassKernel {
  public:
   void prepare(const KernelContext& k) override {
@@ -167,48 +163,26 @@ PassType foveate_pass() {
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
     return OutputShape{Format::rgba16f, true, q.inputs.at("src").size, true};
   };
-  s.check = [](const ShapeQuery& q) {
-    std::vector<std::string> errors;
-    if (!q.profile) return std::vector<std::string>{"a foveate pass needs a display profile ('display:')"};
-    try {
-      plan_of(q);
-    } catch (const InputError& e) {
-      errors.push_back(e.what());
-    }
-    return errors;
-  };
+  s.check = [](const ShapeQuery& q) { return plan_errors(q, q.inputs.at("src").size, "foveate"); };
   s.scratch = [](const ShapeQuery& q) {
     std::vector<ScratchSpec> out;
-    if (!q.profile) return out;
-    try {
-      const optics::FoveationPlan plan = plan_of(q);
-      for (size_t i = 1; i < plan.layers.size(); ++i) {
-        out.push_back({layer_name(i), {Format::rgba16f, plan.layers[i].render_px}});
-        out.push_back({temp_name(i), {Format::rgba16f, plan.layers[i].render_px}});
+    if (const auto plan = plan_if_valid(q, q.inputs.at("src").size))
+      for (size_t i = 1; i < plan->layers.size(); ++i) {
+        out.push_back({layer_name(i), {Format::rgba16f, plan->layers[i].render_px}});
+        out.push_back({temp_name(i), {Format::rgba16f, plan->layers[i].render_px}});
       }
-    } catch (const InputError&) {  // reported by check
-    }
     return out;
   };
   s.steps = [](const ShapeQuery& q) {
     std::vector<StepSpec> steps;
-    optics::FoveationPlan plan;
-    if (q.profile) try {
-        plan = plan_of(q);
-      } catch (const InputError&) {
-      }
-    const size_t n = plan.layers.size();
+    const auto plan = plan_if_valid(q, q.inputs.at("src").size);
+    const size_t n = plan ? plan->layers.size() : 0;
     for (size_t i = 1; i < n; ++i) {
       steps.push_back({"downsample " + layer_name(i), {{"src", Use::storage_read}, {layer_name(i), Use::storage_write}}});
       steps.push_back({"blur x " + layer_name(i), {{layer_name(i), Use::storage_read}, {temp_name(i), Use::storage_write}}});
       steps.push_back({"blur y " + layer_name(i), {{temp_name(i), Use::storage_read}, {layer_name(i), Use::storage_write}}});
     }
-    for (size_t c = 0; c < n; ++c) {
-      const size_t i = n - 1 - c;
-      steps.push_back({"composite " + layer_name(i),
-                       {{i == 0 ? std::string("src") : layer_name(i), Use::storage_read},
-                        {"dst", c == 0 ? Use::storage_write : Use::storage_read_write}}});
-    }
+    add_composite_steps(steps, n, [](size_t i) { return i == 0 ? std::string("src") : layer_name(i); });
     return steps;
   };
   return {s, [] { return std::make_unique<FoveateKernel>(); }};

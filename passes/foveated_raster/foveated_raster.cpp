@@ -104,9 +104,7 @@ class FoveatedRasterKernel final : public PassKernel {
   Extent size_{};
 };
 
-optics::FoveationPlan plan_of(const ShapeQuery& q) {
-  return foveated_layers(q.params, *q.profile, q.display.value_or(Extent{1920, 1080}));
-}
+Extent display_of(const ShapeQuery& q) { return q.display.value_or(Extent{1920, 1080}); }
 
 }  // namespace
 
@@ -129,49 +127,25 @@ PassType foveated_raster_pass() {
     return OutputShape{Format::rgba16f, true, q.display.value_or(Extent{1920, 1080}), true};
   };
   s.check = [](const ShapeQuery& q) {
-    std::vector<std::string> errors;
-    if (!q.has_scene) errors.push_back("a foveated_raster pass needs a 'scene:' section in the graph");
-    if (!q.profile) errors.push_back("a foveated_raster pass needs a display profile");
-    if (!errors.empty()) return errors;
-    try {
-      plan_of(q);
-    } catch (const InputError& e) {
-      errors.push_back(e.what());
-    }
-    return errors;
+    if (!q.has_scene) return std::vector<std::string>{"a foveated_raster pass needs a 'scene:' section in the graph"};
+    return plan_errors(q, display_of(q), "foveated_raster");
   };
   s.scratch = [](const ShapeQuery& q) {
     std::vector<ScratchSpec> out;
-    if (!q.profile) return out;
-    try {
-      const optics::FoveationPlan plan = plan_of(q);
-      for (size_t i = 0; i < plan.layers.size(); ++i) {
-        out.push_back({color_name(i), {Format::rgba16f, plan.layers[i].render_px}});
-        out.push_back({depth_name(i), {Format::d32, plan.layers[i].render_px}});
+    if (const auto plan = plan_if_valid(q, display_of(q)))
+      for (size_t i = 0; i < plan->layers.size(); ++i) {
+        out.push_back({color_name(i), {Format::rgba16f, plan->layers[i].render_px}});
+        out.push_back({depth_name(i), {Format::d32, plan->layers[i].render_px}});
       }
-    } catch (const InputError&) {  // reported by check
-    }
     return out;
   };
   s.steps = [](const ShapeQuery& q) {
     std::vector<StepSpec> steps;
-    optics::FoveationPlan plan;
-    if (q.profile) try {
-        plan = plan_of(q);
-      } catch (const InputError&) {
-      }
-    const size_t n = plan.layers.size();
+    const auto plan = plan_if_valid(q, display_of(q));
+    const size_t n = plan ? plan->layers.size() : 0;
     for (size_t i = 0; i < n; ++i)
       steps.push_back({color_name(i), {{color_name(i), Use::color_attachment}, {depth_name(i), Use::depth_attachment}}, true});
-    // Composite from the outermost layer (written over the whole image) inward, each blended over what is there.
-    for (size_t c = 0; c < n; ++c) {
-      const size_t layer = n - 1 - c;
-      const bool upsample = c == 0 && plan.layers[layer].render_px.width < q.display.value_or(Extent{}).width;  // see prepare
-      steps.push_back({(upsample ? "upsample " : "composite ") + color_name(layer),
-                       {{color_name(layer), Use::storage_read},
-                        {"dst", c == 0 ? Use::storage_write : Use::storage_read_write}},
-                       false});
-    }
+    add_composite_steps(steps, n, color_name);
     return steps;
   };
   return {s, [] { return std::make_unique<FoveatedRasterKernel>(); }};

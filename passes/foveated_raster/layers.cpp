@@ -46,4 +46,31 @@ optics::FoveationPlan foveated_layers(const ParamSet& p, const optics::DisplayPr
   return optics::plan_foveation(g, a, o);
 }
 
+std::optional<optics::FoveationPlan> plan_if_valid(const ShapeQuery& q, Extent display) {
+  if (!q.profile) return std::nullopt;
+  try {
+    return foveated_layers(q.params, *q.profile, display);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
+std::vector<std::string> plan_errors(const ShapeQuery& q, Extent display, const std::string& pass_type) {
+  if (!q.profile) return {"a " + pass_type + " pass needs a display profile ('display:')"};
+  try {
+    foveated_layers(q.params, *q.profile, display);
+  } catch (const InputError& e) {
+    return {e.what()};
+  }
+  return {};
+}
+
+void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std::function<std::string(size_t)>& image) {
+  for (size_t c = 0; c < layers; ++c) {
+    const size_t i = layers - 1 - c;
+    steps.push_back({"composite layer" + std::to_string(i),
+                     {{image(i), Use::storage_read}, {"dst", c == 0 ? Use::storage_write : Use::storage_read_write}}});
+  }
+}
+
 }  // namespace vrg::passes

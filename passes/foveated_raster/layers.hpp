@@ -3,10 +3,14 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/format.hpp"
 #include "graph/params.hpp"
+#include "graph/pass_schema.hpp"
 #include "optics/foveation.hpp"
 #include "optics/profile.hpp"
 
@@ -22,6 +26,16 @@ struct CompositePush {
   float blend_px;     // 0: write (the outermost layer), else blend over what is there
   int32_t exact;      // read one texel per pixel from a full-size image
 };
+
+// The plan a foveation pass would use for an image of `display` size, for its schema functions: nothing without a
+// profile or when the parameters are invalid (plan_errors says why, for the schema's check).
+std::optional<optics::FoveationPlan> plan_if_valid(const graph::ShapeQuery& q, Extent display);
+std::vector<std::string> plan_errors(const graph::ShapeQuery& q, Extent display, const std::string& pass_type);
+
+// Composite steps, outermost layer first (written over the whole image), then each inner layer blended over it.
+// `image(i)` names the image layer i is read from.
+void add_composite_steps(std::vector<graph::StepSpec>& steps, size_t layers,
+                         const std::function<std::string(size_t)>& image);
 
 // Parameter entries shared by the foveation passes: m, w0, gaze, layers, s2..s4, scheme.
 std::vector<graph::ParamSpec> foveation_params();
