@@ -13,6 +13,7 @@ const graph::PassRegistry& builtin_registry() {
     r.add(raster_pass());
     r.add(foveated_raster_pass());
     r.add(foveate_pass());
+    r.add(dof_pass());
     return r;
   }();
   return registry;

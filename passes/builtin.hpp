@@ -16,5 +16,6 @@ graph::PassType anaglyph_pass();
 graph::PassType raster_pass();
 graph::PassType foveated_raster_pass();
 graph::PassType foveate_pass();
+graph::PassType dof_pass();
 
 }  // namespace vrg::passes

@@ -3,6 +3,7 @@ find_package(glm CONFIG REQUIRED)
 add_library(vrg_optics STATIC
   anaglyph.cpp
   depth.cpp
+  dof.cpp
   display.cpp
   foveation.cpp
   foveation_optimize.cpp

@@ -1,0 +1,172 @@
+// `dof`: gather depth of field (REFERENCE.md section 6). Three steps: tile classification (the largest circle of
+// confusion per 16x16 tile, from depth alone), a 3x3 dilation of it, and the gather, which copies tiles whose
+// neighbourhood is in focus (a scene entirely in focus costs a depth read and a copy) and otherwise takes every
+// pixel of the disc (EE267) or a golden-angle spiral of N taps, with occlusion handled by comparing each sample's
+// own circle of confusion with its distance (shaders/dof_gather.comp).
+//
+// Distances: `distance: axial` (the view depth) or `euclidean` (along the pixel's ray). The circle of confusion is
+// the angular form of optics/dof.hpp, seen on the display profile's screen (its pixel pitch and distance; for a
+// headset the magnified pixel on the virtual image).
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "gpu/check.hpp"
+#include "gpu/compute_kernel.hpp"
+#include "gpu/context.hpp"
+#include "gpu/resources.hpp"
+#include "graph/pass_kernel.hpp"
+#include "optics/display.hpp"
+#include "optics/profile.hpp"
+#include "passes/builtin.hpp"
+#include "passes/common.hpp"
+#include "passes/raster/camera.hpp"
+#include "scene/scene.hpp"
+
+namespace vrg::passes {
+namespace {
+
+using namespace graph;
+
+constexpr uint32_t kTile = 16;  // shaders/dof_tiles.comp
+
+struct DofPush {  // shaders/dof.glsl
+  float frustum[4];
+  float near_mm, far_mm;
+  int32_t mapping, euclidean;
+  float pupil_mm, inv_focus, px_per_radian, max_radius_px;
+  int32_t focus_px[2];
+  int32_t taps, pad;
+};
+static_assert(sizeof(DofPush) == 64);
+
+Extent tiles_of(Extent e) { return {groups(e.width, kTile), groups(e.height, kTile)}; }
+
+class DofKernel final : public PassKernel {
+ public:
+  ~DofKernel() override {
+    if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
+  }
+
+  void prepare(const KernelContext& k) override {
+    const ParamSet& p = k.pass.params;
+    const Extent size = k.resource("color").size;
+    const optics::PixelView view = optics::pixel_view(*k.plan.display_profile);
+    DofPush& u = push_;
+    const bool linear = k.resource("depth").format == Format::r32f;
+    u.mapping = linear ? 3 : p.choice("depth_mapping") == "standard" ? 1 : p.choice("depth_mapping") == "reversed" ? 0 : 2;
+    const scene::Scene* s = k.plan.scene.get();
+    u.near_mm = float(p.has("near_mm") ? p.number("near_mm") : s ? s->camera.near_mm : 100.0);
+    u.far_mm = float(p.has("far_mm") ? p.number("far_mm") : s ? s->camera.far_mm : 100000.0);
+    u.euclidean = p.choice("distance") == "euclidean" ? 1 : 0;
+    u.pupil_mm = float(p.number("pupil_mm"));
+    u.px_per_radian = float(0.5 * view.distance_mm / view.pitch_mm);
+    u.max_radius_px = float(p.integer("max_radius_px"));
+    u.taps = p.choice("samples") == "disc" ? 0 : int32_t(p.integer("taps"));
+    if (p.has("focus_mm")) {
+      u.focus_px[0] = u.focus_px[1] = -1;
+      u.inv_focus = std::isfinite(p.number("focus_mm")) ? float(1.0 / p.number("focus_mm")) : 0.0f;
+    } else {  // focus on the depth under the gaze point
+      const Vec2 g = p.has("gaze") ? p.vec2("gaze") : Vec2{size.width / 2.0, size.height / 2.0};
+      u.focus_px[0] = int32_t(std::floor(g[0]));
+      u.focus_px[1] = int32_t(std::floor(g[1]));
+    }
+    // The frustum for Euclidean distances: the eye's, when the graph has a scene camera.
+    optics::Frustum f{-1, 1, -1, 1, 1};
+    if (s) f = eye_camera(*s, *k.plan.display_profile, parse_eye(p.choice("eye")), optics::DepthMode::reversed).frustum;
+    u.frustum[0] = float(f.left), u.frustum[1] = float(f.right), u.frustum[2] = float(f.bottom), u.frustum[3] = float(f.top);
+    if (!s) u.near_mm = linear ? 1.0f : u.near_mm;
+
+    device_ = k.gpu.device();
+    VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    si.magFilter = si.minFilter = VK_FILTER_NEAREST;
+    si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VK_CHECK(vkCreateSampler(device_, &si, nullptr, &sampler_));
+    k.gpu.name(sampler_, VK_OBJECT_TYPE_SAMPLER, k.name("depth sampler"));
+
+    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    tiles_.emplace(k.gpu, "dof_tiles", std::vector<VkDescriptorType>{sampled, storage}, uint32_t(sizeof u),
+                   std::vector<gpu::SpecConstant>{}, k.name("tiles"));
+    tiles_->bind_sampled_image(0, k.image("depth"), sampler_);
+    tiles_->bind_storage_image(1, k.image("tiles"));
+    dilate_.emplace(k.gpu, "dof_dilate", std::vector<VkDescriptorType>{storage, storage}, 0u,
+                    std::vector<gpu::SpecConstant>{}, k.name("dilate"));
+    dilate_->bind_storage_image(0, k.image("tiles"));
+    dilate_->bind_storage_image(1, k.image("near_tiles"));
+    gather_.emplace(k.gpu, shader_for("dof_gather", k.resource("color").format),
+                    std::vector<VkDescriptorType>{sampled, storage, storage, storage}, uint32_t(sizeof u),
+                    std::vector<gpu::SpecConstant>{}, k.name("gather"));
+    gather_->bind_sampled_image(0, k.image("depth"), sampler_);
+    gather_->bind_storage_image(1, k.image("color"));
+    gather_->bind_storage_image(2, k.image("near_tiles"));
+    gather_->bind_storage_image(3, k.image("dst"));
+    size_ = size;
+  }
+
+  void record(const KernelContext&, VkCommandBuffer cmd, int step) override {
+    const Extent t = tiles_of(size_);
+    if (step == 0) tiles_->dispatch(cmd, groups(t.width, 8), groups(t.height, 8), &push_);
+    if (step == 1) dilate_->dispatch(cmd, groups(t.width, 8), groups(t.height, 8));
+    if (step == 2) gather_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+  }
+
+ private:
+  DofPush push_{};
+  Extent size_{};
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkSampler sampler_ = VK_NULL_HANDLE;
+  std::optional<gpu::ComputeKernel> tiles_, dilate_, gather_;
+};
+
+}  // namespace
+
+PassType dof_pass() {
+  PassSchema s;
+  s.type = "dof";
+  s.summary = "Gather depth of field: circle of confusion from depth, in-focus tiles copied, occlusion-aware gather.";
+  SlotSpec depth{"depth", Use::sampled_read, {Format::d32, Format::r32f},
+                 "a d32 depth buffer (with depth_mapping, near_mm, far_mm) or r32f linear view depth in mm"};
+  depth.same_size_as = "color";
+  s.inputs = {{"color", Use::storage_read, color_formats(), "the sharp image"}, depth};
+  s.outputs = {{"dst", Use::storage_write, {Format::rgba16f}, "the image with depth of field, rgba16f"}};
+  s.params = {
+      {"pupil_mm", ParamType::number, "mm", 0, 20, ParamValue{4.0}, "", "pupil (aperture) diameter A (EE267: 4)"},
+      {"focus_mm", ParamType::number, "mm", 1e-3, 1e12, std::nullopt, "the depth under the gaze point",
+       "focus distance d_f"},
+      {"gaze", ParamType::vec2, "px", -1e6, 1e6, std::nullopt, "the image centre", "where the viewer looks (focus)"},
+      {"max_radius_px", ParamType::integer, "px", 0, 16, ParamValue{11LL}, "", "largest blur radius (EE267: 11)"},
+      {"samples", ParamType::choice, "", 0, 0, ParamValue{std::string("disc")}, "",
+       "disc: every pixel of the disc (EE267), spiral: `taps` taps on a golden-angle spiral", {"disc", "spiral"}},
+      {"taps", ParamType::integer, "", 1, 1024, ParamValue{32LL}, "", "spiral taps"},
+      {"distance", ParamType::choice, "", 0, 0, ParamValue{std::string("axial")}, "",
+       "axial (view depth) or euclidean (along the pixel's ray)", {"axial", "euclidean"}},
+      {"depth_mapping", ParamType::choice, "", 0, 0, ParamValue{std::string("reversed")}, "",
+       "how a d32 depth buffer was written", {"reversed", "standard", "reversed_infinite"}},
+      {"near_mm", ParamType::number, "mm", 1e-6, 1e12, std::nullopt, "the scene camera's", "near plane of the depth buffer"},
+      {"far_mm", ParamType::number, "mm", 1e-6, 1e15, std::nullopt, "the scene camera's", "far plane of the depth buffer"},
+      {"eye", ParamType::choice, "", 0, 0, ParamValue{std::string("mono")}, "",
+       "the eye whose frustum gives Euclidean distances", {"mono", "left", "right"}},
+  };
+  s.output_shape = [](const ShapeQuery& q, const std::string&) {
+    return OutputShape{Format::rgba16f, true, q.inputs.at("color").size, true};
+  };
+  s.check = [](const ShapeQuery& q) {
+    std::vector<std::string> errors;
+    if (!q.profile) errors.push_back("a dof pass needs a display profile ('display:') for its pixel size and distance");
+    return errors;
+  };
+  s.scratch = [](const ShapeQuery& q) {
+    const Extent t = tiles_of(q.inputs.at("color").size);
+    return std::vector<ScratchSpec>{{"tiles", {Format::r32f, t}}, {"near_tiles", {Format::r32f, t}}};
+  };
+  s.steps = [](const ShapeQuery&) {
+    return std::vector<StepSpec>{
+        {"tiles", {{"depth", Use::sampled_read}, {"tiles", Use::storage_write}}},
+        {"dilate", {{"tiles", Use::storage_read}, {"near_tiles", Use::storage_write}}},
+        {"gather",
+         {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"near_tiles", Use::storage_read}, {"dst", Use::storage_write}}}};
+  };
+  return {s, [] { return std::make_unique<DofKernel>(); }};
+}
+
+}  // namespace vrg::passes

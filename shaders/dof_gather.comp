@@ -1,0 +1,57 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Gather depth of field, "scatter as gather" (REFERENCE.md section 6): a pixel takes each neighbour q at distance d
+// whose own blur disc reaches it (c_q >= d, with a one-pixel soft edge), weighted by 1/(π·c_q²) so a sample spreads
+// its energy over its disc. A neighbour behind the pixel is limited by the pixel's own disc (min(c_q, c_p)), so a
+// sharp foreground never takes in the blurred background behind it, while a blurred foreground spreads over a
+// sharp background. Tiles whose neighbourhood is in focus (max CoC < 0.5 px) are copied.
+#include "common.glsl"
+#include "dof.glsl"
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 1, IN_FORMAT) uniform readonly image2D color;
+layout(set = 0, binding = 2, r32f) uniform readonly image2D near_tiles;
+layout(set = 0, binding = 3) uniform writeonly image2D dst;
+
+float weight(float c) { const float r = max(c, 0.5); return 1.0 / (3.14159265 * r * r); }
+
+void main() {
+  const ivec2 size = imageSize(dst);
+  const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(p, size))) return;
+  const float reach = imageLoad(near_tiles, p / 16).r;
+  const vec4 centre = imageLoad(color, p);
+  if (reach < 0.5) {
+    imageStore(dst, p, centre);
+    return;
+  }
+  const float inv_focus = inverse_focus(size);
+  const float z0 = distance_at(p, size);
+  const float c0 = coc_px(z0, inv_focus);
+  vec4 sum = centre * weight(c0);
+  float total = weight(c0);
+  const int r = int(ceil(reach));
+  const int count = pc.taps > 0 ? pc.taps : (2 * r + 1) * (2 * r + 1);
+  for (int i = 0; i < count; ++i) {
+    ivec2 o;
+    if (pc.taps > 0) {  // golden-angle spiral, radius growing as sqrt so taps cover the disc evenly
+      const float a = 2.39996323 * float(i), rad = reach * sqrt((float(i) + 0.5) / float(pc.taps));
+      o = ivec2(round(vec2(cos(a), sin(a)) * rad));
+    } else {
+      o = ivec2(i % (2 * r + 1), i / (2 * r + 1)) - r;
+    }
+    if (o == ivec2(0)) continue;
+    const ivec2 q = p + o;
+    if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
+    const float d = length(vec2(o));
+    if (d > reach + 0.5) continue;
+    const float zq = distance_at(q, size);
+    const float cq = coc_px(zq, inv_focus);
+    const float reach_q = zq > z0 ? min(cq, c0) : cq;
+    const float coverage = clamp(reach_q - d + 0.5, 0.0, 1.0);
+    if (coverage <= 0.0) continue;
+    const float w = coverage * weight(cq);
+    sum += imageLoad(color, q) * w;
+    total += w;
+  }
+  imageStore(dst, p, sum / total);
+}

@@ -1,0 +1,22 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Tile classification for the gather (REFERENCE.md section 6, Jimenez 2014): the largest circle of confusion in each
+// 16x16 tile, from depth alone, so in-focus tiles can be copied without gathering.
+#include "common.glsl"
+#include "dof.glsl"
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 1) uniform writeonly image2D tiles;  // r32f, one texel per 16x16 tile
+
+void main() {
+  const ivec2 t = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(t, imageSize(tiles)))) return;
+  const ivec2 size = textureSize(depth_tex, 0);
+  const float inv_focus = inverse_focus(size);
+  float worst = 0.0;
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const ivec2 p = t * 16 + ivec2(x, y);
+      if (p.x < size.x && p.y < size.y) worst = max(worst, coc_px(distance_at(p, size), inv_focus));
+    }
+  imageStore(tiles, t, vec4(worst));
+}

@@ -1,0 +1,153 @@
+// The dof pass against REFERENCE.md section 6 and a CPU disc blur, on lavapipe with validation.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "../support/reference.hpp"
+#include "gpu_fixture.hpp"
+#include "graph/context.hpp"
+#include "optics/display.hpp"
+#include "optics/dof.hpp"
+#include "optics/profile.hpp"
+
+using namespace vrg;
+
+namespace {
+
+constexpr uint32_t W = 96, H = 64;
+
+std::string dof_graph(const std::string& params) {
+  return "vrgraph: 1\ndisplay: guenter_1080p_590mm\ninputs: {color: {format: rgba32f}, z: z}\npasses:\n"
+         "  - {name: d, type: dof, in: {color: color, depth: z}, out: {dst: out}, params: {" + params +
+         "}}\noutputs: [out]\n";
+}
+
+io::ImageF run(const std::string& params, const io::ImageF& color, const io::ImageF& z) {
+  return test::run_graph(dof_graph(params), {{"color", color}, {"z", z}}).at("out");
+}
+
+double coc_px(double pupil, double focus, double z) {
+  Diagnostics d;
+  const auto p = optics::load_profile("guenter_1080p_590mm", graph::default_config_dirs(), d);
+  REQUIRE(p);
+  const optics::PixelView v = optics::pixel_view(*p);
+  return optics::coc_radius_px(pupil, focus, z, v.distance_mm, v.pitch_mm);
+}
+
+double max_abs(const io::ImageF& a, const io::ImageF& b) {
+  double worst = 0;
+  for (size_t i = 0; i < a.data.size(); ++i) worst = std::max(worst, double(std::fabs(a.data[i] - b.data[i])));
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("dof leaves an image at the focus distance and an image seen through pupil 0 unchanged") {
+  const io::ImageF color = test::random_image(W, H, 4, 41);
+  io::ImageF z = io::ImageF::filled(W, H, 1, 800.0f);
+  CHECK(run("focus_mm: 800, pupil_mm: 4", color, z).data == color.data);
+  for (uint32_t i = 0; i < W * H; ++i) z.data[i] = 300.0f + float(i % 97) * 10.0f;  // any depths
+  CHECK(run("focus_mm: 800, pupil_mm: 0", color, z).data == color.data);
+}
+
+TEST_CASE("dof blurs a fronto-parallel plane like a CPU disc of the formula's radius") {
+  const double focus = 600, plane = 1200;
+  const double c = coc_px(4, focus, plane);  // 0.5·A·|1/z − 1/d_f|·D/p
+  INFO("circle of confusion radius " << c << " px");
+  REQUIRE(c > 2);
+  REQUIRE(c < 11);
+  const io::ImageF color = test::random_image(W, H, 4, 43);
+  const io::ImageF z = io::ImageF::filled(W, H, 1, float(plane));
+  const io::ImageF out = run("focus_mm: 600, pupil_mm: 4, samples: disc", color, z);
+  // Reference: every in-image pixel at distance d <= c + 0.5 with coverage clamp(c − d + 0.5, 0, 1), equal weights.
+  double worst = 0;
+  const int r = int(std::ceil(c));
+  for (int y = 0; y < int(H); ++y)
+    for (int x = 0; x < int(W); ++x)
+      for (int ch = 0; ch < 4; ++ch) {
+        double sum = 0, total = 0;
+        for (int dy = -r - 1; dy <= r + 1; ++dy)
+          for (int dx = -r - 1; dx <= r + 1; ++dx) {
+            const int qx = x + dx, qy = y + dy;
+            if (qx < 0 || qy < 0 || qx >= int(W) || qy >= int(H)) continue;
+            const double d = std::sqrt(double(dx * dx + dy * dy));
+            const double cov = (dx == 0 && dy == 0) ? 1.0 : std::clamp(c - d + 0.5, 0.0, 1.0);
+            sum += cov * color.at(uint32_t(qx), uint32_t(qy), ch);
+            total += cov;
+          }
+        const double ref = sum / total;
+        worst = std::max(worst, std::fabs(out.at(uint32_t(x), uint32_t(y), ch) - ref) / test::half_ulp(ref));
+      }
+  INFO("max error " << worst << " half ulp");
+  CHECK(worst <= 2.0);  // float accumulation (radius-independent weights cancel) and one rgba16f store
+}
+
+TEST_CASE("a sharp foreground does not bleed onto a blurred background and a blurred foreground spreads") {
+  // A red square over a green background. Case 1: square at the focus (sharp), background far (blurred).
+  io::ImageF color = io::ImageF::filled(W, H, 4, 0.0f), z = io::ImageF::filled(W, H, 1, 3000.0f);
+  for (uint32_t y = 0; y < H; ++y)
+    for (uint32_t x = 0; x < W; ++x) {
+      const bool square = x >= 32 && x < 64 && y >= 16 && y < 48;
+      color.at(x, y, square ? 0 : 1) = 1.0f;
+      color.at(x, y, 3) = 1.0f;
+      if (square) z.at(x, y, 0) = 600.0f;
+    }
+  const io::ImageF sharp_front = run("focus_mm: 600, pupil_mm: 4", color, z);
+  double red_outside = 0, green_inside = 0;
+  for (uint32_t y = 0; y < H; ++y)
+    for (uint32_t x = 0; x < W; ++x) {
+      const bool square = x >= 32 && x < 64 && y >= 16 && y < 48;
+      if (!square) red_outside = std::max(red_outside, double(sharp_front.at(x, y, 0)));
+      else green_inside = std::max(green_inside, double(sharp_front.at(x, y, 1)));
+    }
+  INFO("sharp front: max red outside the square " << red_outside << ", max green inside " << green_inside);
+  CHECK(red_outside == 0.0);   // no bleeding of the sharp foreground onto the blurred background
+  CHECK(green_inside == 0.0);  // and the blurred background does not leak into the sharp square
+  // Case 2: square near and out of focus, background at the focus (sharp): the square spreads over it.
+  for (uint32_t i = 0; i < W * H; ++i) z.data[i] = z.data[i] == 600.0f ? 300.0f : 600.0f;
+  const double c = coc_px(4, 600, 300);
+  REQUIRE(c > 3);
+  const io::ImageF blurred_front = run("focus_mm: 600, pupil_mm: 4", color, z);
+  CHECK(blurred_front.at(30, 32, 0) > 0.05);   // 2 px left of the square: covered by its blur
+  CHECK(blurred_front.at(5, 5, 1) == 1.0f);    // far from it: the sharp background untouched
+  CHECK(blurred_front.at(5, 5, 0) == 0.0f);
+}
+
+TEST_CASE("dof gives finite output at the extremes of depth and focus") {
+  const io::ImageF color = test::random_image(W, H, 4, 47);
+  io::ImageF z = io::ImageF::filled(W, H, 1, 500.0f);
+  const float inf = std::numeric_limits<float>::infinity();
+  for (uint32_t x = 0; x < W; ++x) {
+    z.at(x, 0, 0) = 0.0f;
+    z.at(x, 1, 0) = inf;
+    z.at(x, 2, 0) = std::nanf("");
+    z.at(x, 3, 0) = -5.0f;
+    z.at(x, 4, 0) = 1e-3f;
+  }
+  for (const std::string params : {"focus_mm: 600", "focus_mm: 1000000000000", "pupil_mm: 20, focus_mm: 1"}) {
+    const io::ImageF out = run(params, color, z);
+    size_t bad = 0;
+    for (float v : out.data) bad += !std::isfinite(v);
+    INFO(params << ": " << bad << " non-finite values");
+    CHECK(bad == 0);
+  }
+}
+
+TEST_CASE("dof reads a reversed-Z d32 depth buffer from the raster pass with every mapping") {
+  for (const std::string mapping : {"reversed", "standard", "reversed_infinite"}) {
+    const std::string g = "vrgraph: 1\ndisplay: monitor_27in_1080p_800mm\nscene: {preset: ee267, tessellation: 4, backdrop: true}\n"
+                          "passes:\n  - {name: r, type: raster, out: {color: c, depth: z}, params: {size: [160, 90], depth: " +
+                          mapping + "}}\n  - {name: d, type: dof, in: {color: c, depth: z}, out: {dst: out}, "
+                          "params: {depth_mapping: " + mapping + ", pupil_mm: 8}}\noutputs: [out, c]\n";
+    const auto out = test::run_graph(g);
+    size_t bad = 0, changed = 0;
+    for (size_t i = 0; i < out.at("out").data.size(); ++i) {
+      bad += !std::isfinite(out.at("out").data[i]);
+      changed += out.at("out").data[i] != out.at("c").data[i];
+    }
+    INFO(mapping << ": " << changed << " values changed by the blur");
+    CHECK(bad == 0);
+    CHECK(changed > 100);  // the backdrop at 1100 mm is out of focus when focused on the front teapot
+  }
+}
