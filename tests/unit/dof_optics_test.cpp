@@ -55,6 +55,6 @@ TEST_CASE("linear depth from each mapping at near 1 mm and far 1e9 mm matches th
 TEST_CASE("euclidean distance grows with the pixel's angle off the axis") {
   const Frustum f{-100, 100, -50, 50, 100};  // 90 x 53 degrees
   CHECK(euclidean_distance_mm(500, f, 99.5, 49.5, 200, 100) == Approx(500.0));  // the centre pixel: on axis
-  // The top-left pixel centre at (0.5, 0.5): x = -99, y = 49 on the near plane at 100 mm.
-  CHECK(euclidean_distance_mm(500, f, 0, 0, 200, 100) == Approx(500 * std::sqrt(1 + 0.99 * 0.99 + 0.49 * 0.49)));
+  // The top-left pixel centre at (0.5, 0.5): x = -99.5, y = 49.5 on the near plane at 100 mm.
+  CHECK(euclidean_distance_mm(500, f, 0, 0, 200, 100) == Approx(500 * std::sqrt(1 + 0.995 * 0.995 + 0.495 * 0.495)));
 }
