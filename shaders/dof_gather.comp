@@ -11,6 +11,10 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1, IN_FORMAT) uniform readonly image2D color;
 layout(set = 0, binding = 2, r32f) uniform readonly image2D near_tiles;
 layout(set = 0, binding = 3) uniform writeonly image2D dst;
+layout(set = 0, binding = 4, r32f) uniform readonly image2D distances;  // from the tiles step
+// Spiral offsets in pixels for a unit radius (xy), precomputed on the CPU: tap i at angle 2.39996·i (the golden
+// angle) and radius sqrt((i + 0.5)/N), so the taps cover the disc evenly.
+layout(set = 0, binding = 5, std140) uniform Spiral { vec4 unit_offset[1024]; } spiral;
 
 float weight(float c) { const float r = max(c, 0.5); return 1.0 / (3.14159265 * r * r); }
 
@@ -25,7 +29,7 @@ void main() {
     return;
   }
   const float inv_focus = inverse_focus(size);
-  const float z0 = distance_at(p, size);
+  const float z0 = imageLoad(distances, p).r;
   const float c0 = coc_px(z0, inv_focus);
   vec4 sum = centre * weight(c0);
   float total = weight(c0);
@@ -33,9 +37,8 @@ void main() {
   const int count = pc.taps > 0 ? pc.taps : (2 * r + 1) * (2 * r + 1);
   for (int i = 0; i < count; ++i) {
     ivec2 o;
-    if (pc.taps > 0) {  // golden-angle spiral, radius growing as sqrt so taps cover the disc evenly
-      const float a = 2.39996323 * float(i), rad = reach * sqrt((float(i) + 0.5) / float(pc.taps));
-      o = ivec2(round(vec2(cos(a), sin(a)) * rad));
+    if (pc.taps > 0) {
+      o = ivec2(round(spiral.unit_offset[i].xy * reach));
     } else {
       o = ivec2(i % (2 * r + 1), i / (2 * r + 1)) - r;
     }
@@ -44,7 +47,7 @@ void main() {
     if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
     const float d = length(vec2(o));
     if (d > reach + 0.5) continue;
-    const float zq = distance_at(q, size);
+    const float zq = imageLoad(distances, q).r;
     const float cq = coc_px(zq, inv_focus);
     const float reach_q = zq > z0 ? min(cq, c0) : cq;
     const float coverage = clamp(reach_q - d + 0.5, 0.0, 1.0);

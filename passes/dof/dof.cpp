@@ -8,6 +8,7 @@
 // the angular form of optics/dof.hpp, seen on the display profile's screen (its pixel pitch and distance; for a
 // headset the magnified pixel on the virtual image).
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <optional>
 
@@ -85,21 +86,33 @@ class DofKernel final : public PassKernel {
     k.gpu.name(sampler_, VK_OBJECT_TYPE_SAMPLER, k.name("depth sampler"));
 
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    tiles_.emplace(k.gpu, "dof_tiles", std::vector<VkDescriptorType>{sampled, storage}, uint32_t(sizeof u),
+    tiles_.emplace(k.gpu, "dof_tiles", std::vector<VkDescriptorType>{sampled, storage, storage}, uint32_t(sizeof u),
                    std::vector<gpu::SpecConstant>{}, k.name("tiles"));
     tiles_->bind_sampled_image(0, k.image("depth"), sampler_);
     tiles_->bind_storage_image(1, k.image("tiles"));
+    tiles_->bind_storage_image(2, k.image("distances"));
     dilate_.emplace(k.gpu, "dof_dilate", std::vector<VkDescriptorType>{storage, storage}, 0u,
                     std::vector<gpu::SpecConstant>{}, k.name("dilate"));
     dilate_->bind_storage_image(0, k.image("tiles"));
     dilate_->bind_storage_image(1, k.image("near_tiles"));
+    spiral_.emplace(k.gpu, 1024 * 16, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, k.name("spiral"));
+    std::vector<float> offsets(4096, 0.0f);
+    for (int i = 0; i < u.taps; ++i) {
+      const double a = 2.399963229728653 * i, r = std::sqrt((i + 0.5) / u.taps);  // golden angle π(3 − √5)
+      offsets[size_t(4 * i)] = float(r * std::cos(a));
+      offsets[size_t(4 * i + 1)] = float(r * std::sin(a));
+    }
+    std::memcpy(spiral_->mapped(), offsets.data(), offsets.size() * sizeof(float));
+    const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     gather_.emplace(k.gpu, shader_for("dof_gather", k.resource("color").format),
-                    std::vector<VkDescriptorType>{sampled, storage, storage, storage}, uint32_t(sizeof u),
-                    std::vector<gpu::SpecConstant>{}, k.name("gather"));
+                    std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, uniform},
+                    uint32_t(sizeof u), std::vector<gpu::SpecConstant>{}, k.name("gather"));
     gather_->bind_sampled_image(0, k.image("depth"), sampler_);
     gather_->bind_storage_image(1, k.image("color"));
     gather_->bind_storage_image(2, k.image("near_tiles"));
     gather_->bind_storage_image(3, k.image("dst"));
+    gather_->bind_storage_image(4, k.image("distances"));
+    gather_->bind_uniform_buffer(5, *spiral_);
     size_ = size;
   }
 
@@ -116,6 +129,7 @@ class DofKernel final : public PassKernel {
   VkDevice device_ = VK_NULL_HANDLE;
   VkSampler sampler_ = VK_NULL_HANDLE;
   std::optional<gpu::ComputeKernel> tiles_, dilate_, gather_;
+  std::optional<gpu::Buffer> spiral_;
 };
 
 }  // namespace
@@ -157,14 +171,17 @@ PassType dof_pass() {
   };
   s.scratch = [](const ShapeQuery& q) {
     const Extent t = tiles_of(q.inputs.at("color").size);
-    return std::vector<ScratchSpec>{{"tiles", {Format::r32f, t}}, {"near_tiles", {Format::r32f, t}}};
+    return std::vector<ScratchSpec>{{"tiles", {Format::r32f, t}},
+                                    {"near_tiles", {Format::r32f, t}},
+                                    {"distances", {Format::r32f, q.inputs.at("color").size}}};
   };
   s.steps = [](const ShapeQuery&) {
     return std::vector<StepSpec>{
-        {"tiles", {{"depth", Use::sampled_read}, {"tiles", Use::storage_write}}},
+        {"tiles", {{"depth", Use::sampled_read}, {"tiles", Use::storage_write}, {"distances", Use::storage_write}}},
         {"dilate", {{"tiles", Use::storage_read}, {"near_tiles", Use::storage_write}}},
         {"gather",
-         {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"near_tiles", Use::storage_read}, {"dst", Use::storage_write}}}};
+         {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"near_tiles", Use::storage_read},
+          {"distances", Use::storage_read}, {"dst", Use::storage_write}}}};
   };
   return {s, [] { return std::make_unique<DofKernel>(); }};
 }
