@@ -18,16 +18,7 @@ layout(set = 0, binding = 5, std140) uniform Spiral { vec4 unit_offset[1024]; } 
 
 float weight(float c) { const float r = max(c, 0.5); return 1.0 / (3.14159265 * r * r); }
 
-void main() {
-  const ivec2 size = imageSize(dst);
-  const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(p, size))) return;
-  const float reach = imageLoad(near_tiles, p / 16).r;
-  const vec4 centre = imageLoad(color, p);
-  if (reach < 0.5) {
-    imageStore(dst, p, centre);
-    return;
-  }
+vec4 gather(ivec2 p, ivec2 size, float reach, vec4 centre) {
   const float inv_focus = inverse_focus(size);
   const float z0 = imageLoad(distances, p).r;
   const float c0 = coc_px(z0, inv_focus);
@@ -56,5 +47,20 @@ void main() {
     sum += imageLoad(color, q) * w;
     total += w;
   }
-  imageStore(dst, p, sum / total);
+  return sum / total;
+}
+
+void main() {
+  const ivec2 size = imageSize(dst);
+  const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(p, size))) return;
+  const float reach = imageLoad(near_tiles, p / 16).r;
+  const vec4 centre = imageLoad(color, p);
+  // An if/else rather than an early return: lavapipe skips a branch no lane takes, but runs code after a partial
+  // return with its lanes masked off.
+  if (reach < 0.5) {
+    imageStore(dst, p, centre);
+  } else {
+    imageStore(dst, p, gather(p, size, reach, centre));
+  }
 }
