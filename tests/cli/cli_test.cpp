@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -284,4 +285,37 @@ TEST_CASE("foveabench rejects bad arguments with exit 2") {
   const Result r = foveabench("--display nowhere --no-measure --m 0.02");
   CHECK(r.status == 2);
   CHECK(r.out.find("unknown display profile 'nowhere'") != std::string::npos);
+}
+
+TEST_CASE("tradeoff measures settings against a reference and more spiral taps err less") {
+  const fs::path dir = temp_dir("tradeoff");
+  write_text(dir / "g.yaml", "vrgraph: 1\ndisplay: guenter_1080p_590mm\ninputs: {color: {channels: rgba, size: [64, 48]}, z: z}\npasses:\n"
+                             "  - {name: d, type: dof, in: {color: color, depth: z}, out: {dst: out}, "
+                             "params: {focus_mm: 600, pupil_mm: 4}}\noutputs: [out]\n");
+  io::ImageF z = io::ImageF::filled(64, 48, 1, 1200.0f);
+  for (uint32_t x = 0; x < 32; ++x)
+    for (uint32_t y = 0; y < 48; ++y) z.at(x, y, 0) = 300.0f;
+  io::write_exr((dir / "z.exr").string(), z);
+  const Result r = vrgraph("tradeoff " + (dir / "g.yaml").string() + " --input z=" + (dir / "z.exr").string() +
+                           " --pass d --reference samples=disc --setting samples=spiral,taps=4 --setting "
+                           "samples=spiral,taps=64 --frames 1 --warmup 0 --csv " + (dir / "t.csv").string());
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  std::ifstream csv(dir / "t.csv");
+  std::string header, ref, few, many;
+  std::getline(csv, header);
+  std::getline(csv, ref);
+  std::getline(csv, few);
+  std::getline(csv, many);
+  CHECK(ref.find(",0.000000,0.0000000,inf") != std::string::npos);  // the reference against itself
+  auto mean_abs = [](const std::string& line) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string x;
+    while (std::getline(ss, x, ',')) f.push_back(x);
+    return std::stod(f[f.size() - 2]);
+  };
+  CHECK(mean_abs(many) < mean_abs(few));
+  CHECK(vrgraph("tradeoff " + (dir / "g.yaml").string() + " --pass nope --reference samples=disc --setting taps=4")
+            .status == 2);
 }

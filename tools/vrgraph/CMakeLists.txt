@@ -6,6 +6,7 @@ add_executable(vrgraph
   cmd_bench.cpp
   cmd_passes.cpp
   cmd_optics.cpp
+  cmd_tradeoff.cpp
 )
 target_link_libraries(vrgraph PRIVATE vrg_executor vrg_passes vrg_io CLI11::CLI11)
 target_compile_definitions(vrgraph PRIVATE VRGRAPH_CONFIG_DIR="${VRGRAPH_CONFIG_DIR}")

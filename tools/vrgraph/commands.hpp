@@ -21,7 +21,18 @@ struct RunArgs {
   bool json = false;
 };
 
+struct TradeoffArgs {
+  GraphArgs graph;
+  std::string pass;
+  std::string reference;              // K=V[,K=V]: the exact setting the others are compared with
+  std::vector<std::string> settings;  // each K=V[,K=V]
+  int frames = 5, warmup = 1;
+  std::string device = "auto";
+  std::string csv, plot;
+};
+
 int cmd_check(const GraphArgs& args, bool json);
+int cmd_tradeoff(const TradeoffArgs& args);
 int cmd_run(const RunArgs& args);
 int cmd_bench(const RunArgs& args);
 int cmd_passes(bool json, bool markdown);

@@ -65,6 +65,24 @@ int main(int argc, char** argv) {
   bench->add_flag("--wall-clock", bench_args.wall_clock,
                   "time every step by submit-to-fence wall clock instead of GPU timestamps (each step submitted alone)");
 
+  tool::TradeoffArgs trade;
+  CLI::App* tradeoff = app.add_subcommand(
+      "tradeoff", "time and error of a pass's quality settings against a reference setting (speed/accuracy trade)");
+  add_graph_options(tradeoff, trade.graph);
+  tradeoff->add_option("--input", trade.graph.inputs, "bind a graph input to an EXR file (else white noise)")
+      ->type_name("NAME=FILE");
+  tradeoff->add_option("--pass", trade.pass, "the pass whose parameters vary")->required();
+  tradeoff->add_option("--reference", trade.reference, "the exact setting, K=V[,K=V] (for example samples=disc)")
+      ->required();
+  tradeoff->add_option("--setting", trade.settings, "a setting to measure, K=V[,K=V]; repeat for several")
+      ->required()->type_name("K=V[,K=V]");
+  tradeoff->add_option("--frames", trade.frames, "timed frames per setting")->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  tradeoff->add_option("--warmup", trade.warmup, "untimed frames first")->check(CLI::Range(0, 1000))->capture_default_str();
+  tradeoff->add_option("--device", trade.device, "auto, cpu, gpu or a device index")->capture_default_str();
+  tradeoff->add_option("--csv", trade.csv, "write the table as CSV");
+  tradeoff->add_option("--plot", trade.plot, "write error against time as SVG");
+
   bool passes_json = false;
   CLI::App* passes = app.add_subcommand("passes", "list pass types, their slots and parameter schemas");
   bool passes_markdown = false;
@@ -94,6 +112,7 @@ int main(int argc, char** argv) {
     if (*check) return tool::cmd_check(check_args, check_json);
     if (*run) return tool::cmd_run(run_args);
     if (*bench) return tool::cmd_bench(bench_args);
+    if (*tradeoff) return tool::cmd_tradeoff(trade);
     if (*passes) return tool::cmd_passes(passes_json, passes_markdown);
     if (*optics) return tool::cmd_optics(optics_profile, optics_sets, optics_json, graph::default_config_dirs());
   } catch (const InputError& e) {
