@@ -8,6 +8,7 @@ add_library(vrg_gpu STATIC
   device_select.cpp
   formats.cpp
   graphics_pipeline.cpp
+  pipeline_layout.cpp
   resources.cpp
 )
 target_link_libraries(vrg_gpu PUBLIC vrg_core vrg_shaders Vulkan::Vulkan)

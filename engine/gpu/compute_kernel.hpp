@@ -3,22 +3,14 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
 #include <string_view>
 #include <vector>
 
 #include <vulkan/vulkan.h>
 
+#include "gpu/pipeline_layout.hpp"
+
 namespace vrg::gpu {
-
-class Context;
-class Image;
-class Buffer;
-
-struct SpecConstant {
-  uint32_t id;
-  int32_t value;
-};
 
 class ComputeKernel {
  public:
@@ -29,21 +21,19 @@ class ComputeKernel {
   ComputeKernel(const ComputeKernel&) = delete;
   ComputeKernel& operator=(const ComputeKernel&) = delete;
 
-  void bind_storage_image(uint32_t binding, const Image& image);  // used in layout GENERAL
-  void bind_sampled_image(uint32_t binding, const Image& image, VkSampler sampler);  // SHADER_READ_ONLY
-  void bind_uniform_buffer(uint32_t binding, const Buffer& buffer);
+  void bind_storage_image(uint32_t binding, const Image& image) { set_.write_storage_image(binding, image); }
+  void bind_sampled_image(uint32_t binding, const Image& image, VkSampler sampler) {
+    set_.write_sampled_image(binding, image, sampler);
+  }
+  void bind_uniform_buffer(uint32_t binding, const Buffer& buffer) { set_.write_uniform_buffer(binding, buffer); }
 
   void dispatch(VkCommandBuffer cmd, uint32_t groups_x, uint32_t groups_y, const void* push = nullptr) const;
 
  private:
   Context& ctx_;
-  uint32_t push_bytes_ = 0;
+  DescriptorBinding set_;
   VkShaderModule module_ = VK_NULL_HANDLE;
-  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
 };
 
 }  // namespace vrg::gpu

@@ -9,7 +9,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "gpu/compute_kernel.hpp"
+#include "gpu/pipeline_layout.hpp"
 
 namespace vrg::gpu {
 
@@ -35,20 +35,16 @@ class GraphicsPipeline {
   GraphicsPipeline(const GraphicsPipeline&) = delete;
   GraphicsPipeline& operator=(const GraphicsPipeline&) = delete;
 
-  void bind_uniform_buffer(uint32_t binding, const Buffer& buffer);
+  void bind_uniform_buffer(uint32_t binding, const Buffer& buffer) { set_.write_uniform_buffer(binding, buffer); }
   // Binds the pipeline and its descriptor set, and sets a full-image viewport and scissor.
   void bind(VkCommandBuffer cmd, uint32_t width, uint32_t height) const;
-  void push(VkCommandBuffer cmd, const void* data) const;
+  void push(VkCommandBuffer cmd, const void* data) const { set_.push(cmd, data); }
 
  private:
   Context& ctx_;
-  uint32_t push_bytes_ = 0;
+  DescriptorBinding set_;
   VkShaderModule vs_ = VK_NULL_HANDLE, fs_ = VK_NULL_HANDLE;
-  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
 };
 
 }  // namespace vrg::gpu

@@ -1,0 +1,64 @@
+// What compute kernels and graphics pipelines share: shader modules from the build-time SPIR-V table, one
+// descriptor set with its layout and pool, the pipeline layout with an optional push-constant range, and
+// specialization constants.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace vrg::gpu {
+
+class Context;
+class Buffer;
+class Image;
+
+struct SpecConstant {
+  uint32_t id;
+  int32_t value;
+};
+
+VkShaderModule create_shader_module(Context& ctx, std::string_view shader, const std::string& label);
+
+// Specialization info for int32 constants; keeps the storage the VkSpecializationInfo points into.
+class Specialization {
+ public:
+  explicit Specialization(const std::vector<SpecConstant>& spec);
+  const VkSpecializationInfo* info() const { return entries_.empty() ? nullptr : &info_; }
+
+ private:
+  std::vector<VkSpecializationMapEntry> entries_;
+  std::vector<int32_t> values_;
+  VkSpecializationInfo info_{};
+};
+
+// Set 0 of a pipeline: bindings 0..n-1 of the given types, one descriptor each, visible to `stages`.
+class DescriptorBinding {
+ public:
+  DescriptorBinding(Context& ctx, const std::vector<VkDescriptorType>& bindings, VkShaderStageFlags stages,
+                    uint32_t push_constant_bytes, const std::string& label);
+  ~DescriptorBinding();
+  DescriptorBinding(const DescriptorBinding&) = delete;
+  DescriptorBinding& operator=(const DescriptorBinding&) = delete;
+
+  VkPipelineLayout pipeline_layout() const { return layout_; }
+  void write_storage_image(uint32_t binding, const Image& image);  // used in layout GENERAL
+  void write_sampled_image(uint32_t binding, const Image& image, VkSampler sampler);  // SHADER_READ_ONLY
+  void write_uniform_buffer(uint32_t binding, const Buffer& buffer);
+  void bind(VkCommandBuffer cmd, VkPipelineBindPoint point) const;
+  void push(VkCommandBuffer cmd, const void* data) const;  // all push_constant_bytes of `data`
+
+ private:
+  Context& ctx_;
+  VkShaderStageFlags stages_;
+  uint32_t push_bytes_;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+};
+
+}  // namespace vrg::gpu
