@@ -13,6 +13,7 @@ add_executable(vrg_unit_tests
   unit/loader_test.cpp
   unit/optics_test.cpp
   unit/profile_test.cpp
+  unit/robustness_test.cpp
   unit/scene_test.cpp
   unit/support_test.cpp
 )
