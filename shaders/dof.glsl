@@ -13,7 +13,7 @@ layout(push_constant) uniform DofPush {
   float max_radius_px;
   ivec2 focus_px;      // >= 0: focus on the depth under this pixel (the gaze point)
   int taps;            // 0: every pixel of the disc; N: a golden-angle spiral of N taps
-  int pad;
+  int tile_px;         // pixels per near_tiles texel at this resolution (16, or 8 at half resolution)
 } pc;
 
 // Closed forms of optics/depth.cpp; NaN, Inf, depth 0 (reversed: infinitely far) all come out as +inf = far.
@@ -36,8 +36,11 @@ float distance_at(ivec2 p, ivec2 size) {
   return z * sqrt(1.0 + x * x + y * y);
 }
 
-float inverse_focus(ivec2 size) {
+// 1/d_f: the focus_mm given, or the distance under the gaze pixel (full-resolution coordinates, whatever the
+// resolution of the shader's own image: `unused_size` is kept for the callers' symmetry).
+float inverse_focus(ivec2 unused_size) {
   if (pc.focus_px.x < 0) return pc.inv_focus;
+  const ivec2 size = textureSize(depth_tex, 0);
   const float z = distance_at(clamp(pc.focus_px, ivec2(0), size - 1), size);
   return isinf(z) ? 0.0 : 1.0 / z;
 }

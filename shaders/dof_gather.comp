@@ -54,7 +54,8 @@ void main() {
   const ivec2 size = imageSize(dst);
   const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(p, size))) return;
-  const float reach = imageLoad(near_tiles, p / 16).r;
+  // Tiles hold full-resolution radii; at half resolution (tile_px 8) a radius is half as many pixels.
+  const float reach = imageLoad(near_tiles, p / pc.tile_px).r * (float(pc.tile_px) / 16.0);
   const vec4 centre = imageLoad(color, p);
   // An if/else rather than an early return: lavapipe skips a branch no lane takes, but runs code after a partial
   // return with its lanes masked off.

@@ -37,7 +37,7 @@ struct DofPush {  // shaders/dof.glsl
   int32_t mapping, euclidean;
   float pupil_mm, inv_focus, px_per_radian, max_radius_px;
   int32_t focus_px[2];
-  int32_t taps, pad;
+  int32_t taps, tile_px;
 };
 static_assert(sizeof(DofPush) == 64);
 
@@ -64,6 +64,8 @@ class DofKernel final : public PassKernel {
     u.px_per_radian = float(0.5 * view.distance_mm / view.pitch_mm);
     u.max_radius_px = float(p.integer("max_radius_px"));
     u.taps = p.choice("samples") == "disc" ? 0 : int32_t(p.integer("taps"));
+    u.tile_px = int32_t(kTile);
+    half_ = p.flag("half_res");
     if (p.has("focus_mm")) {
       u.focus_px[0] = u.focus_px[1] = -1;
       u.inv_focus = std::isfinite(p.number("focus_mm")) ? float(1.0 / p.number("focus_mm")) : 0.0f;
@@ -104,15 +106,39 @@ class DofKernel final : public PassKernel {
     }
     std::memcpy(spiral_->mapped(), offsets.data(), offsets.size() * sizeof(float));
     const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    gather_.emplace(k.gpu, shader_for("dof_gather", k.resource("color").format),
+    const Format color_format = k.resource("color").format;
+    // At half resolution the gather reads the half-size images, in half-size pixels.
+    const Format gathered = half_ ? Format::rgba16f : color_format;
+    gather_.emplace(k.gpu, shader_for("dof_gather", gathered),
                     std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, uniform},
                     uint32_t(sizeof u), std::vector<gpu::SpecConstant>{}, k.name("gather"));
     gather_->bind_sampled_image(0, k.image("depth"), sampler_);
-    gather_->bind_storage_image(1, k.image("color"));
+    gather_->bind_storage_image(1, k.image(half_ ? "half_color" : "color"));
     gather_->bind_storage_image(2, k.image("near_tiles"));
-    gather_->bind_storage_image(3, k.image("dst"));
-    gather_->bind_storage_image(4, k.image("distances"));
+    gather_->bind_storage_image(3, k.image(half_ ? "half_dof" : "dst"));
+    gather_->bind_storage_image(4, k.image(half_ ? "half_distances" : "distances"));
     gather_->bind_uniform_buffer(5, *spiral_);
+    if (half_) {
+      half_push_ = u;
+      half_push_.px_per_radian *= 0.5f;
+      half_push_.max_radius_px *= 0.5f;
+      half_push_.tile_px = int32_t(kTile / 2);
+      downsample_.emplace(k.gpu, shader_for("dof_half", color_format), std::vector<VkDescriptorType>(4, storage), 0u,
+                          std::vector<gpu::SpecConstant>{}, k.name("half"));
+      downsample_->bind_storage_image(0, k.image("color"));
+      downsample_->bind_storage_image(1, k.image("distances"));
+      downsample_->bind_storage_image(2, k.image("half_color"));
+      downsample_->bind_storage_image(3, k.image("half_distances"));
+      upsample_.emplace(k.gpu, shader_for("dof_upsample", color_format),
+                        std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage}, uint32_t(sizeof u),
+                        std::vector<gpu::SpecConstant>{}, k.name("upsample"));
+      upsample_->bind_sampled_image(0, k.image("depth"), sampler_);
+      upsample_->bind_storage_image(1, k.image("color"));
+      upsample_->bind_storage_image(2, k.image("half_dof"));
+      upsample_->bind_storage_image(3, k.image("distances"));
+      upsample_->bind_storage_image(4, k.image("dst"));
+      half_size_ = k.resource("half_color").size;
+    }
     size_ = size;
   }
 
@@ -120,15 +146,22 @@ class DofKernel final : public PassKernel {
     const Extent t = tiles_of(size_);
     if (step == 0) tiles_->dispatch(cmd, groups(t.width, 8), groups(t.height, 8), &push_);
     if (step == 1) dilate_->dispatch(cmd, groups(t.width, 8), groups(t.height, 8));
-    if (step == 2) gather_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+    if (!half_) {
+      if (step == 2) gather_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+      return;
+    }
+    if (step == 2) downsample_->dispatch(cmd, groups(half_size_.width, 8), groups(half_size_.height, 8));
+    if (step == 3) gather_->dispatch(cmd, groups(half_size_.width, 8), groups(half_size_.height, 8), &half_push_);
+    if (step == 4) upsample_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
   }
 
  private:
-  DofPush push_{};
-  Extent size_{};
+  DofPush push_{}, half_push_{};
+  Extent size_{}, half_size_{};
+  bool half_ = false;
   VkDevice device_ = VK_NULL_HANDLE;
   VkSampler sampler_ = VK_NULL_HANDLE;
-  std::optional<gpu::ComputeKernel> tiles_, dilate_, gather_;
+  std::optional<gpu::ComputeKernel> tiles_, dilate_, gather_, downsample_, upsample_;
   std::optional<gpu::Buffer> spiral_;
 };
 
@@ -158,6 +191,8 @@ PassType dof_pass() {
        "how a d32 depth buffer was written", {"reversed", "standard", "reversed_infinite"}},
       {"near_mm", ParamType::number, "mm", 1e-6, 1e12, std::nullopt, "the scene camera's", "near plane of the depth buffer"},
       {"far_mm", ParamType::number, "mm", 1e-6, 1e15, std::nullopt, "the scene camera's", "far plane of the depth buffer"},
+      {"half_res", ParamType::boolean, "", 0, 1, ParamValue{false}, "",
+       "gather at half resolution (2x2 box, nearest distance), then upsample where out of focus"},
       {"eye", ParamType::choice, "", 0, 0, ParamValue{std::string("mono")}, "",
        "the eye whose frustum gives Euclidean distances", {"mono", "left", "right"}},
   };
@@ -170,18 +205,35 @@ PassType dof_pass() {
     return errors;
   };
   s.scratch = [](const ShapeQuery& q) {
-    const Extent t = tiles_of(q.inputs.at("color").size);
-    return std::vector<ScratchSpec>{{"tiles", {Format::r32f, t}},
-                                    {"near_tiles", {Format::r32f, t}},
-                                    {"distances", {Format::r32f, q.inputs.at("color").size}}};
+    const Extent size = q.inputs.at("color").size, t = tiles_of(size);
+    std::vector<ScratchSpec> out{{"tiles", {Format::r32f, t}}, {"near_tiles", {Format::r32f, t}},
+                                 {"distances", {Format::r32f, size}}};
+    if (q.params.flag("half_res")) {
+      const Extent h{groups(size.width, 2), groups(size.height, 2)};
+      out.push_back({"half_color", {Format::rgba16f, h}});
+      out.push_back({"half_distances", {Format::r32f, h}});
+      out.push_back({"half_dof", {Format::rgba16f, h}});
+    }
+    return out;
   };
-  s.steps = [](const ShapeQuery&) {
-    return std::vector<StepSpec>{
+  s.steps = [](const ShapeQuery& q) {
+    std::vector<StepSpec> steps{
         {"tiles", {{"depth", Use::sampled_read}, {"tiles", Use::storage_write}, {"distances", Use::storage_write}}},
-        {"dilate", {{"tiles", Use::storage_read}, {"near_tiles", Use::storage_write}}},
-        {"gather",
-         {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"near_tiles", Use::storage_read},
-          {"distances", Use::storage_read}, {"dst", Use::storage_write}}}};
+        {"dilate", {{"tiles", Use::storage_read}, {"near_tiles", Use::storage_write}}}};
+    if (!q.params.flag("half_res")) {
+      steps.push_back({"gather",
+                       {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"near_tiles", Use::storage_read},
+                        {"distances", Use::storage_read}, {"dst", Use::storage_write}}});
+      return steps;
+    }
+    steps.push_back({"half", {{"color", Use::storage_read}, {"distances", Use::storage_read},
+                              {"half_color", Use::storage_write}, {"half_distances", Use::storage_write}}});
+    steps.push_back({"gather", {{"depth", Use::sampled_read}, {"half_color", Use::storage_read},
+                                {"near_tiles", Use::storage_read}, {"half_distances", Use::storage_read},
+                                {"half_dof", Use::storage_write}}});
+    steps.push_back({"upsample", {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"half_dof", Use::storage_read},
+                                  {"distances", Use::storage_read}, {"dst", Use::storage_write}}});
+    return steps;
   };
   return {s, [] { return std::make_unique<DofKernel>(); }};
 }

@@ -151,3 +151,31 @@ TEST_CASE("dof reads a reversed-Z d32 depth buffer from the raster pass with eve
     CHECK(changed > 100);  // the backdrop at 1100 mm is out of focus when focused on the front teapot
   }
 }
+
+TEST_CASE("dof at half resolution stays sharp in focus and approximates the full-resolution blur") {
+  const io::ImageF color = test::random_image(W, H, 4, 53);
+  io::ImageF z = io::ImageF::filled(W, H, 1, 600.0f);
+  CHECK(run("focus_mm: 600, pupil_mm: 4, half_res: true", color, z).data == color.data);  // in focus: the input
+  // Left half in focus, right half a far plane blurred by about 7 px: half resolution against full.
+  for (uint32_t y = 0; y < H; ++y)
+    for (uint32_t x = W / 2; x < W; ++x) z.at(x, y, 0) = 3000.0f;
+  const io::ImageF full = run("focus_mm: 600, pupil_mm: 4", color, z);
+  const io::ImageF half = run("focus_mm: 600, pupil_mm: 4, half_res: true", color, z);
+  double sum = 0, in_focus_max = 0;
+  size_t n = 0;
+  for (uint32_t y = 0; y < H; ++y)
+    for (uint32_t x = 0; x < W; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double e = std::fabs(full.at(x, y, c) - half.at(x, y, c));
+        if (x < W / 2 - 12) in_focus_max = std::max(in_focus_max, e);  // away from the blurred half's reach
+        if (x >= W / 2 + 12) {
+          sum += e;
+          ++n;
+        }
+      }
+  INFO("half against full: in focus max " << in_focus_max << ", blurred mean abs " << sum / double(n));
+  // Half resolution copies in-focus pixels exactly; the full-resolution gather normalises (c·w)/w for an in-focus
+  // pixel next to a blurred tile, which can round one rgba16f step away.
+  CHECK(in_focus_max <= 1.0 / 2048);
+  CHECK(sum / double(n) < 0.02);  // white noise blurred over ~150 pixels: both are near 0.5 with small residuals
+}
