@@ -38,12 +38,19 @@ float distance_at(ivec2 p, ivec2 size) {
 
 // 1/d_f: the focus_mm given, or the distance under the gaze pixel (full-resolution coordinates, whatever the
 // resolution of the shader's own image: `unused_size` is kept for the callers' symmetry).
-float inverse_focus(ivec2 unused_size) {
+// 1/d_f for this frame: the focus_mm given, or the distance under the gaze pixel (full-resolution coordinates).
+float target_inverse_focus() {
   if (pc.focus_px.x < 0) return pc.inv_focus;
   const ivec2 size = textureSize(depth_tex, 0);
   const float z = distance_at(clamp(pc.focus_px, ivec2(0), size - 1), size);
   return isinf(z) ? 0.0 : 1.0 / z;
 }
+
+#ifdef FOCUS_BINDING
+// The focus the frame uses, after temporal smoothing (dof_focus.comp writes it into a 1x1 history image).
+layout(set = 0, binding = FOCUS_BINDING, r32f) uniform readonly image2D focus_image;
+float inverse_focus(ivec2 unused_size) { return imageLoad(focus_image, ivec2(0)).r; }
+#endif
 
 // Radius in pixels of the blur disc of a point at distance z (0.5·A·|1/z − 1/d_f|·screen/p), capped.
 float coc_px(float z, float inv_focus) {

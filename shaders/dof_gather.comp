@@ -6,6 +6,7 @@
 // sharp foreground never takes in the blurred background behind it, while a blurred foreground spreads over a
 // sharp background. Tiles whose neighbourhood is in focus (max CoC < 0.5 px) are copied.
 #include "common.glsl"
+#define FOCUS_BINDING 6
 #include "dof.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1, IN_FORMAT) uniform readonly image2D color;

@@ -5,6 +5,7 @@
 // distance (mm, +inf for far) as r32f, so the gather reads distances with imageLoad instead of a sampled fetch of
 // the depth buffer per tap (on lavapipe a sampled fetch in a compute shader costs several imageLoads).
 #include "common.glsl"
+#define FOCUS_BINDING 3
 #include "dof.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1) uniform writeonly image2D tiles;  // r32f, one texel per 16x16 tile

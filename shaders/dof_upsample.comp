@@ -4,6 +4,7 @@
 // full-resolution input), those above one and a half take the half-resolution gather (bilinear), and a smoothstep
 // blends in between.
 #include "common.glsl"
+#define FOCUS_BINDING 5
 #include "dof.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1, IN_FORMAT) uniform readonly image2D color;

@@ -68,7 +68,9 @@ void simulate_frame(Plan& plan, Tracker& t, bool record) {
     if (record) step.barriers.clear();
     for (const StepResourceUse& u : step.uses) {
       const PlannedResource& r = plan.resources[u.resource];
-      const bool discard = r.kind != ResourceKind::input && r.first_step == s && use_writes(u.use);
+      // A history keeps its content from the previous frame; everything else written first in a frame is new.
+      const bool discard = r.kind != ResourceKind::input && r.kind != ResourceKind::history && r.first_step == s &&
+                           use_writes(u.use);
       Barrier b;
       if (t.access(u.resource, u.use, discard, b) && record) step.barriers.push_back(b);
     }
@@ -98,6 +100,13 @@ void plan_barriers(Plan& plan) {
     Barrier b{r, Layout::transfer_dst, end_of_frame.layout[r], stage_copy, access_transfer_write,
               m.visible_stages ? m.visible_stages : m.read_stages, m.visible_access};
     plan.setup_barriers.push_back(b);
+  }
+  // Histories: once, from UNDEFINED into the layout a frame leaves them in (their content starts undefined).
+  for (int r = 0; r < int(plan.resources.size()); ++r) {
+    if (plan.resources[r].kind != ResourceKind::history || plan.resources[r].first_step < 0) continue;
+    const MemoryState& m = end_of_frame.memory.at(-1 - r);
+    plan.setup_barriers.push_back({r, Layout::undefined, end_of_frame.layout[r], stage_none, access_none,
+                                   m.write_stages | m.read_stages, m.write_access | m.visible_access});
   }
   // Readback: outputs to the copy source layout after the last frame.
   for (const std::string& name : plan.outputs) {

@@ -55,6 +55,9 @@ struct ShapeQuery {
 struct ScratchSpec {
   std::string name;  // unique within the pass; the resource is named "PASS.NAME"
   ImageShape shape;
+  // Kept from one frame to the next (a history, such as a smoothed focus distance): never aliased, never
+  // discarded. Its content is undefined before the first frame has written it.
+  bool persistent = false;
 };
 
 struct StepUse {

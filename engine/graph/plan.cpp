@@ -10,6 +10,7 @@ std::string_view resource_kind_name(ResourceKind k) {
     case ResourceKind::transient: return "transient";
     case ResourceKind::output: return "output";
     case ResourceKind::scratch: return "scratch";
+    case ResourceKind::history: return "history";
   }
   return "?";
 }

@@ -24,7 +24,7 @@ namespace vrg::graph {
 
 struct PassType;
 
-enum class ResourceKind { input, transient, output, scratch };
+enum class ResourceKind { input, transient, output, scratch, history };
 std::string_view resource_kind_name(ResourceKind k);
 
 struct PlannedResource {
@@ -41,7 +41,10 @@ struct PlannedResource {
   uint64_t bytes = 0;           // width * height * bytes per pixel (the executor uses the device's real size)
   unsigned use_mask = 0;        // bit (1 << Use) for each way it is used
   bool uses(Use u) const { return use_mask & (1u << unsigned(u)); }
-  bool external() const { return kind == ResourceKind::input || kind == ResourceKind::output; }
+  // Own memory, never aliased: inputs, outputs and histories (kept across frames).
+  bool external() const {
+    return kind == ResourceKind::input || kind == ResourceKind::output || kind == ResourceKind::history;
+  }
 };
 
 struct Barrier {

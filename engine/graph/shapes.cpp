@@ -225,10 +225,10 @@ void shape_resources(Build& b) {
       for (const ScratchSpec& s : schema.scratch(q)) {
         PlannedResource r;
         r.name = p.desc->name + "." + s.name;
-        r.kind = ResourceKind::scratch;
+        r.kind = s.persistent ? ResourceKind::history : ResourceKind::scratch;
         r.format = s.shape.format;
         r.size = s.shape.size;
-        r.size_source = "scratch of pass '" + p.desc->name + "'";
+        r.size_source = std::string(s.persistent ? "history" : "scratch") + " of pass '" + p.desc->name + "'";
         r.loc = p.desc->loc;
         r.producer = pass_index;
         pp.scratch[s.name] = add_resource(b.plan, r);

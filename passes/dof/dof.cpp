@@ -7,6 +7,7 @@
 // Distances: `distance: axial` (the view depth) or `euclidean` (along the pixel's ray). The circle of confusion is
 // the angular form of optics/dof.hpp, seen on the display profile's screen (its pixel pitch and distance; for a
 // headset the magnified pixel on the virtual image).
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -88,11 +89,20 @@ class DofKernel final : public PassKernel {
     k.gpu.name(sampler_, VK_OBJECT_TYPE_SAMPLER, k.name("depth sampler"));
 
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    tiles_.emplace(k.gpu, "dof_tiles", std::vector<VkDescriptorType>{sampled, storage, storage}, uint32_t(sizeof u),
-                   std::vector<gpu::SpecConstant>{}, k.name("tiles"));
+    // The frame's focus, smoothed over frames in a 1x1 history (shaders/dof_focus.comp); every later step reads it.
+    frame_.emplace(k.gpu, 16, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, k.name("frame"));
+    smoothing_ = float(p.number("focus_smoothing"));
+    focus_.emplace(k.gpu, "dof_focus", std::vector<VkDescriptorType>{sampled, storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+                   uint32_t(sizeof u), std::vector<gpu::SpecConstant>{}, k.name("focus"));
+    focus_->bind_sampled_image(0, k.image("depth"), sampler_);
+    focus_->bind_storage_image(1, k.image("focus"));
+    focus_->bind_uniform_buffer(2, *frame_);
+    tiles_.emplace(k.gpu, "dof_tiles", std::vector<VkDescriptorType>{sampled, storage, storage, storage},
+                   uint32_t(sizeof u), std::vector<gpu::SpecConstant>{}, k.name("tiles"));
     tiles_->bind_sampled_image(0, k.image("depth"), sampler_);
     tiles_->bind_storage_image(1, k.image("tiles"));
     tiles_->bind_storage_image(2, k.image("distances"));
+    tiles_->bind_storage_image(3, k.image("focus"));
     dilate_.emplace(k.gpu, "dof_dilate", std::vector<VkDescriptorType>{storage, storage}, 0u,
                     std::vector<gpu::SpecConstant>{}, k.name("dilate"));
     dilate_->bind_storage_image(0, k.image("tiles"));
@@ -110,7 +120,7 @@ class DofKernel final : public PassKernel {
     // At half resolution the gather reads the half-size images, in half-size pixels.
     const Format gathered = half_ ? Format::rgba16f : color_format;
     gather_.emplace(k.gpu, shader_for("dof_gather", gathered),
-                    std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, uniform},
+                    std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, uniform, storage},
                     uint32_t(sizeof u), std::vector<gpu::SpecConstant>{}, k.name("gather"));
     gather_->bind_sampled_image(0, k.image("depth"), sampler_);
     gather_->bind_storage_image(1, k.image(half_ ? "half_color" : "color"));
@@ -118,6 +128,7 @@ class DofKernel final : public PassKernel {
     gather_->bind_storage_image(3, k.image(half_ ? "half_dof" : "dst"));
     gather_->bind_storage_image(4, k.image(half_ ? "half_distances" : "distances"));
     gather_->bind_uniform_buffer(5, *spiral_);
+    gather_->bind_storage_image(6, k.image("focus"));
     if (half_) {
       half_push_ = u;
       half_push_.px_per_radian *= 0.5f;
@@ -130,19 +141,33 @@ class DofKernel final : public PassKernel {
       downsample_->bind_storage_image(2, k.image("half_color"));
       downsample_->bind_storage_image(3, k.image("half_distances"));
       upsample_.emplace(k.gpu, shader_for("dof_upsample", color_format),
-                        std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage}, uint32_t(sizeof u),
-                        std::vector<gpu::SpecConstant>{}, k.name("upsample"));
+                        std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, storage},
+                        uint32_t(sizeof u), std::vector<gpu::SpecConstant>{}, k.name("upsample"));
       upsample_->bind_sampled_image(0, k.image("depth"), sampler_);
       upsample_->bind_storage_image(1, k.image("color"));
       upsample_->bind_storage_image(2, k.image("half_dof"));
       upsample_->bind_storage_image(3, k.image("distances"));
       upsample_->bind_storage_image(4, k.image("dst"));
+      upsample_->bind_storage_image(5, k.image("focus"));
       half_size_ = k.resource("half_color").size;
     }
     size_ = size;
   }
 
+  void update(const KernelContext&, long long frame) override {
+    const struct {
+      int32_t index;
+      float smoothing;
+    } f{int32_t(std::min<long long>(frame, 1 << 30)), smoothing_};
+    std::memcpy(frame_->mapped(), &f, sizeof f);
+  }
+
   void record(const KernelContext&, VkCommandBuffer cmd, int step) override {
+    if (step == 0) {
+      focus_->dispatch(cmd, 1, 1, &push_);
+      return;
+    }
+    --step;  // the steps below are numbered from tiles on
     const Extent t = tiles_of(size_);
     if (step == 0) tiles_->dispatch(cmd, groups(t.width, 8), groups(t.height, 8), &push_);
     if (step == 1) dilate_->dispatch(cmd, groups(t.width, 8), groups(t.height, 8));
@@ -161,8 +186,9 @@ class DofKernel final : public PassKernel {
   bool half_ = false;
   VkDevice device_ = VK_NULL_HANDLE;
   VkSampler sampler_ = VK_NULL_HANDLE;
-  std::optional<gpu::ComputeKernel> tiles_, dilate_, gather_, downsample_, upsample_;
-  std::optional<gpu::Buffer> spiral_;
+  std::optional<gpu::ComputeKernel> focus_, tiles_, dilate_, gather_, downsample_, upsample_;
+  std::optional<gpu::Buffer> spiral_, frame_;
+  float smoothing_ = 0;
 };
 
 }  // namespace
@@ -191,6 +217,8 @@ PassType dof_pass() {
        "how a d32 depth buffer was written", {"reversed", "standard", "reversed_infinite"}},
       {"near_mm", ParamType::number, "mm", 1e-6, 1e12, std::nullopt, "the scene camera's", "near plane of the depth buffer"},
       {"far_mm", ParamType::number, "mm", 1e-6, 1e15, std::nullopt, "the scene camera's", "far plane of the depth buffer"},
+      {"focus_smoothing", ParamType::number, "", 0, 0.999, ParamValue{0.0}, "",
+       "share of the previous frame's focus kept each frame (1/d_f smoothed exponentially; 0: none)"},
       {"half_res", ParamType::boolean, "", 0, 1, ParamValue{false}, "",
        "gather at half resolution (2x2 box, nearest distance), then upsample where out of focus"},
       {"eye", ParamType::choice, "", 0, 0, ParamValue{std::string("mono")}, "",
@@ -207,7 +235,7 @@ PassType dof_pass() {
   s.scratch = [](const ShapeQuery& q) {
     const Extent size = q.inputs.at("color").size, t = tiles_of(size);
     std::vector<ScratchSpec> out{{"tiles", {Format::r32f, t}}, {"near_tiles", {Format::r32f, t}},
-                                 {"distances", {Format::r32f, size}}};
+                                 {"distances", {Format::r32f, size}}, {"focus", {Format::r32f, {1, 1}}, true}};
     if (q.params.flag("half_res")) {
       const Extent h{groups(size.width, 2), groups(size.height, 2)};
       out.push_back({"half_color", {Format::rgba16f, h}});
@@ -218,21 +246,24 @@ PassType dof_pass() {
   };
   s.steps = [](const ShapeQuery& q) {
     std::vector<StepSpec> steps{
-        {"tiles", {{"depth", Use::sampled_read}, {"tiles", Use::storage_write}, {"distances", Use::storage_write}}},
+        {"focus", {{"depth", Use::sampled_read}, {"focus", Use::storage_read_write}}},
+        {"tiles", {{"depth", Use::sampled_read}, {"focus", Use::storage_read}, {"tiles", Use::storage_write},
+                   {"distances", Use::storage_write}}},
         {"dilate", {{"tiles", Use::storage_read}, {"near_tiles", Use::storage_write}}}};
     if (!q.params.flag("half_res")) {
       steps.push_back({"gather",
                        {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"near_tiles", Use::storage_read},
-                        {"distances", Use::storage_read}, {"dst", Use::storage_write}}});
+                        {"distances", Use::storage_read}, {"focus", Use::storage_read}, {"dst", Use::storage_write}}});
       return steps;
     }
     steps.push_back({"half", {{"color", Use::storage_read}, {"distances", Use::storage_read},
                               {"half_color", Use::storage_write}, {"half_distances", Use::storage_write}}});
     steps.push_back({"gather", {{"depth", Use::sampled_read}, {"half_color", Use::storage_read},
                                 {"near_tiles", Use::storage_read}, {"half_distances", Use::storage_read},
-                                {"half_dof", Use::storage_write}}});
+                                {"focus", Use::storage_read}, {"half_dof", Use::storage_write}}});
     steps.push_back({"upsample", {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"half_dof", Use::storage_read},
-                                  {"distances", Use::storage_read}, {"dst", Use::storage_write}}});
+                                  {"distances", Use::storage_read}, {"focus", Use::storage_read},
+                                  {"dst", Use::storage_write}}});
     return steps;
   };
   return {s, [] { return std::make_unique<DofKernel>(); }};

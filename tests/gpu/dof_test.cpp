@@ -179,3 +179,22 @@ TEST_CASE("dof at half resolution stays sharp in focus and approximates the full
   CHECK(in_focus_max <= 1.0 / 2048);
   CHECK(sum / double(n) < 0.02);  // white noise blurred over ~150 pixels: both are near 0.5 with small residuals
 }
+
+TEST_CASE("dof focus smoothing starts at the gaze depth and holds it for a still image") {
+  const io::ImageF color = test::random_image(W, H, 4, 59);
+  io::ImageF z = io::ImageF::filled(W, H, 1, 2000.0f);
+  for (uint32_t y = 20; y < 44; ++y)
+    for (uint32_t x = 36; x < 60; ++x) z.at(x, y, 0) = 700.0f;  // the gaze (image centre) looks at this square
+  const std::string g = dof_graph("pupil_mm: 6, gaze: [48, 32]");
+  const std::string smoothed = dof_graph("pupil_mm: 6, gaze: [48, 32], focus_smoothing: 0.9");
+  const auto once = test::run_graph(g, {{"color", color}, {"z", z}}, 1).at("out");
+  // The history image is undefined before frame 0: frame 0 must take the target, and later frames keep it.
+  for (int frames : {1, 4}) {
+    const auto out = test::run_graph(smoothed, {{"color", color}, {"z", z}}, frames).at("out");
+    INFO(frames << " frames");
+    CHECK(out.data == once.data);
+  }
+  // Focused on the square: its centre is sharp (the input), the far background around it is not.
+  CHECK(once.at(48, 32, 0) == color.at(48, 32, 0));
+  CHECK(once.at(5, 5, 0) != color.at(5, 5, 0));
+}

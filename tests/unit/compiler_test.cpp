@@ -7,6 +7,7 @@
 #include "fake_passes.hpp"
 #include "graph/loader.hpp"
 #include "graph/overrides.hpp"
+#include "graph/context.hpp"
 #include "passes/builtin.hpp"
 
 using namespace vrg;
@@ -346,4 +347,27 @@ TEST_CASE("a --set override replaces a parameter and a wrong target gets a did-y
   REQUIRE(d2.error_count() == 1);
   CHECK(format_diagnostic(d2.all()[0]) ==
         "--set src.gain=abc: error: parameter 'gain' of pass 'src' must be a finite number, got 'abc'");
+}
+
+TEST_CASE("a history image keeps its memory and content from one frame to the next") {
+  // The dof pass keeps its focus in a 1x1 history: never aliased, never discarded, made GENERAL once at setup.
+  Diagnostics d;
+  graph::GraphDesc g = parse_graph(kHeader + "display: guenter_1080p_590mm\ninputs: {c: rgba, z: z}\npasses:\n"
+                                   "  - {name: d, type: dof, in: {color: c, depth: z}, out: {dst: o}}\noutputs: [o]\n",
+                                   "h.yaml", d);
+  CompileOptions opt = graph_context(g, passes::builtin_registry(), default_config_dirs(), d);
+  auto plan = compile_graph(g, passes::builtin_registry(), opt, d);
+  INFO(d.format());
+  REQUIRE(plan);
+  const int h = plan->find_resource("d.focus");
+  REQUIRE(h >= 0);
+  CHECK(plan->resources[size_t(h)].kind == ResourceKind::history);
+  CHECK(plan->resources[size_t(h)].block == -1);
+  bool setup = false;
+  for (const Barrier& b : plan->setup_barriers)
+    setup = setup || (b.resource == h && b.old_layout == Layout::undefined && b.new_layout == Layout::general);
+  CHECK(setup);
+  for (const PlannedStep& s : plan->steps)
+    for (const Barrier& b : s.barriers)
+      if (b.resource == h) CHECK(b.old_layout == Layout::general);  // its content is kept
 }
