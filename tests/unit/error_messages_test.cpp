@@ -78,3 +78,42 @@ TEST_CASE("a graph that is not a mapping is reported") {
   CHECK(format_diagnostic(d.all()[0]) ==
         "list.yaml:1:1: error: a graph must be a YAML mapping with keys vrgraph, passes and outputs, got a list");
 }
+
+#include "graph/context.hpp"
+#include "passes/builtin.hpp"
+
+TEST_CASE("every pass-level error message of the built-in passes is reported") {
+  const struct {
+    const char* yaml;
+    const char* message;
+  } cases[] = {
+      {"passes:\n  - {name: a, type: foveated_raster, out: {dst: x}}\noutputs: [x]\n",
+       "a foveated_raster pass needs a 'scene:' section"},
+      {"inputs: [f]\npasses:\n  - {name: a, type: foveate, in: {src: f}, out: {dst: x}}\noutputs: [x]\n",
+       "a foveate pass needs a display profile"},
+      {"inputs: [c, {}]\npasses: []\noutputs: []\n", "each entry of 'inputs' must be a name"},
+      {"inputs: {c: rgba, z: z}\npasses:\n  - {name: a, type: dof, in: {color: c, depth: z}, out: {dst: x}}\noutputs: [x]\n",
+       "a dof pass needs a display profile"},
+      {"display: guenter_1080p_590mm\ninputs: [f]\npasses:\n  - {name: a, type: foveate, in: {src: f}, out: {dst: x}, "
+       "params: {layers: 3, s2: 2}}\noutputs: [x]\n",
+       "give all of s2..s3 or none (optimised)"},
+      {"inputs: {l: {format: rgba16f}, r: {format: rgba32f}}\npasses:\n  - {name: a, type: anaglyph, in: {left: l, "
+       "right: r}, out: {dst: x}}\noutputs: [x]\n",
+       "the left and right images must have one format, got rgba16f and rgba32f"},
+      {"display: guenter_1080p_590mm\ninputs: [f]\npasses:\n  - {name: a, type: foveate, in: {src: f}, out: {dst: x}, "
+       "params: {layers: 3, s2: 4, s3: 2}}\noutputs: [x]\n",
+       "sampling factors must increase: s_3 = 2 after s_2 = 4"},
+      {"scene: {preset: ee267, shading_cost: 5000}\npasses:\n  - {name: r, type: raster, out: {color: c}}\noutputs: [c]\n",
+       "scene shading_cost must be 0..1024 octaves"},
+      {"scene: {preset: ee267, backdrop: maybe}\npasses:\n  - {name: r, type: raster, out: {color: c}}\noutputs: [c]\n",
+       "scene backdrop must be true or false"},
+  };
+  for (const auto& c : cases) {
+    Diagnostics d;
+    graph::compile_graph_text(std::string("vrgraph: 1\n") + c.yaml, "p.yaml", {}, passes::builtin_registry(), d);
+    INFO("graph:\n" << c.yaml << "diagnostics:\n" << d.format());
+    bool found = false;
+    for (const Diagnostic& x : d.all()) found = found || (x.severity == Severity::error && x.message.find(c.message) != std::string::npos);
+    CHECK(found);
+  }
+}
