@@ -5,6 +5,7 @@ add_library(vrg_passes STATIC
   anaglyph/anaglyph.cpp
   convert/convert.cpp
   copy/copy.cpp
+  distort/distort.cpp
   dof/dof.cpp
   foveate/foveate.cpp
   foveated_raster/foveated_raster.cpp

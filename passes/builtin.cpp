@@ -14,6 +14,7 @@ const graph::PassRegistry& builtin_registry() {
     r.add(foveated_raster_pass());
     r.add(foveate_pass());
     r.add(dof_pass());
+    r.add(distort_pass());
     return r;
   }();
   return registry;

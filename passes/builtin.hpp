@@ -17,5 +17,6 @@ graph::PassType raster_pass();
 graph::PassType foveated_raster_pass();
 graph::PassType foveate_pass();
 graph::PassType dof_pass();
+graph::PassType distort_pass();
 
 }  // namespace vrg::passes

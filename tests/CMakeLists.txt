@@ -4,6 +4,7 @@ set(VRG_TEST_ENV "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;V
 
 add_executable(vrg_unit_tests
   unit/compiler_test.cpp
+  unit/distortion_test.cpp
   unit/dof_optics_test.cpp
   unit/error_messages_test.cpp
   unit/fake_passes.cpp
@@ -26,6 +27,7 @@ add_executable(vrg_gpu_tests
   gpu/context_test.cpp
   gpu/gaussian_test.cpp
   gpu/gpu_fixture.cpp
+  gpu/distort_test.cpp
   gpu/dof_test.cpp
   gpu/foveate_test.cpp
   gpu/foveation_test.cpp

@@ -5,6 +5,7 @@ add_library(vrg_optics STATIC
   depth.cpp
   dof.cpp
   display.cpp
+  distortion.cpp
   foveation.cpp
   foveation_optimize.cpp
   gaussian.cpp

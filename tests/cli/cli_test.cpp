@@ -174,7 +174,7 @@ TEST_CASE("passes --json lists every pass type with its parameter schema") {
   const auto j = nlohmann::json::parse(r.out);
   std::vector<std::string> types;
   for (const auto& t : j) types.push_back(t["type"]);
-  CHECK(types == std::vector<std::string>{"pattern", "gaussian", "convert", "copy", "anaglyph", "raster", "foveated_raster", "foveate", "dof"});
+  CHECK(types == std::vector<std::string>{"pattern", "gaussian", "convert", "copy", "anaglyph", "raster", "foveated_raster", "foveate", "dof", "distort"});
   CHECK(j[1]["params"][0]["name"] == "sigma");
   CHECK(j[1]["params"][0]["unit"] == "px");
   CHECK(j[1]["params"][1]["default"] == "ceil(3·sigma)");

@@ -1,0 +1,65 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Lens distortion and chromatic-aberration correction (REFERENCE.md section 5): the panel image with both eyes side
+// by side, each pre-warped (barrel) around its lens centre. Panel pixel p of an eye at normalised radius r from
+// the lens centre samples that eye's rendered image at radius s_c·r·g(r) for channel c (bilinear, black outside
+// the rendered field). The model's numbers come from engine/optics/distortion.cpp; the shader stays generic.
+#include "common.glsl"
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D left_eye;
+layout(set = 0, binding = 1, IN_FORMAT) uniform readonly image2D right_eye;
+layout(set = 0, binding = 2) uniform writeonly image2D dst;
+layout(push_constant) uniform Push {
+  vec4 k;                 // polynomial k1..k4, or panotools a, b, c, d
+  vec4 channel_scale;     // s_R, s_G, s_B
+  vec2 centre_left_px;    // lens centre in each eye's viewport, pixels from its top-left corner
+  vec2 centre_right_px;
+  float px_to_r;          // panel pixels to the model's normalised radius (pitch / radius scale)
+  int model;              // 0 none, 1 polynomial, 2 panotools
+} pc;
+
+float warp_factor(float r) {
+  if (pc.model == 1) {
+    const float r2 = r * r;
+    return 1.0 + r2 * (pc.k.x + r2 * (pc.k.y + r2 * (pc.k.z + r2 * pc.k.w)));
+  }
+  if (pc.model == 2) return ((pc.k.x * r + pc.k.y) * r + pc.k.z) * r + pc.k.w;
+  return 1.0;
+}
+
+float bilinear_channel(bool right, vec2 pos, ivec2 size, int c) {
+  // Black outside the rendered field: a sample must land inside the image.
+  if (any(lessThan(pos, vec2(0.0))) || any(greaterThan(pos, vec2(size)))) return 0.0;
+  const vec2 t = pos - 0.5;
+  const ivec2 i = ivec2(floor(t));
+  const vec2 f = t - vec2(i);
+  vec4 a, b, d, e;
+  if (right) {
+    a = imageLoad(right_eye, clamp_to_image(i, size));
+    b = imageLoad(right_eye, clamp_to_image(i + ivec2(1, 0), size));
+    d = imageLoad(right_eye, clamp_to_image(i + ivec2(0, 1), size));
+    e = imageLoad(right_eye, clamp_to_image(i + ivec2(1, 1), size));
+  } else {
+    a = imageLoad(left_eye, clamp_to_image(i, size));
+    b = imageLoad(left_eye, clamp_to_image(i + ivec2(1, 0), size));
+    d = imageLoad(left_eye, clamp_to_image(i + ivec2(0, 1), size));
+    e = imageLoad(left_eye, clamp_to_image(i + ivec2(1, 1), size));
+  }
+  return mix(mix(a, b, f.x), mix(d, e, f.x), f.y)[c];
+}
+
+void main() {
+  const ivec2 panel = imageSize(dst);
+  const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(p, panel))) return;
+  const ivec2 eye_size = imageSize(left_eye);
+  const bool right = p.x >= eye_size.x;
+  const vec2 local = vec2(p - ivec2(right ? eye_size.x : 0, 0)) + 0.5;
+  const vec2 centre = right ? pc.centre_right_px : pc.centre_left_px;
+  const vec2 d = local - centre;
+  const float r = length(d) * pc.px_to_r;
+  const float g = warp_factor(r);
+  vec3 c;
+  for (int ch = 0; ch < 3; ++ch) c[ch] = bilinear_channel(right, centre + d * (g * pc.channel_scale[ch]), eye_size, ch);
+  imageStore(dst, p, vec4(c, 1.0));
+}

@@ -1,0 +1,136 @@
+// The distort pass against a CPU evaluation of the same model (engine/optics/distortion, bilinear both sides), on
+// lavapipe with validation.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "gpu_fixture.hpp"
+#include "graph/context.hpp"
+#include "optics/distortion.hpp"
+#include "optics/profile.hpp"
+#include "optics/stereo.hpp"
+
+using namespace vrg;
+
+namespace {
+
+constexpr uint32_t EW = 160, EH = 200;  // one eye; the panel is 320x200
+
+std::string distort_graph(const std::string& profile) {
+  return "vrgraph: 1\ndisplay: " + profile + "\ninputs: {l: {format: rgba32f}, r: {format: rgba32f}}\npasses:\n"
+         "  - {name: d, type: distort, in: {left: l, right: r}, out: {dst: panel}}\noutputs: [panel]\n";
+}
+
+const std::vector<std::string> kSmallPanel{"display.resolution=[320,200]"};
+
+double bilinear(const io::ImageF& img, double x, double y, int c) {
+  if (x < 0 || y < 0 || x > img.width || y > img.height) return 0;
+  const double tx = x - 0.5, ty = y - 0.5;
+  const int ix = int(std::floor(tx)), iy = int(std::floor(ty));
+  const double fx = tx - ix, fy = ty - iy;
+  auto at = [&](int px, int py) {
+    return double(img.at(uint32_t(std::clamp(px, 0, int(img.width) - 1)), uint32_t(std::clamp(py, 0, int(img.height) - 1)), c));
+  };
+  return (at(ix, iy) * (1 - fx) + at(ix + 1, iy) * fx) * (1 - fy) + (at(ix, iy + 1) * (1 - fx) + at(ix + 1, iy + 1) * fx) * fy;
+}
+
+io::ImageF grid_image() {
+  io::ImageF g = io::ImageF::filled(EW, EH, 4, 0.0f);
+  for (uint32_t y = 0; y < EH; ++y)
+    for (uint32_t x = 0; x < EW; ++x) {
+      const float v = (x % 16 < 2 || y % 16 < 2) ? 1.0f : 0.0f;
+      for (int c = 0; c < 3; ++c) g.at(x, y, c) = v;
+      g.at(x, y, 3) = 1.0f;
+    }
+  return g;
+}
+
+optics::DisplayProfile profile(const std::string& name) {
+  Diagnostics d;
+  auto p = optics::load_profile(name, graph::default_config_dirs(), {{"resolution", YAML::Load("[320, 200]"), {}}}, d);
+  REQUIRE(p);
+  return *p;
+}
+
+}  // namespace
+
+TEST_CASE("distort with zero coefficients and unit aberration passes the eye images through") {
+  const io::ImageF l = test::random_image(EW, EH, 4, 61), r = test::random_image(EW, EH, 4, 62);
+  std::vector<std::string> sets = kSmallPanel;
+  sets.push_back("display.distortion.model=polynomial");
+  sets.push_back("display.distortion.coefficients=[0, 0]");
+  sets.push_back("display.distortion.aberration=[1, 1, 1]");
+  const io::ImageF panel = test::run_graph(distort_graph("rift_dk1"), {{"l", l}, {"r", r}}, 1, sets).at("panel");
+  REQUIRE(panel.width == 2 * EW);
+  size_t same = 0;
+  for (uint32_t y = 0; y < EH; ++y)
+    for (uint32_t x = 0; x < EW; ++x)
+      for (int c = 0; c < 3; ++c) {
+        same += panel.at(x, y, c) == l.at(x, y, c);
+        same += panel.at(EW + x, y, c) == r.at(x, y, c);
+      }
+  CHECK(same == size_t(2 * EW * EH * 3));
+}
+
+TEST_CASE("distort matches a CPU evaluation of the model for Cardboard and the Rift DK1") {
+  for (const std::string name : {"cardboard_v1", "rift_dk1"}) {
+    const optics::DisplayProfile p = profile(name);
+    const optics::LensWarp w = optics::lens_warp(p);
+    const io::ImageF g = grid_image();
+    const io::ImageF panel = test::run_graph(distort_graph(name), {{"l", g}, {"r", g}}, 1, kSmallPanel).at("panel");
+    const double px_to_r = p.width_mm / double(2 * EW) / w.radius_scale_mm;
+    double worst = 0;
+    for (int eye = 0; eye < 2; ++eye) {
+      const glm::dvec2 c = optics::lens_center_uv(p, eye == 0 ? optics::Eye::left : optics::Eye::right);
+      const double cx = c.x * EW, cy = c.y * EH;
+      for (uint32_t y = 0; y < EH; ++y)
+        for (uint32_t x = 0; x < EW; ++x) {
+          const double dx = x + 0.5 - cx, dy = y + 0.5 - cy, r = std::hypot(dx, dy) * px_to_r;
+          for (int ch = 0; ch < 3; ++ch) {
+            // warped_radius = s_c·r·g(r): the sample lies along the same ray at that radius.
+            const double k = r > 0 ? optics::warped_radius(w, r, ch) / r : w.channel_scale[size_t(ch)];
+            const double ref = bilinear(g, cx + dx * k, cy + dy * k, ch);
+            worst = std::max(worst, std::fabs(ref - panel.at(uint32_t(eye * EW) + x, y, ch)));
+          }
+        }
+    }
+    INFO(name << ": max abs error " << worst);
+    CHECK(worst < 1e-3);  // float positions against double move a grid edge by ~1e-4 px; rgba16f storage rounds
+  }
+}
+
+TEST_CASE("chromatic aberration splits a grid line by the signs of the channel scales") {
+  // Rift DK1: s_R = 0.985 < 1 < s_B = 1.015. Red samples nearer the centre, so content appears farther out in red.
+  const optics::DisplayProfile p = profile("rift_dk1");
+  io::ImageF g = io::ImageF::filled(EW, EH, 4, 0.0f);
+  const glm::dvec2 c = optics::lens_center_uv(p, optics::Eye::left);
+  const int cx = int(c.x * EW), cy = int(c.y * EH);
+  for (uint32_t y = 0; y < EH; ++y)
+    for (uint32_t x = 0; x < EW; ++x) {
+      const bool line = x == uint32_t(cx + 20) || x == uint32_t(cx + 21);  // a vertical line off the lens centre
+      for (int ch = 0; ch < 3; ++ch) g.at(x, y, ch) = line ? 1.0f : 0.0f;
+      g.at(x, y, 3) = 1.0f;
+    }
+  const io::ImageF panel = test::run_graph(distort_graph("rift_dk1"), {{"l", g}, {"r", g}}, 1, kSmallPanel).at("panel");
+  double centroid[3] = {0, 0, 0};
+  for (int ch = 0; ch < 3; ++ch) {
+    double sum = 0, weight = 0;
+    for (uint32_t x = uint32_t(cx) + 3; x < EW; ++x) {
+      const double v = panel.at(x, uint32_t(cy), ch);
+      sum += v * x;
+      weight += v;
+    }
+    REQUIRE(weight > 0);
+    centroid[ch] = sum / weight;
+  }
+  INFO("line centroid along the lens centre's row: R " << centroid[0] << ", G " << centroid[1] << ", B " << centroid[2]);
+  CHECK(centroid[0] > centroid[1]);
+  CHECK(centroid[1] > centroid[2]);
+  // The green line sits where the inverse warp puts it: the panel radius r with r·g(r) = the line's eye radius.
+  const optics::LensWarp w = optics::lens_warp(p);
+  const double px_to_r = p.width_mm / double(2 * EW) / w.radius_scale_mm;
+  const double line_px = cx + 21.0 - (c.x * EW);  // the line's centre (pixels cx+20 and cx+21) from the lens centre
+  const double expected = c.x * EW + optics::unwarp_radius(w, line_px * px_to_r) / px_to_r;
+  INFO("green centroid " << centroid[1] << ", expected " << expected);
+  CHECK(std::fabs(centroid[1] - expected) < 1.0);
+}
