@@ -5,6 +5,7 @@
 #include "core/spelling.hpp"
 #include "core/yaml_util.hpp"
 #include "optics/display.hpp"
+#include "optics/distortion.hpp"
 #include "optics/hmd.hpp"
 #include "optics/profile_detail.hpp"
 #include "optics/short_number.hpp"
@@ -240,6 +241,22 @@ void check_widths(Fields& f, const DisplayProfile& p) {
 
 }  // namespace
 
+// Coefficients that fold the image are an error (REFERENCE.md section 5): the warp must be monotonic over every
+// radius the eye sees, d(r·g(r))/dr > 0 out to the farthest corner of its viewport.
+void check_fold(Fields& f, const DisplayProfile& p) {
+  if (p.kind != DisplayKind::headset || p.distortion.model == "none") return;
+  try {
+    const LensWarp w = lens_warp(p);
+    const double r_max = max_eye_radius(p, w);
+    if (const auto r = fold_radius(w, r_max))
+      f.error(f.loc("distortion"), "distortion coefficients fold the image: d(r·g(r))/dr reaches 0 at r = " +
+                                       short_number(*r) + " (the eye sees out to r = " + short_number(r_max) +
+                                       "); the warp must be monotonic over the field");
+  } catch (const InputError& e) {
+    f.error(f.loc("distortion"), e.what());
+  }
+}
+
 std::optional<DisplayProfile> parse_profile(const std::string& yaml_text, const std::string& file,
                                             const std::vector<ProfileOverride>& overrides, Diagnostics& diag) {
   const int errors_before = diag.error_count();
@@ -277,6 +294,8 @@ std::optional<DisplayProfile> parse_profile(const std::string& yaml_text, const 
   else
     read_headset(f, p, file, where, diag);
   check_widths(f, p);
+  if (diag.error_count() > errors_before) return std::nullopt;
+  check_fold(f, p);
   if (diag.error_count() > errors_before) return std::nullopt;
   return p;
 }

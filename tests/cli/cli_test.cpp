@@ -319,3 +319,11 @@ TEST_CASE("tradeoff measures settings against a reference and more spiral taps e
   CHECK(vrgraph("tradeoff " + (dir / "g.yaml").string() + " --pass nope --reference samples=disc --setting taps=4")
             .status == 2);
 }
+
+TEST_CASE("distortion coefficients that fold the image are a profile error with exit 2") {
+  // Polynomial k1 = -0.5: d(r·g(r))/dr = 1 - 1.5 r² vanishes at r = sqrt(2/3) = 0.816497, inside Cardboard's field.
+  const Result r = vrgraph("optics cardboard_v1 --set distortion.coefficients=[-0.5]");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("distortion coefficients fold the image: d(r·g(r))/dr reaches 0 at r = 0.816497") != std::string::npos);
+  CHECK(vrgraph("optics cardboard_v1").status == 0);
+}
