@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/diagnostics.hpp"
+#include "optics/display.hpp"
 #include "optics/stereo.hpp"
 
 namespace vrg::optics {
@@ -241,6 +242,27 @@ double max_eye_radius(const DisplayProfile& p, const LensWarp& w) {
   const double dx = std::max(v.center_x_mm, v.width_mm - v.center_x_mm);
   const double dy = std::max(v.center_y_mm, v.height_mm - v.center_y_mm);
   return std::hypot(dx, dy) / w.radius_scale_mm;
+}
+
+}  // namespace vrg::optics
+
+namespace vrg::optics {
+
+vrg::Extent render_size_for_distortion(const DisplayProfile& p, const LensWarp& w, Eye eye) {
+  const Extent view = eye_resolution(p);
+  const glm::dvec2 c = lens_center_uv(p, eye == Eye::right ? Eye::right : Eye::left);
+  const double cx = c.x * view.width, cy = c.y * view.height;
+  const double delta = (p.width_mm / p.width_px) / w.radius_scale_mm;  // one panel pixel in the model's units
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  auto visit = [&](double px, double py) {  // a panel point: where it samples, in the model's units
+    const double dx = (px - cx) * delta, dy = (py - cy) * delta, r = std::hypot(dx, dy);
+    const double k = r > 0 ? warp_factor(w, r) : warp_factor(w, 0);
+    x0 = std::min(x0, dx * k), x1 = std::max(x1, dx * k), y0 = std::min(y0, dy * k), y1 = std::max(y1, dy * k);
+  };
+  for (uint32_t i = 0; i <= view.width; ++i) visit(i, 0), visit(i, view.height);
+  for (uint32_t j = 0; j <= view.height; ++j) visit(0, j), visit(view.width, j);
+  const double texel = warp_factor(w, 0) * delta;  // a rendered pixel at the centre
+  return {uint32_t(std::ceil((x1 - x0) / texel - 1e-9)), uint32_t(std::ceil((y1 - y0) / texel - 1e-9))};
 }
 
 }  // namespace vrg::optics

@@ -3,6 +3,9 @@
 // per-pixel UV maps and meshes built from it live elsewhere, so that the shader stays generic.
 #pragma once
 
+#include "core/format.hpp"
+#include "optics/stereo.hpp"
+
 #include <array>
 #include <optional>
 #include <vector>
@@ -72,5 +75,15 @@ double fitted_inverse_radius(const InverseFit& f, double r_s);
 // half panel from the lens centre (section 4's lens_center_uv), in mm, divided by w.radius_scale_mm. This is the
 // r_max to give fold_radius when validating a profile.
 double max_eye_radius(const DisplayProfile& p, const LensWarp& w);
+
+}  // namespace vrg::optics
+
+namespace vrg::optics {
+
+// The per-eye render resolution that keeps one rendered pixel per panel pixel at the lens centre after the warp
+// (REFERENCE.md section 5): near the centre a panel pixel spans s·g(0) sampled units, so a rendered pixel must be
+// that small; the image must reach every point the eye's viewport samples, the farthest along each axis found on
+// the viewport's border (the warp is monotonic in r). Green channel. Larger than the panel half for barrel warps.
+vrg::Extent render_size_for_distortion(const DisplayProfile& p, const LensWarp& w, Eye eye);
 
 }  // namespace vrg::optics

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/diagnostics.hpp"
+#include "optics/display.hpp"
 #include "optics/distortion.hpp"
 #include "optics/profile.hpp"
 
@@ -198,4 +199,24 @@ TEST_CASE("fitted inverse polynomial approximates the exact inverse") {
   // Panotools' fit starts at the exact central slope 1/d; Cardboard's at 1.
   CHECK(fit_inverse(kDk1, 1.0).q0 == Approx(1 / 0.599).epsilon(1e-15));
   CHECK(fit_inverse(kCardboard, 1.0).q0 == 1.0);
+}
+
+TEST_CASE("the render target for distortion is the panel half without a warp and larger with a barrel warp") {
+  Diagnostics d;
+  const std::vector<std::string> dirs{std::string(VRGRAPH_SOURCE_DIR) + "/configs"};
+  auto cardboard = load_profile("cardboard_v1", dirs, d);
+  REQUIRE(cardboard);
+  const Extent half = eye_resolution(*cardboard);
+  LensWarp identity = lens_warp(*cardboard);
+  identity.k = {0, 0};
+  CHECK(render_size_for_distortion(*cardboard, identity, Eye::left) == half);  // g = 1: one pixel per pixel
+  const LensWarp w = lens_warp(*cardboard);
+  const Extent e = render_size_for_distortion(*cardboard, w, Eye::left);
+  // Along the row through the lens centre the sampled extent is at least L·g(L·δ) + R·g(R·δ) pixels (g(0) = 1),
+  // with L, R the distances to the viewport's left and right edges: a lower bound computed by hand from g.
+  const double cx = lens_center_uv(*cardboard, Eye::left).x * half.width, delta = cardboard->width_mm / cardboard->width_px / w.radius_scale_mm;
+  const double row = cx * warp_factor(w, cx * delta) + (half.width - cx) * warp_factor(w, (half.width - cx) * delta);
+  CHECK(double(e.width) >= std::floor(row));
+  CHECK(e.width > half.width);
+  CHECK(e.height > half.height);
 }

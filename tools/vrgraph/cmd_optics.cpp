@@ -11,6 +11,7 @@
 #include "core/text.hpp"
 #include "core/yaml_util.hpp"
 #include "optics/display.hpp"
+#include "optics/distortion.hpp"
 #include "optics/hmd.hpp"
 #include "optics/profile.hpp"
 #include "optics/stereo.hpp"
@@ -85,6 +86,13 @@ int cmd_optics(const std::string& profile, const std::vector<std::string>& sets,
   const EyeFacts left = eye_facts(*p, Eye::left), right = eye_facts(*p, Eye::right);
   std::optional<Magnifier> mag;
   if (hmd) mag = thin_lens_magnifier(p->focal_length_mm, p->lens_to_panel_mm, p->eye_relief_mm);
+  // One rendered pixel per panel pixel at the lens centre after the distortion pre-warp (REFERENCE.md section 5).
+  std::optional<Extent> render_left, render_right;
+  if (hmd && p->distortion.model != "none") {
+    const LensWarp w = lens_warp(*p);
+    render_left = render_size_for_distortion(*p, w, Eye::left);
+    render_right = render_size_for_distortion(*p, w, Eye::right);
+  }
 
   if (json) {
     nlohmann::json j = {{"profile", p->name}, {"path", p->path}, {"kind", display_kind_name(p->kind)},
@@ -98,6 +106,9 @@ int cmd_optics(const std::string& profile, const std::vector<std::string>& sets,
                         {"eye_to_image_mm", mag->eye_to_image_mm}, {"lens_separation_mm", p->lens_separation_mm}};
     if (hmd) j["distortion"] = {{"model", p->distortion.model}, {"coefficients", p->distortion.coefficients},
                                 {"aberration", p->distortion.aberration}};
+    if (render_left)
+      j["render_size_for_distortion"] = {{"left", {render_left->width, render_left->height}},
+                                         {"right", {render_right->width, render_right->height}}};
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
@@ -129,6 +140,9 @@ int cmd_optics(const std::string& profile, const std::vector<std::string>& sets,
                 join(k, ", ").c_str(), fixed(p->distortion.aberration[0], 5).c_str(),
                 fixed(p->distortion.aberration[1], 5).c_str(), fixed(p->distortion.aberration[2], 5).c_str());
   }
+  if (render_left)
+    std::printf("render target:      left %s, right %s (one rendered pixel per panel pixel at the lens centre)\n",
+                extent_string(*render_left).c_str(), extent_string(*render_right).c_str());
   return 0;
 }
 
