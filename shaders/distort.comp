@@ -9,6 +9,11 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D left_eye;
 layout(set = 0, binding = 1, IN_FORMAT) uniform readonly image2D right_eye;
 layout(set = 0, binding = 2) uniform writeonly image2D dst;
+#ifdef USE_LUT
+// method: lut: the sample positions interpolated from the LUT (shaders/distort_lut.comp) instead of the model.
+layout(set = 0, binding = 3, rgba32f) uniform readonly image2D lut;
+layout(constant_id = 0) const int LUT_N = 32;
+#endif
 layout(push_constant) uniform Push {
   vec4 k;                 // polynomial k1..k4, or panotools a, b, c, d
   vec4 channel_scale;     // s_R, s_G, s_B
@@ -56,10 +61,26 @@ void main() {
   const bool right = p.x >= eye_size.x;
   const vec2 local = vec2(p - ivec2(right ? eye_size.x : 0, 0)) + 0.5;
   const vec2 centre = right ? pc.centre_right_px : pc.centre_left_px;
+  vec3 c;
+#ifdef USE_LUT
+  const vec2 gp = local / vec2(eye_size) * float(LUT_N - 1);
+  const ivec2 gi = clamp(ivec2(floor(gp)), ivec2(0), ivec2(LUT_N - 2));
+  const vec2 f = gp - vec2(gi);
+  const ivec2 o = ivec2(right ? LUT_N : 0, 0), b = ivec2(0, LUT_N);
+  const vec4 a0 = imageLoad(lut, o + gi), a1 = imageLoad(lut, o + gi + ivec2(1, 0));
+  const vec4 a2 = imageLoad(lut, o + gi + ivec2(0, 1)), a3 = imageLoad(lut, o + gi + ivec2(1, 1));
+  const vec4 rg = mix(mix(a0, a1, f.x), mix(a2, a3, f.x), f.y);
+  const vec4 b0 = imageLoad(lut, o + b + gi), b1 = imageLoad(lut, o + b + gi + ivec2(1, 0));
+  const vec4 b2 = imageLoad(lut, o + b + gi + ivec2(0, 1)), b3 = imageLoad(lut, o + b + gi + ivec2(1, 1));
+  const vec2 bl = mix(mix(b0, b1, f.x), mix(b2, b3, f.x), f.y).xy;
+  c.r = bilinear_channel(right, rg.xy, eye_size, 0);
+  c.g = bilinear_channel(right, rg.zw, eye_size, 1);
+  c.b = bilinear_channel(right, bl, eye_size, 2);
+#else
   const vec2 d = local - centre;
   const float r = length(d) * pc.px_to_r;
   const float g = warp_factor(r);
-  vec3 c;
   for (int ch = 0; ch < 3; ++ch) c[ch] = bilinear_channel(right, centre + d * (g * pc.channel_scale[ch]), eye_size, ch);
+#endif
   imageStore(dst, p, vec4(c, 1.0));
 }

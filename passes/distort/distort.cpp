@@ -2,10 +2,13 @@
 // barrel distortion that cancels its lens, per color channel for lateral chromatic aberration, black outside the
 // rendered field. The model and its coefficients come from the display profile (`--set display.distortion.*`
 // overrides them); the formulas are engine/optics/distortion's, the shader only evaluates them per pixel.
+#include <algorithm>
+#include <cstring>
 #include <memory>
 #include <optional>
 
 #include "gpu/compute_kernel.hpp"
+#include "gpu/resources.hpp"
 #include "graph/pass_kernel.hpp"
 #include "optics/distortion.hpp"
 #include "optics/profile.hpp"
@@ -47,22 +50,52 @@ class DistortKernel final : public PassKernel {
     // radius scale in mm.
     const double panel_pitch_mm = profile.width_mm / (2.0 * eye.width);
     u.px_to_r = float(panel_pitch_mm / w.radius_scale_mm);
-    kernel_.emplace(k.gpu, shader_for("distort", k.resource("left").format),
-                    std::vector<VkDescriptorType>(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE), uint32_t(sizeof u),
-                    std::vector<gpu::SpecConstant>{}, k.name("distort"));
+    lut_ = k.pass.params.choice("method") == "lut";
+    const int32_t n = int32_t(k.pass.params.integer("lut_size"));
+    const auto storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    kernel_.emplace(k.gpu, shader_for(lut_ ? "distort_lut" : "distort", k.resource("left").format),
+                    std::vector<VkDescriptorType>(lut_ ? 4 : 3, storage), uint32_t(sizeof u),
+                    lut_ ? std::vector<gpu::SpecConstant>{{0, n}} : std::vector<gpu::SpecConstant>{}, k.name("distort"));
     kernel_->bind_storage_image(0, k.image("left"));
     kernel_->bind_storage_image(1, k.image("right"));
     kernel_->bind_storage_image(2, k.image("dst"));
     size_ = k.resource("dst").size;
+    if (lut_) {
+      kernel_->bind_storage_image(3, k.image("lut"));
+      lut_push_ = {u, {int32_t(eye.width), int32_t(eye.height)}, n};
+      frame_.emplace(k.gpu, 16, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, k.name("frame"));
+      build_.emplace(k.gpu, "distort_lut", std::vector<VkDescriptorType>{storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+                     uint32_t(sizeof lut_push_), std::vector<gpu::SpecConstant>{}, k.name("lut"));
+      build_->bind_storage_image(0, k.image("lut"));
+      build_->bind_uniform_buffer(1, *frame_);
+    }
   }
-  void record(const KernelContext&, VkCommandBuffer cmd, int) override {
+  void update(const KernelContext&, long long frame) override {
+    if (!frame_) return;
+    const int32_t index = int32_t(std::min<long long>(frame, 1 << 30));
+    std::memcpy(frame_->mapped(), &index, sizeof index);
+  }
+
+  void record(const KernelContext&, VkCommandBuffer cmd, int step) override {
+    if (lut_ && step == 0) {
+      build_->dispatch(cmd, groups(uint32_t(2 * lut_push_.n), 8), groups(uint32_t(lut_push_.n), 8), &lut_push_);
+      return;
+    }
     kernel_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
   }
 
  private:
+  struct LutPush {  // shaders/distort_lut.comp
+    DistortPush warp;
+    int32_t eye_size[2];
+    int32_t n;
+  };
   DistortPush push_{};
+  LutPush lut_push_{};
   Extent size_{};
-  std::optional<gpu::ComputeKernel> kernel_;
+  bool lut_ = false;
+  std::optional<gpu::ComputeKernel> kernel_, build_;
+  std::optional<gpu::Buffer> frame_;
 };
 
 }  // namespace
@@ -76,7 +109,24 @@ PassType distort_pass() {
   s.inputs = {{"left", Use::storage_read, kRgba, "the left eye's image, one pixel per panel pixel"}, right};
   s.outputs = {{"dst", Use::storage_write, {Format::rgba16f}, "the panel image: twice the eye width, rgba16f"}};
   s.params = {{"method", ParamType::choice, "", 0, 0, ParamValue{std::string("analytic")}, "",
-               "analytic: the model evaluated per pixel", {"analytic"}}};
+               "analytic: the model per pixel; lut: sample positions interpolated from an N x N map per eye and "
+               "channel, built once", {"analytic", "lut"}},
+              {"lut_size", ParamType::integer, "", 2, 512, ParamValue{32LL}, "", "lut: grid points per side"}};
+  s.scratch = [](const ShapeQuery& q) {
+    std::vector<ScratchSpec> out;
+    const uint32_t n = uint32_t(q.params.integer("lut_size"));
+    if (q.params.choice("method") == "lut") out.push_back({"lut", {Format::rgba32f, {2 * n, 2 * n}}, true});
+    return out;
+  };
+  s.steps = [](const ShapeQuery& q) {
+    std::vector<StepSpec> steps;
+    const bool lut = q.params.choice("method") == "lut";
+    if (lut) steps.push_back({"lut", {{"lut", Use::storage_read_write}}});
+    StepSpec warp{"warp", {{"left", Use::storage_read}, {"right", Use::storage_read}, {"dst", Use::storage_write}}};
+    if (lut) warp.uses.push_back({"lut", Use::storage_read});
+    steps.push_back(warp);
+    return steps;
+  };
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
     const Extent e = q.inputs.at("left").size;
     return OutputShape{Format::rgba16f, true, Extent{2 * e.width, e.height}, true};

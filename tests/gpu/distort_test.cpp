@@ -134,3 +134,23 @@ TEST_CASE("chromatic aberration splits a grid line by the signs of the channel s
   INFO("green centroid " << centroid[1] << ", expected " << expected);
   CHECK(std::fabs(centroid[1] - expected) < 1.0);
 }
+
+TEST_CASE("the distortion LUT converges to the analytic warp as it grows and is built once") {
+  const io::ImageF g = grid_image();
+  const auto analytic = test::run_graph(distort_graph("rift_dk1"), {{"l", g}, {"r", g}}, 1, kSmallPanel).at("panel");
+  double previous = 1e9;
+  for (int n : {8, 32, 128}) {
+    std::vector<std::string> sets = kSmallPanel;
+    sets.push_back("d.method=lut");
+    sets.push_back("d.lut_size=" + std::to_string(n));
+    // Three frames: the LUT (a history image) is written on the first and only read after it.
+    const auto lut = test::run_graph(distort_graph("rift_dk1"), {{"l", g}, {"r", g}}, 3, sets).at("panel");
+    double sum = 0;
+    for (size_t i = 0; i < lut.data.size(); ++i) sum += std::fabs(lut.data[i] - analytic.data[i]);
+    const double mean = sum / double(lut.data.size());
+    INFO("LUT " << n << "x" << n << ": mean abs difference from analytic " << mean);
+    CHECK(mean < previous);
+    previous = mean;
+  }
+  CHECK(previous < 0.01);
+}

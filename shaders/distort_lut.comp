@@ -1,0 +1,46 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// The distortion LUT (dof `method: lut`, as Monado does with a per-channel UV map): at N x N grid points over each
+// eye's viewport, where each channel samples the rendered image, in eye pixels. Built on the first frame into a
+// history image (kept across frames: the warp depends only on the profile); the distort pass then interpolates it
+// bilinearly instead of evaluating the model per pixel. Texel (i, j) of eye e lies at x = e·N + i:
+// rgba = (R.x, R.y, G.x, G.y) in the first row block, (B.x, B.y, 0, 0) in the second (y + N).
+#include "common.glsl"
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 0) uniform writeonly image2D lut;  // rgba32f, 2N x 2N
+layout(set = 0, binding = 1, std140) uniform Frame { int index; } frame;
+layout(push_constant) uniform Push {
+  vec4 k;
+  vec4 channel_scale;
+  vec2 centre_left_px;
+  vec2 centre_right_px;
+  float px_to_r;
+  int model;
+  ivec2 eye_size;
+  int n;
+} pc;
+
+float warp_factor(float r) {
+  if (pc.model == 1) {
+    const float r2 = r * r;
+    return 1.0 + r2 * (pc.k.x + r2 * (pc.k.y + r2 * (pc.k.z + r2 * pc.k.w)));
+  }
+  if (pc.model == 2) return ((pc.k.x * r + pc.k.y) * r + pc.k.z) * r + pc.k.w;
+  return 1.0;
+}
+
+void main() {
+  if (frame.index != 0) return;  // computed once: the history keeps it
+  const ivec2 t = ivec2(gl_GlobalInvocationID.xy);
+  if (t.x >= 2 * pc.n || t.y >= pc.n) return;
+  const int eye = t.x / pc.n;
+  const ivec2 g = ivec2(t.x % pc.n, t.y);
+  const vec2 local = vec2(g) / float(pc.n - 1) * vec2(pc.eye_size);  // grid points span the viewport edges
+  const vec2 centre = eye == 1 ? pc.centre_right_px : pc.centre_left_px;
+  const vec2 d = local - centre;
+  const float k = warp_factor(length(d) * pc.px_to_r);
+  const vec2 r = centre + d * (k * pc.channel_scale.x), gr = centre + d * (k * pc.channel_scale.y);
+  const vec2 b = centre + d * (k * pc.channel_scale.z);
+  imageStore(lut, t, vec4(r, gr));
+  imageStore(lut, t + ivec2(0, pc.n), vec4(b, 0.0, 0.0));
+}
