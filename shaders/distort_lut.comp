@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// The distortion LUT (dof `method: lut`, as Monado does with a per-channel UV map): at N x N grid points over each
+// The distortion LUT (distort `method: lut`, as Monado does with a per-channel UV map): at N x N grid points over each
 // eye's viewport, where each channel samples the rendered image, in eye pixels. Built on the first frame into a
 // history image (kept across frames: the warp depends only on the profile); the distort pass then interpolates it
 // bilinearly instead of evaluating the model per pixel. Texel (i, j) of eye e lies at x = e·N + i:
