@@ -8,6 +8,7 @@ add_library(vrg_passes STATIC
   distort/distort.cpp
   dof/dof.cpp
   foveate/foveate.cpp
+  foveated_raster/composite.cpp
   foveated_raster/foveated_raster.cpp
   foveated_raster/layers.cpp
   gaussian/gaussian.cpp

@@ -16,4 +16,10 @@ graph::OutputShape like_input(const graph::ShapeQuery& q, const std::string& slo
   return {in.format, format_fixed, in.size, true};
 }
 
+std::vector<std::string> same_format(const graph::ShapeQuery& q, const std::string& a, const std::string& b) {
+  if (!q.inputs.count(a) || !q.inputs.count(b) || q.inputs.at(a).format == q.inputs.at(b).format) return {};
+  return {"the " + a + " and " + b + " images must have one format, got " +
+          std::string(format_name(q.inputs.at(a).format)) + " and " + std::string(format_name(q.inputs.at(b).format))};
+}
+
 }  // namespace vrg::passes

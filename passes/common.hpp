@@ -21,6 +21,9 @@ Format float_format(Format f);
 // Output shaped like the input `slot`: same size; format as the input unless a declared one is given.
 graph::OutputShape like_input(const graph::ShapeQuery& q, const std::string& slot, bool format_fixed = false);
 
+// For a pass's check: the images on slots a and b must have one format ("the left and right images ...").
+std::vector<std::string> same_format(const graph::ShapeQuery& q, const std::string& a, const std::string& b);
+
 inline uint32_t groups(uint32_t items, uint32_t per_group) { return (items + per_group - 1) / per_group; }
 
 }  // namespace vrg::passes

@@ -61,15 +61,7 @@ PassType anaglyph_pass() {
   s.params = {{"method", ParamType::choice, "", 0, 0, ParamValue{std::string("dubois")}, "",
                "gray (EE267), color, half_color, or dubois (least-squares red-cyan)", optics::anaglyph_method_names()}};
   s.output_shape = [](const ShapeQuery& q, const std::string&) { return like_input(q, "left"); };
-  s.check = [](const ShapeQuery& q) {
-    std::vector<std::string> errors;
-    if (q.inputs.count("left") && q.inputs.count("right") &&
-        q.inputs.at("left").format != q.inputs.at("right").format)
-      errors.push_back("the left and right images must have one format, got " +
-                       std::string(format_name(q.inputs.at("left").format)) + " and " +
-                       std::string(format_name(q.inputs.at("right").format)));
-    return errors;
-  };
+  s.check = [](const ShapeQuery& q) { return same_format(q, "left", "right"); };
   return {s, [] { return std::make_unique<AnaglyphKernel>(); }};
 }
 

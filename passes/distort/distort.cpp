@@ -134,8 +134,7 @@ PassType distort_pass() {
   s.check = [](const ShapeQuery& q) {
     std::vector<std::string> errors;
     if (!q.profile) errors.push_back("a distort pass needs a headset profile ('display:')");
-    else if (q.inputs.at("left").format != q.inputs.at("right").format)
-      errors.push_back("the left and right images must have one format");
+    for (const std::string& e : same_format(q, "left", "right")) errors.push_back(e);
     return errors;
   };
   return {s, [] { return std::make_unique<DistortKernel>(); }};

@@ -22,6 +22,7 @@
 #include "optics/gaussian.hpp"
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
+#include "passes/foveated_raster/composite.hpp"
 #include "passes/foveated_raster/layers.hpp"
 
 namespace vrg::passes {
@@ -31,7 +32,6 @@ using namespace graph;
 
 constexpr int kMaxBlurRadius = 32;  // the register-blocked blur (shaders/gaussian_blocked.comp)
 constexpr uint32_t kBlurBlock = 4;  // BLOCK there
-constexpr uint32_t kUpsampleBlock = 8;  // BLOCK in shaders/foveate_upsample.comp
 
 std::string layer_name(size_t i) { return "layer" + std::to_string(i); }
 std::string temp_name(size_t i) { return "layer" + std::to_string(i) + "_blur"; }
@@ -85,30 +85,10 @@ class FoveateKernel final : public PassKernel {
       L.blur_y->bind_uniform_buffer(2, *L.weights);
       layers_.push_back(std::move(L));
     }
-    // Composite from the outermost layer inward; the fovea (layer 0) is the source itself, read exactly.
-    for (size_t c = 0; c < n; ++c) {
-      const size_t i = n - 1 - c;
-      const optics::LayerPlan& l = plan_.layers[i];
-      const bool fovea = i == 0;
-      const std::string image = fovea ? "src" : layer_name(i);
-      pushes_.push_back({{l.x0, l.y0, l.x1, l.y1}, {l.x0, l.y0}, c == 0 ? 0.0f : float(p.number("blend_px")), fovea ? 1 : 0});
-      if (c == 0 && !fovea) {  // the outermost layer over the whole image: the register-blocked upsample
-        const int window = int(std::ceil(kUpsampleBlock * double(l.render_px.width) / display.width)) + 2;
-        composites_.push_back(std::make_unique<gpu::ComputeKernel>(k.gpu, "foveate_upsample", two, 0u,
-                                                                   std::vector<gpu::SpecConstant>{{0, window}},
-                                                                   k.name("upsample " + layer_name(i))));
-        composites_.back()->bind_storage_image(0, k.image(image));
-        composites_.back()->bind_storage_image(1, k.image("dst"));
-        upsampled_outer_ = true;
-        continue;
-      }
-      composites_.push_back(std::make_unique<gpu::ComputeKernel>(
-          k.gpu, shader_for("foveate_composite", fovea ? src : Format::rgba16f), two, uint32_t(sizeof(CompositePush)),
-          std::vector<gpu::SpecConstant>{}, k.name("composite " + layer_name(i))));
-      composites_.back()->bind_storage_image(0, k.image(image));
-      composites_.back()->bind_storage_image(1, k.image("dst"));
-    }
-    size_ = display;
+    // The fovea (layer 0) is the source itself, read one texel per pixel.
+    composite_.emplace(k, plan_, p.number("blend_px"),
+                       [](size_t i) { return i == 0 ? std::string("src") : layer_name(i); },
+                       [](size_t i) { return i == 0; });
   }
 
   void record(const KernelContext&, VkCommandBuffer cmd, int step) override {
@@ -121,14 +101,7 @@ class FoveateKernel final : public PassKernel {
       if (kind == 2) L.blur_y->dispatch(cmd, groups(L.size.width, 8), groups(groups(L.size.height, kBlurBlock), 8));
       return;
     }
-    const size_t c = size_t(step) - blur_steps;
-    if (c == 0 && upsampled_outer_) {
-      composites_[0]->dispatch(cmd, groups(groups(size_.width, kUpsampleBlock), 8), groups(size_.height, 8));
-      return;
-    }
-    const CompositePush& push = pushes_[c];
-    composites_[c]->dispatch(cmd, groups(uint32_t(push.rect[2] - push.rect[0]), 8),
-                             groups(uint32_t(push.rect[3] - push.rect[1]), 8), &push);
+    composite_->record(cmd, size_t(step) - blur_steps);
   }
 
  private:
@@ -140,10 +113,7 @@ class FoveateKernel final : public PassKernel {
   };
   optics::FoveationPlan plan_;
   std::vector<Layer> layers_;
-  std::vector<std::unique_ptr<gpu::ComputeKernel>> composites_;
-  std::vector<CompositePush> pushes_;
-  bool upsampled_outer_ = false;
-  Extent size_{};
+  std::optional<LayerComposite> composite_;
 };
 
 }  // namespace

@@ -46,6 +46,17 @@ EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, int x0, int y0,
   return c;
 }
 
+scene::Scene pass_scene(const graph::PlannedPass& pass, const graph::Plan& plan) {
+  scene::Scene s = *plan.scene;
+  if (pass.params.has("shading")) s.shading = parse_shading(pass.params.choice("shading"));
+  return s;
+}
+
+EyeCamera pass_camera(const graph::PlannedPass& pass, const graph::Plan& plan, const scene::Scene& s) {
+  return eye_camera(s, *plan.display_profile, parse_eye(pass.params.choice("eye")),
+                    parse_depth_mode(pass.params.choice("depth")));
+}
+
 scene::Shading parse_shading(const std::string& name) {
   if (name == "gouraud") return scene::Shading::gouraud;
   if (name == "flat") return scene::Shading::flat;

@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 
 #include "core/format.hpp"
+#include "graph/plan.hpp"
 
 #include "optics/profile.hpp"
 #include "optics/projection.hpp"
@@ -32,6 +33,11 @@ bool sphere_in_frustum(const EyeCamera& cam, const glm::dvec3& centre, double ra
 // an off-axis sub-frustum, so each pixel of a render of the rectangle at its own size has the ray of that display
 // pixel (a foveation layer, REFERENCE.md section 2).
 EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, int x0, int y0, int x1, int y1);
+
+// The scene a drawing pass renders (the graph's, with the pass's `shading` parameter if given) and the camera of
+// its `eye` and `depth` parameters: shared by raster and foveated_raster.
+scene::Scene pass_scene(const graph::PlannedPass& pass, const graph::Plan& plan);
+EyeCamera pass_camera(const graph::PlannedPass& pass, const graph::Plan& plan, const scene::Scene& s);
 
 optics::Eye parse_eye(const std::string& name);
 scene::Shading parse_shading(const std::string& name);

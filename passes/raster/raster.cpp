@@ -20,12 +20,8 @@ using namespace graph;
 class RasterKernel final : public PassKernel {
  public:
   void prepare(const KernelContext& k) override {
-    const ParamSet& p = k.pass.params;
-    scene::Scene s = *k.plan.scene;
-    if (p.has("shading")) s.shading = parse_shading(p.choice("shading"));
-    const EyeCamera cam =
-        eye_camera(s, *k.plan.display_profile, parse_eye(p.choice("eye")), parse_depth_mode(p.choice("depth")));
-    renderer_.emplace(k.gpu, s, cam, k.resource("color").size, k.connected("view_depth"), k.name("raster"));
+    const scene::Scene s = pass_scene(k.pass, k.plan);
+    renderer_.emplace(k.gpu, s, pass_camera(k.pass, k.plan, s), k.resource("color").size, k.connected("view_depth"), k.name("raster"));
   }
   void update(const KernelContext&, long long frame) override { renderer_->update(frame); }
   void record(const KernelContext& k, VkCommandBuffer cmd, int) override {

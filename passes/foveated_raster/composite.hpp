@@ -1,0 +1,35 @@
+// The composite of foveation layers into a full-resolution image, shared by foveated_raster (rendered layers) and
+// foveate (layers made from the image): the outermost layer first, over the whole image (the register-blocked
+// upsample when it is smaller than the image), then each inner layer over its square, blended across blend_px.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gpu/compute_kernel.hpp"
+#include "graph/pass_kernel.hpp"
+#include "optics/foveation.hpp"
+#include "passes/foveated_raster/layers.hpp"
+
+namespace vrg::passes {
+
+class LayerComposite {
+ public:
+  // `image(i)` names layer i's image; `full_size(i)` says it is a full-size image read one texel per pixel at the
+  // layer's square (the post-process fovea is the input itself). The images are written into binding "dst".
+  LayerComposite(const graph::KernelContext& k, const optics::FoveationPlan& plan, double blend_px,
+                 const std::function<std::string(size_t)>& image, const std::function<bool(size_t)>& full_size);
+  // Composite step c: 0 is the outermost layer, then inward.
+  void record(VkCommandBuffer cmd, size_t c) const;
+
+ private:
+  std::vector<std::unique_ptr<gpu::ComputeKernel>> kernels_;
+  std::vector<CompositePush> pushes_;
+  std::optional<gpu::ComputeKernel> upsample_;
+  Extent size_{};
+};
+
+}  // namespace vrg::passes
