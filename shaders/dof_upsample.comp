@@ -9,7 +9,7 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1, IN_FORMAT) uniform readonly image2D color;
 layout(set = 0, binding = 2, rgba16f) uniform readonly image2D half_dof;
-layout(set = 0, binding = 3, r32f) uniform readonly image2D distances;
+layout(set = 0, binding = 3, r32f) uniform readonly image2D inv_distances;
 layout(set = 0, binding = 4) uniform writeonly image2D dst;
 
 void main() {
@@ -17,7 +17,7 @@ void main() {
   const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(p, size))) return;
   const vec4 sharp = imageLoad(color, p);
-  const float c = coc_px(imageLoad(distances, p).r, inverse_focus(size));
+  const float c = coc_px(imageLoad(inv_distances, p).r, inverse_focus());
   if (c < 0.5) {
     imageStore(dst, p, sharp);
     return;

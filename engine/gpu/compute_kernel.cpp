@@ -4,6 +4,7 @@
 
 #include "gpu/check.hpp"
 #include "gpu/context.hpp"
+#include "gpu/resources.hpp"
 
 namespace vrg::gpu {
 
@@ -34,6 +35,14 @@ void ComputeKernel::dispatch(VkCommandBuffer cmd, uint32_t groups_x, uint32_t gr
   set_.bind(cmd, VK_PIPELINE_BIND_POINT_COMPUTE);
   set_.push(cmd, push);
   vkCmdDispatch(cmd, groups_x, groups_y, 1);
+}
+
+void ComputeKernel::dispatch_indirect(VkCommandBuffer cmd, const Buffer& args, VkDeviceSize offset,
+                                      const void* push) const {
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+  set_.bind(cmd, VK_PIPELINE_BIND_POINT_COMPUTE);
+  set_.push(cmd, push);
+  vkCmdDispatchIndirect(cmd, args.handle(), offset);
 }
 
 }  // namespace vrg::gpu

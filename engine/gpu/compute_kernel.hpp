@@ -26,8 +26,11 @@ class ComputeKernel {
     set_.write_sampled_image(binding, image, sampler);
   }
   void bind_uniform_buffer(uint32_t binding, const Buffer& buffer) { set_.write_uniform_buffer(binding, buffer); }
+  void bind_storage_buffer(uint32_t binding, const Buffer& buffer) { set_.write_storage_buffer(binding, buffer); }
 
   void dispatch(VkCommandBuffer cmd, uint32_t groups_x, uint32_t groups_y, const void* push = nullptr) const;
+  // The group counts come from `args` at `offset` (a VkDispatchIndirectCommand written on the device).
+  void dispatch_indirect(VkCommandBuffer cmd, const Buffer& args, VkDeviceSize offset, const void* push = nullptr) const;
 
  private:
   Context& ctx_;

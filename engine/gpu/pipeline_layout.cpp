@@ -97,13 +97,13 @@ void DescriptorBinding::write_sampled_image(uint32_t binding, const Image& image
               {sampler, image.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
 }
 
-void DescriptorBinding::write_uniform_buffer(uint32_t binding, const Buffer& buffer) {
+void DescriptorBinding::write_buffer(uint32_t binding, const Buffer& buffer, VkDescriptorType type) {
   VkDescriptorBufferInfo info{buffer.handle(), 0, buffer.size()};
   VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   w.dstSet = set_;
   w.dstBinding = binding;
   w.descriptorCount = 1;
-  w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  w.descriptorType = type;
   w.pBufferInfo = &info;
   vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
 }

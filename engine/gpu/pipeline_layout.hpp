@@ -47,7 +47,13 @@ class DescriptorBinding {
   VkPipelineLayout pipeline_layout() const { return layout_; }
   void write_storage_image(uint32_t binding, const Image& image);  // used in layout GENERAL
   void write_sampled_image(uint32_t binding, const Image& image, VkSampler sampler);  // SHADER_READ_ONLY
-  void write_uniform_buffer(uint32_t binding, const Buffer& buffer);
+  void write_uniform_buffer(uint32_t binding, const Buffer& buffer) {
+    write_buffer(binding, buffer, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER);
+  }
+  void write_storage_buffer(uint32_t binding, const Buffer& buffer) {
+    write_buffer(binding, buffer, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  }
+  void write_buffer(uint32_t binding, const Buffer& buffer, VkDescriptorType type);
   void bind(VkCommandBuffer cmd, VkPipelineBindPoint point) const;
   void push(VkCommandBuffer cmd, const void* data) const;  // all push_constant_bytes of `data`
 

@@ -54,7 +54,7 @@ std::string image_usage_string(VkImageUsageFlags usage) {
 
 // ---- Buffer ----
 
-Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, std::string_view name)
+Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, std::string_view name, BufferMemory where)
     : ctx_(&ctx), size_(size) {
   const std::string n(name);
   if (size == 0) throw vrg::RuntimeFailure("buffer '" + n + "': size 0 (Vulkan buffers cannot be empty)");
@@ -67,6 +67,12 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, std::s
     ctx.name(buffer_, VK_OBJECT_TYPE_BUFFER, n);
     VkMemoryRequirements req{};
     vkGetBufferMemoryRequirements(ctx.device(), buffer_, &req);
+    if (where == BufferMemory::device_local) {
+      memory_ = allocate(ctx, req.size, ctx.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT),
+                         n + " memory");
+      VK_CHECK(vkBindBufferMemory(ctx.device(), buffer_, memory_, 0));
+      return;
+    }
     const VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
     auto type = ctx.try_find_memory_type(req.memoryTypeBits, host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
     memory_ = allocate(ctx, req.size, type ? *type : ctx.find_memory_type(req.memoryTypeBits, host), n + " memory");

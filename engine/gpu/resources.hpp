@@ -17,11 +17,15 @@ namespace vrg::gpu {
 
 class Context;
 
-// A host-visible, host-coherent buffer, persistently mapped: staging, uniforms, readback. Host-cached memory is
-// preferred where the device has it, because reading back uncached memory is very slow on discrete GPUs.
+// A buffer. By default host-visible and host-coherent, persistently mapped: staging, uniforms, readback
+// (host-cached memory is preferred where the device has it, because reading back uncached memory is very slow on
+// discrete GPUs). `device_local`: memory only the device touches (a tile list written by a shader), not mapped.
+enum class BufferMemory { host_mapped, device_local };
+
 class Buffer {
  public:
-  Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, std::string_view name);
+  Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, std::string_view name,
+         BufferMemory memory = BufferMemory::host_mapped);
   ~Buffer();
   Buffer(Buffer&& other) noexcept;
   Buffer& operator=(Buffer&& other) noexcept;

@@ -17,11 +17,17 @@ UseInfo use_info(Use u) {
       return {Layout::depth_attachment, stage_depth_tests, access_depth_read, access_depth_write};
     case Use::transfer_write: return {Layout::transfer_dst, stage_copy, access_none, access_transfer_write};
     case Use::transfer_read: return {Layout::transfer_src, stage_copy, access_transfer_read, access_none};
+    case Use::buffer_write: return {Layout::undefined, stage_compute, access_none, access_storage_write};
+    case Use::buffer_read_write: return {Layout::undefined, stage_compute, access_storage_read, access_storage_write};
+    case Use::indirect_read:
+      return {Layout::undefined, stage_indirect | stage_compute, access_indirect_read | access_storage_read, access_none};
   }
   return {Layout::undefined, stage_none, access_none, access_none};
 }
 
 bool use_writes(Use u) { return use_info(u).writes != 0; }
+
+bool use_is_buffer(Use u) { return u == Use::buffer_write || u == Use::buffer_read_write || u == Use::indirect_read; }
 
 std::string_view use_name(Use u) {
   switch (u) {
@@ -33,6 +39,9 @@ std::string_view use_name(Use u) {
     case Use::depth_attachment: return "depth-attachment";
     case Use::transfer_write: return "transfer-write";
     case Use::transfer_read: return "transfer-read";
+    case Use::buffer_write: return "buffer-write";
+    case Use::buffer_read_write: return "buffer-read-write";
+    case Use::indirect_read: return "indirect-read";
   }
   return "?";
 }
@@ -65,7 +74,8 @@ std::string stages_string(unsigned stages) {
                                                            {stage_fragment, "fragment"},
                                                            {stage_color_output, "color-output"},
                                                            {stage_depth_tests, "depth-tests"},
-                                                           {stage_copy, "copy"}};
+                                                           {stage_copy, "copy"},
+                                                           {stage_indirect, "indirect"}};
   return bits_string(stages, names);
 }
 
@@ -74,7 +84,8 @@ std::string access_string(unsigned access) {
       {access_storage_read, "storage-read"}, {access_storage_write, "storage-write"},
       {access_sampled_read, "sampled-read"}, {access_color_write, "color-write"},
       {access_depth_read, "depth-read"},     {access_depth_write, "depth-write"},
-      {access_transfer_read, "transfer-read"}, {access_transfer_write, "transfer-write"}};
+      {access_transfer_read, "transfer-read"}, {access_transfer_write, "transfer-write"},
+      {access_indirect_read, "indirect-read"}};
   return bits_string(access, names);
 }
 

@@ -1,4 +1,4 @@
-// How a step of a pass touches an image. The compiler plans every barrier and layout transition from these;
+// How a step of a pass touches an image or a buffer. The compiler plans every barrier and layout transition from these;
 // pass code never writes a barrier (DESIGN.md, engine rules). GPU-free: engine/gpu maps them to Vulkan.
 #pragma once
 
@@ -15,16 +15,23 @@ enum class Use : unsigned char {
   depth_attachment,  // written and tested by a raster pass (DEPTH_ATTACHMENT)
   transfer_write,    // upload of an input (TRANSFER_DST)
   transfer_read,     // readback of an output (TRANSFER_SRC)
+  // Buffers (no layout): a storage buffer in a compute shader, and dispatch arguments.
+  buffer_write,       // written by a compute shader
+  buffer_read_write,  // read and written (atomics) by a compute shader
+  indirect_read,      // vkCmdDispatchIndirect arguments, also read by the dispatched shader
 };
+
+// Whether a use is of a buffer rather than an image.
+bool use_is_buffer(Use u);
 
 enum class Layout : unsigned char { undefined, general, shader_read_only, color_attachment, depth_attachment, transfer_src, transfer_dst };
 
 // Pipeline stages and accesses as bit sets (a reader set can span stages).
 enum StageBits : unsigned { stage_none = 0, stage_compute = 1, stage_fragment = 2, stage_color_output = 4,
-                            stage_depth_tests = 8, stage_copy = 16 };
+                            stage_depth_tests = 8, stage_copy = 16, stage_indirect = 32 };
 enum AccessBits : unsigned { access_none = 0, access_storage_read = 1, access_storage_write = 2, access_sampled_read = 4,
                              access_color_write = 8, access_depth_read = 16, access_depth_write = 32,
-                             access_transfer_read = 64, access_transfer_write = 128 };
+                             access_transfer_read = 64, access_transfer_write = 128, access_indirect_read = 256 };
 
 struct UseInfo {
   Layout layout;

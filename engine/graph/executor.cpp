@@ -44,6 +44,8 @@ struct Executor::Impl {
   const Plan& plan;
   std::vector<std::optional<gpu::Image>> images;
   std::vector<gpu::Image*> image_ptrs;
+  std::vector<std::optional<gpu::Buffer>> buffers;
+  std::vector<gpu::Buffer*> buffer_ptrs;
   std::vector<gpu::MemoryBlock> blocks;
   std::vector<std::unique_ptr<PassKernel>> kernels;
   std::vector<Segment> segments;
@@ -66,14 +68,24 @@ struct Executor::Impl {
     if (fence) vkDestroyFence(dev, fence, nullptr);
     kernels.clear();
     images.clear();
+    buffers.clear();
     blocks.clear();
   }
 
   void allocate() {
     images.resize(plan.resources.size());
     image_ptrs.assign(plan.resources.size(), nullptr);
+    buffers.resize(plan.resources.size());
+    buffer_ptrs.assign(plan.resources.size(), nullptr);
     for (size_t i = 0; i < plan.resources.size(); ++i) {
       const PlannedResource& r = plan.resources[i];
+      if (r.buffer) {
+        VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+        if (r.uses(Use::indirect_read)) usage |= VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
+        buffers[i].emplace(ctx, r.bytes, usage, r.name, gpu::BufferMemory::device_local);
+        buffer_ptrs[i] = &*buffers[i];
+        continue;
+      }
       if (r.first_step < 0 && !r.external()) continue;
       images[i].emplace(ctx, r.format, r.size, usage_of(r), r.name);
       image_ptrs[i] = &*images[i];
@@ -98,7 +110,7 @@ struct Executor::Impl {
     for (const PlannedPass& p : plan.passes) {
       if (!p.pass_type->make_kernel) throw std::logic_error("pass type '" + p.type + "' has no GPU kernel");
       kernels.push_back(p.pass_type->make_kernel());
-      kernels.back()->prepare(KernelContext{ctx, plan, p, image_ptrs});
+      kernels.back()->prepare(KernelContext{ctx, plan, p, image_ptrs, buffer_ptrs});
     }
   }
 
@@ -139,14 +151,14 @@ struct Executor::Impl {
     for (int i : s.steps) {
       const PlannedStep& step = plan.steps[size_t(i)];
       const PlannedPass& p = plan.passes[size_t(step.pass)];
-      record_barriers(s.cmd, step.barriers, image_ptrs);
+      record_barriers(s.cmd, step.barriers, image_ptrs, buffer_ptrs);
       if (timestamps) {
         vkCmdResetQueryPool(s.cmd, queries, uint32_t(2 * i), 2);
         vkCmdWriteTimestamp2(s.cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, queries, uint32_t(2 * i));
       }
       // A labelled region per step, named like the graph, so a capture reads like it.
       ctx.begin_label(s.cmd, (p.step_count > 1 ? p.name + "/" + step.name : p.name) + " (" + p.type + ")");
-      kernels[size_t(step.pass)]->record(KernelContext{ctx, plan, p, image_ptrs}, s.cmd, i - p.first_step);
+      kernels[size_t(step.pass)]->record(KernelContext{ctx, plan, p, image_ptrs, buffer_ptrs}, s.cmd, i - p.first_step);
       ctx.end_label(s.cmd);
       if (timestamps) vkCmdWriteTimestamp2(s.cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, queries, uint32_t(2 * i + 1));
     }
@@ -195,7 +207,7 @@ void Executor::upload_inputs(const std::map<std::string, io::ImageF>& inputs) {
     uploaded.push_back(r);
   }
   m.ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    record_barriers(cmd, m.plan.upload_barriers, m.image_ptrs);
+    record_barriers(cmd, m.plan.upload_barriers, m.image_ptrs, m.buffer_ptrs);
     for (size_t i = 0; i < uploaded.size(); ++i) {
       const gpu::Image& img = *m.image_ptrs[size_t(uploaded[i])];
       VkBufferImageCopy region{};
@@ -203,7 +215,7 @@ void Executor::upload_inputs(const std::map<std::string, io::ImageF>& inputs) {
       region.imageExtent = {img.extent().width, img.extent().height, 1};
       vkCmdCopyBufferToImage(cmd, staging[i].handle(), img.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     }
-    record_barriers(cmd, m.plan.setup_barriers, m.image_ptrs);
+    record_barriers(cmd, m.plan.setup_barriers, m.image_ptrs, m.buffer_ptrs);
   });
 }
 
@@ -213,7 +225,7 @@ FrameTiming Executor::run_frame() {
   FrameTiming t;
   t.pass_ms.assign(m.plan.passes.size(), 0.0);
   for (size_t i = 0; i < m.plan.passes.size(); ++i)
-    m.kernels[i]->update(KernelContext{m.ctx, m.plan, m.plan.passes[i], m.image_ptrs}, m.frame);
+    m.kernels[i]->update(KernelContext{m.ctx, m.plan, m.plan.passes[i], m.image_ptrs, m.buffer_ptrs}, m.frame);
   ++m.frame;
   t.step_ms.assign(m.plan.steps.size(), 0.0);
   for (Segment& s : m.segments) {
@@ -250,7 +262,7 @@ io::ImageF Executor::read_output(const std::string& name) {
       outs.push_back(r);
     }
     m.ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-      record_barriers(cmd, m.plan.readback_barriers, m.image_ptrs);
+      record_barriers(cmd, m.plan.readback_barriers, m.image_ptrs, m.buffer_ptrs);
       for (size_t i = 0; i < outs.size(); ++i) {
         const gpu::Image& img = *m.image_ptrs[size_t(outs[i])];
         VkBufferImageCopy region{};
@@ -279,6 +291,7 @@ bool Executor::timed_by_wall_clock(int pass) const {
 }
 
 uint64_t Executor::bytes_of(int resource) const {
+  if (const auto& buf = impl_->buffers[size_t(resource)]) return buf->size();
   const auto& img = impl_->images[size_t(resource)];
   return img ? img->requirements().size : 0;
 }

@@ -8,6 +8,12 @@ gpu::Image& KernelContext::image(const std::string& binding) const {
   return *images[size_t(plan.find_resource(resource(binding).name))];
 }
 
+gpu::Buffer& KernelContext::buffer(const std::string& binding) const {
+  gpu::Buffer* b = buffers[size_t(plan.find_resource(resource(binding).name))];
+  if (!b) throw std::logic_error("pass '" + pass.name + "': '" + binding + "' is not a buffer");
+  return *b;
+}
+
 const PlannedResource& KernelContext::resource(const std::string& binding) const {
   for (const auto* m : {&pass.inputs, &pass.outputs, &pass.scratch})
     if (auto it = m->find(binding); it != m->end()) return plan.resources[size_t(it->second)];

@@ -11,6 +11,7 @@
 #include "graph/plan.hpp"
 
 namespace vrg::gpu {
+class Buffer;
 class Context;
 class Image;
 }  // namespace vrg::gpu
@@ -22,9 +23,11 @@ struct KernelContext {
   const Plan& plan;
   const PlannedPass& pass;
   const std::vector<gpu::Image*>& images;  // by plan resource index
+  const std::vector<gpu::Buffer*>& buffers;  // by plan resource index; null for images
 
   // The image bound to a slot or scratch name of this pass.
   gpu::Image& image(const std::string& binding) const;
+  gpu::Buffer& buffer(const std::string& binding) const;  // a scratch buffer (ScratchSpec::buffer_bytes)
   const PlannedResource& resource(const std::string& binding) const;
   bool connected(const std::string& binding) const;
   // A debug name for an object this pass creates: "PASS: WHAT".

@@ -58,6 +58,9 @@ struct ScratchSpec {
   // Kept from one frame to the next (a history, such as a smoothed focus distance): never aliased, never
   // discarded. Its content is undefined before the first frame has written it.
   bool persistent = false;
+  // > 0: a device-local storage buffer of this many bytes instead of an image (a tile list, dispatch arguments).
+  // Buffers are never aliased; steps use them with the buffer uses of graph/access.hpp.
+  uint64_t buffer_bytes = 0;
 };
 
 struct StepUse {

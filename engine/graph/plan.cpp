@@ -16,8 +16,10 @@ std::string_view resource_kind_name(ResourceKind k) {
 }
 
 std::string barrier_string(const Barrier& b, const std::vector<PlannedResource>& resources) {
-  std::string s = "'" + resources[b.resource].name + "' " + std::string(layout_name(b.old_layout)) + " -> " +
-                  std::string(layout_name(b.new_layout)) + ", " + stages_string(b.src_stages) + " (" +
+  const std::string layouts = resources[b.resource].buffer ? std::string("buffer")
+                                                           : std::string(layout_name(b.old_layout)) + " -> " +
+                                                                 std::string(layout_name(b.new_layout));
+  std::string s = "'" + resources[b.resource].name + "' " + layouts + ", " + stages_string(b.src_stages) + " (" +
                   access_string(b.src_access) + ") -> " + stages_string(b.dst_stages) + " (" +
                   access_string(b.dst_access) + ")";
   return s;

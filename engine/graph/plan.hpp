@@ -39,11 +39,12 @@ struct PlannedResource {
   int first_step = -1, last_step = -1;
   int block = -1;               // index into Plan::blocks for transient and scratch images; -1 for external ones
   uint64_t bytes = 0;           // width * height * bytes per pixel (the executor uses the device's real size)
+  bool buffer = false;          // a storage buffer of `bytes` (format and size unused), not an image
   unsigned use_mask = 0;        // bit (1 << Use) for each way it is used
   bool uses(Use u) const { return use_mask & (1u << unsigned(u)); }
-  // Own memory, never aliased: inputs, outputs and histories (kept across frames).
+  // Own memory, never aliased: inputs, outputs, histories (kept across frames) and buffers.
   bool external() const {
-    return kind == ResourceKind::input || kind == ResourceKind::output || kind == ResourceKind::history;
+    return buffer || kind == ResourceKind::input || kind == ResourceKind::output || kind == ResourceKind::history;
   }
 };
 

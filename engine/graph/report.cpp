@@ -69,7 +69,8 @@ std::string plan_text(const Plan& plan) {
     const std::string mem = r.block >= 0 ? "block " + std::to_string(r.block) + " (" + human_bytes(r.bytes) + ")"
                                          : "own (" + human_bytes(r.bytes) + ")";
     out += "  " + pad(r.name, 18) + pad(std::string(resource_kind_name(r.kind)), 11) +
-           pad(std::string(format_name(r.format)), 9) + pad(extent_string(r.size), 11) + pad(steps, 8) + pad(mem, 22) +
+           pad(r.buffer ? "buffer" : std::string(format_name(r.format)), 9) +
+           pad(r.buffer ? std::to_string(r.bytes) + " B" : extent_string(r.size), 11) + pad(steps, 8) + pad(mem, 22) +
            r.size_source + "\n";
   }
   out += "\nmemory blocks (transient images with disjoint lifetimes share one):\n";
@@ -121,7 +122,7 @@ nlohmann::json plan_json(const Plan& plan) {
   for (const PlannedResource& r : plan.resources) {
     nlohmann::json jr{{"name", r.name},
                       {"kind", resource_kind_name(r.kind)},
-                      {"format", format_name(r.format)},
+                      {"format", r.buffer ? std::string("buffer") : std::string(format_name(r.format))},
                       {"size", {r.size.width, r.size.height}},
                       {"size_from", r.size_source},
                       {"bytes", r.bytes},

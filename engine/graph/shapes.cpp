@@ -179,6 +179,9 @@ void add_steps(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pass_in
       for (const auto* m : {&pp.inputs, &pp.outputs, &pp.scratch})
         if (auto it = m->find(u.binding); it != m->end()) r = it->second;
       if (r < 0) continue;  // an optional slot left unconnected
+      if (use_is_buffer(u.use) != b.plan.resources[r].buffer)
+        throw std::logic_error("pass type '" + p.desc->type + "', step '" + s.name + "': use '" +
+                               std::string(use_name(u.use)) + "' does not fit '" + u.binding + "'");
       ps.uses.push_back({r, u.use});
       b.plan.resources[r].use_mask |= 1u << unsigned(u.use);
     }
@@ -231,7 +234,13 @@ void shape_resources(Build& b) {
         r.size_source = std::string(s.persistent ? "history" : "scratch") + " of pass '" + p.desc->name + "'";
         r.loc = p.desc->loc;
         r.producer = pass_index;
-        pp.scratch[s.name] = add_resource(b.plan, r);
+        const int index = add_resource(b.plan, r);
+        if (s.buffer_bytes > 0) {
+          b.plan.resources[size_t(index)].buffer = true;
+          b.plan.resources[size_t(index)].bytes = s.buffer_bytes;
+          b.plan.resources[size_t(index)].size_source = "buffer of pass '" + p.desc->name + "'";
+        }
+        pp.scratch[s.name] = index;
       }
     add_steps(b, p, q, pass_index, pp);
     b.plan.passes.push_back(std::move(pp));

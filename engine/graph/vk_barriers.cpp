@@ -25,6 +25,7 @@ VkPipelineStageFlags2 vk_stages(unsigned stages) {
   if (stages & stage_depth_tests)
     f |= VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
   if (stages & stage_copy) f |= VK_PIPELINE_STAGE_2_COPY_BIT;
+  if (stages & stage_indirect) f |= VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT;
   return f;
 }
 
@@ -38,13 +39,28 @@ VkAccessFlags2 vk_access(unsigned access) {
   if (access & access_depth_write) f |= VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
   if (access & access_transfer_read) f |= VK_ACCESS_2_TRANSFER_READ_BIT;
   if (access & access_transfer_write) f |= VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  if (access & access_indirect_read) f |= VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT;
   return f;
 }
 
-void record_barriers(VkCommandBuffer cmd, const std::vector<Barrier>& barriers, const std::vector<gpu::Image*>& images) {
+void record_barriers(VkCommandBuffer cmd, const std::vector<Barrier>& barriers, const std::vector<gpu::Image*>& images,
+                     const std::vector<gpu::Buffer*>& buffers) {
   if (barriers.empty()) return;
   std::vector<VkImageMemoryBarrier2> vk;
+  std::vector<VkBufferMemoryBarrier2> vk_buffers;
   for (const Barrier& b : barriers) {
+    if (size_t(b.resource) < buffers.size() && buffers[b.resource]) {
+      VkBufferMemoryBarrier2 m{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+      m.srcStageMask = vk_stages(b.src_stages);
+      m.srcAccessMask = vk_access(b.src_access);
+      m.dstStageMask = vk_stages(b.dst_stages);
+      m.dstAccessMask = vk_access(b.dst_access);
+      m.srcQueueFamilyIndex = m.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+      m.buffer = buffers[b.resource]->handle();
+      m.size = VK_WHOLE_SIZE;
+      vk_buffers.push_back(m);
+      continue;
+    }
     const gpu::Image& img = *images[b.resource];
     VkImageMemoryBarrier2 m{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     m.srcStageMask = vk_stages(b.src_stages);
@@ -61,6 +77,8 @@ void record_barriers(VkCommandBuffer cmd, const std::vector<Barrier>& barriers, 
   VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dep.imageMemoryBarrierCount = uint32_t(vk.size());
   dep.pImageMemoryBarriers = vk.data();
+  dep.bufferMemoryBarrierCount = uint32_t(vk_buffers.size());
+  dep.pBufferMemoryBarriers = vk_buffers.data();
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 

@@ -8,6 +8,7 @@
 #include "graph/plan.hpp"
 
 namespace vrg::gpu {
+class Buffer;
 class Image;
 }
 
@@ -18,6 +19,8 @@ VkPipelineStageFlags2 vk_stages(unsigned stages);
 VkAccessFlags2 vk_access(unsigned access);
 
 // Records one vkCmdPipelineBarrier2 for all of `barriers` (nothing when empty).
-void record_barriers(VkCommandBuffer cmd, const std::vector<Barrier>& barriers, const std::vector<gpu::Image*>& images);
+// `images` and `buffers` are indexed by plan resource; a barrier on a buffer resource becomes a buffer barrier.
+void record_barriers(VkCommandBuffer cmd, const std::vector<Barrier>& barriers, const std::vector<gpu::Image*>& images,
+                     const std::vector<gpu::Buffer*>& buffers);
 
 }  // namespace vrg::graph

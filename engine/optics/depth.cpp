@@ -30,4 +30,14 @@ double view_from_depth(double d, double n, double f, DepthMode mode) {
   return 0;
 }
 
+InverseDepth inverse_depth(double n, double f, DepthMode mode) {
+  const double span = 1.0 / n - 1.0 / f;
+  switch (mode) {
+    case DepthMode::standard: return {-span, 1.0 / n};         // 1/z = (f - d(f - n))/(n·f)
+    case DepthMode::reversed: return {span, 1.0 / f};          // 1/z = (n + d(f - n))/(n·f)
+    case DepthMode::reversed_infinite: return {1.0 / n, 0.0};  // 1/z = d/n
+  }
+  return {0, 0};
+}
+
 }  // namespace vrg::optics

@@ -14,4 +14,12 @@ double depth_from_view(double z_mm, double near_mm, double far_mm, DepthMode mod
 // The closed-form inverse, never an inverse matrix (DESIGN.md). reversed_infinite at d = 0 gives +inf: the far plane.
 double view_from_depth(double d, double near_mm, double far_mm, DepthMode mode);
 
+// Inverse view depth is affine in the stored depth for every mapping: 1/z = scale·d + offset (mm⁻¹). A shader that
+// needs only 1/z (the circle of confusion is A·|1/z − 1/d_f| in angle) gets it with one fma and no division.
+struct InverseDepth {
+  double scale, offset;
+  double operator()(double d) const { return scale * d + offset; }
+};
+InverseDepth inverse_depth(double near_mm, double far_mm, DepthMode mode);
+
 }  // namespace vrg::optics

@@ -1,8 +1,10 @@
-// `dof`: gather depth of field (REFERENCE.md section 6). Three steps: tile classification (the largest circle of
-// confusion per 16x16 tile, from depth alone), a 3x3 dilation of it, and the gather, which copies tiles whose
-// neighbourhood is in focus (a scene entirely in focus costs a depth read and a copy) and otherwise takes every
-// pixel of the disc (EE267) or a golden-angle spiral of N taps, with occlusion handled by comparing each sample's
-// own circle of confusion with its distance (shaders/dof_gather.comp).
+// `dof`: gather depth of field (REFERENCE.md section 6). Tile classification first: one full-resolution pass reads
+// depth, writes each pixel's distance and the largest circle of confusion per tile column, and copies the sharp
+// color through; a reduction gives the largest per 16x16 tile, and a 3x3 dilation of it lists the tiles whose
+// neighbourhood blurs. The gather is dispatched indirectly over that list only, one workgroup per tile, so a scene
+// entirely in focus costs the one copying pass. It takes every pixel of the disc (EE267) or a golden-angle spiral
+// of N taps, with occlusion handled by comparing each sample's own circle of confusion with its distance
+// (shaders/dof_gather.comp).
 //
 // Distances: `distance: axial` (the view depth) or `euclidean` (along the pixel's ray). The circle of confusion is
 // the angular form of optics/dof.hpp, seen on the display profile's screen (its pixel pitch and distance; for a
@@ -18,6 +20,7 @@
 #include "gpu/context.hpp"
 #include "gpu/resources.hpp"
 #include "graph/pass_kernel.hpp"
+#include "optics/depth.hpp"
 #include "optics/display.hpp"
 #include "optics/profile.hpp"
 #include "passes/builtin.hpp"
@@ -33,16 +36,19 @@ using namespace graph;
 constexpr uint32_t kTile = 16;  // shaders/dof_tiles.comp
 
 struct DofPush {  // shaders/dof.glsl
-  float frustum[4];
-  float near_mm, far_mm;
-  int32_t mapping, euclidean;
+  float tan_frustum[4];
+  float inv_scale, inv_offset;
   float pupil_mm, inv_focus, px_per_radian, max_radius_px;
   int32_t focus_px[2];
-  int32_t taps, tile_px;
+  int32_t taps;
 };
-static_assert(sizeof(DofPush) == 64);
+static_assert(sizeof(DofPush) == 52);
 
 Extent tiles_of(Extent e) { return {groups(e.width, kTile), groups(e.height, kTile)}; }
+// The largest circle of confusion per 1x16 tile column (shaders/dof_tiles.comp).
+Extent columns_of(Extent e) { return {e.width, groups(e.height, kTile)}; }
+// shaders/dof_tiles.glsl: a VkDispatchIndirectCommand (padded to 16 bytes), then one uint per tile.
+uint64_t tile_list_bytes(Extent e) { return 16 + 4 * uint64_t(tiles_of(e).pixels()); }
 
 class DofKernel final : public PassKernel {
  public:
@@ -56,16 +62,21 @@ class DofKernel final : public PassKernel {
     const optics::PixelView view = optics::pixel_view(*k.plan.display_profile);
     DofPush& u = push_;
     const bool linear = k.resource("depth").format == Format::r32f;
-    u.mapping = linear ? 3 : p.choice("depth_mapping") == "standard" ? 1 : p.choice("depth_mapping") == "reversed" ? 0 : 2;
     const scene::Scene* s = k.plan.scene.get();
-    u.near_mm = float(p.has("near_mm") ? p.number("near_mm") : s ? s->camera.near_mm : 100.0);
-    u.far_mm = float(p.has("far_mm") ? p.number("far_mm") : s ? s->camera.far_mm : 100000.0);
-    u.euclidean = p.choice("distance") == "euclidean" ? 1 : 0;
+    const double near_mm = p.has("near_mm") ? p.number("near_mm") : s ? s->camera.near_mm : 100.0;
+    const double far_mm = p.has("far_mm") ? p.number("far_mm") : s ? s->camera.far_mm : 100000.0;
+    optics::DepthMode mode = optics::DepthMode::reversed;
+    for (optics::DepthMode m : {optics::DepthMode::standard, optics::DepthMode::reversed_infinite})
+      if (p.choice("depth_mapping") == optics::depth_mode_name(m)) mode = m;
+    const optics::InverseDepth inv = optics::inverse_depth(near_mm, far_mm, mode);
+    u.inv_scale = float(inv.scale), u.inv_offset = float(inv.offset);
+    const bool euclidean = p.choice("distance") == "euclidean";
+    // shaders/dof.glsl: LINEAR_DEPTH, EUCLIDEAN (and the gather's TILE, id 0).
+    const std::vector<gpu::SpecConstant> depth_spec{{1, linear ? 1 : 0}, {2, euclidean ? 1 : 0}};
     u.pupil_mm = float(p.number("pupil_mm"));
     u.px_per_radian = float(0.5 * view.distance_mm / view.pitch_mm);
     u.max_radius_px = float(p.integer("max_radius_px"));
     u.taps = p.choice("samples") == "disc" ? 0 : int32_t(p.integer("taps"));
-    u.tile_px = int32_t(kTile);
     half_ = p.flag("half_res");
     if (p.has("focus_mm")) {
       u.focus_px[0] = u.focus_px[1] = -1;
@@ -78,8 +89,8 @@ class DofKernel final : public PassKernel {
     // The frustum for Euclidean distances: the eye's, when the graph has a scene camera.
     optics::Frustum f{-1, 1, -1, 1, 1};
     if (s) f = eye_camera(*s, *k.plan.display_profile, parse_eye(p.choice("eye")), optics::DepthMode::reversed).frustum;
-    u.frustum[0] = float(f.left), u.frustum[1] = float(f.right), u.frustum[2] = float(f.bottom), u.frustum[3] = float(f.top);
-    if (!s) u.near_mm = linear ? 1.0f : u.near_mm;
+    u.tan_frustum[0] = float(f.left / f.near), u.tan_frustum[1] = float(f.right / f.near);
+    u.tan_frustum[2] = float(f.bottom / f.near), u.tan_frustum[3] = float(f.top / f.near);
 
     device_ = k.gpu.device();
     VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -93,20 +104,36 @@ class DofKernel final : public PassKernel {
     frame_.emplace(k.gpu, 16, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, k.name("frame"));
     smoothing_ = float(p.number("focus_smoothing"));
     focus_.emplace(k.gpu, "dof_focus", std::vector<VkDescriptorType>{sampled, storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
-                   uint32_t(sizeof u), std::vector<gpu::SpecConstant>{}, k.name("focus"));
+                   uint32_t(sizeof u), depth_spec, k.name("focus"));
     focus_->bind_sampled_image(0, k.image("depth"), sampler_);
     focus_->bind_storage_image(1, k.image("focus"));
     focus_->bind_uniform_buffer(2, *frame_);
-    tiles_.emplace(k.gpu, "dof_tiles", std::vector<VkDescriptorType>{sampled, storage, storage, storage},
-                   uint32_t(sizeof u), std::vector<gpu::SpecConstant>{}, k.name("tiles"));
+    const Format color_format = k.resource("color").format;
+    const VkDescriptorType list = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    // At full resolution the tiles step copies the sharp color through (the gather overwrites the tiles that blur);
+    // at half resolution the upsample writes every pixel.
+    std::vector<VkDescriptorType> tile_bindings{sampled, storage, storage, storage};
+    if (!half_) tile_bindings.insert(tile_bindings.end(), {storage, storage});
+    tiles_.emplace(k.gpu, half_ ? std::string("dof_tiles") : shader_for("dof_tiles_copy", color_format), tile_bindings,
+                   uint32_t(sizeof u), depth_spec, k.name("tiles"));
     tiles_->bind_sampled_image(0, k.image("depth"), sampler_);
-    tiles_->bind_storage_image(1, k.image("tiles"));
-    tiles_->bind_storage_image(2, k.image("distances"));
+    tiles_->bind_storage_image(1, k.image("columns"));
+    tiles_->bind_storage_image(2, k.image("inv_distances"));
     tiles_->bind_storage_image(3, k.image("focus"));
-    dilate_.emplace(k.gpu, "dof_dilate", std::vector<VkDescriptorType>{storage, storage}, 0u,
+    if (!half_) {
+      tiles_->bind_storage_image(4, k.image("color"));
+      tiles_->bind_storage_image(5, k.image("dst"));
+    }
+    reduce_.emplace(k.gpu, "dof_reduce", std::vector<VkDescriptorType>{storage, storage, list}, 0u,
+                    std::vector<gpu::SpecConstant>{}, k.name("reduce"));
+    reduce_->bind_storage_image(0, k.image("columns"));
+    reduce_->bind_storage_image(1, k.image("tiles"));
+    reduce_->bind_storage_buffer(2, k.buffer("tile_list"));
+    dilate_.emplace(k.gpu, "dof_dilate", std::vector<VkDescriptorType>{storage, storage, list}, 0u,
                     std::vector<gpu::SpecConstant>{}, k.name("dilate"));
     dilate_->bind_storage_image(0, k.image("tiles"));
     dilate_->bind_storage_image(1, k.image("near_tiles"));
+    dilate_->bind_storage_buffer(2, k.buffer("tile_list"));
     spiral_.emplace(k.gpu, 1024 * 16, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, k.name("spiral"));
     std::vector<float> offsets(4096, 0.0f);
     for (int i = 0; i < u.taps; ++i) {
@@ -116,37 +143,38 @@ class DofKernel final : public PassKernel {
     }
     std::memcpy(spiral_->mapped(), offsets.data(), offsets.size() * sizeof(float));
     const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    const Format color_format = k.resource("color").format;
-    // At half resolution the gather reads the half-size images, in half-size pixels.
+    // At half resolution the gather reads the half-size images, in half-size pixels: a tile is 8x8 of them.
     const Format gathered = half_ ? Format::rgba16f : color_format;
     gather_.emplace(k.gpu, shader_for("dof_gather", gathered),
-                    std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, uniform, storage},
-                    uint32_t(sizeof u), std::vector<gpu::SpecConstant>{}, k.name("gather"));
+                    std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, uniform, storage, list},
+                    uint32_t(sizeof u), std::vector<gpu::SpecConstant>{{0, int32_t(half_ ? kTile / 2 : kTile)}},
+                    k.name("gather"));
     gather_->bind_sampled_image(0, k.image("depth"), sampler_);
     gather_->bind_storage_image(1, k.image(half_ ? "half_color" : "color"));
     gather_->bind_storage_image(2, k.image("near_tiles"));
     gather_->bind_storage_image(3, k.image(half_ ? "half_dof" : "dst"));
-    gather_->bind_storage_image(4, k.image(half_ ? "half_distances" : "distances"));
+    gather_->bind_storage_image(4, k.image(half_ ? "half_inv_distances" : "inv_distances"));
     gather_->bind_uniform_buffer(5, *spiral_);
     gather_->bind_storage_image(6, k.image("focus"));
+    gather_->bind_storage_buffer(7, k.buffer("tile_list"));
+    tile_list_ = &k.buffer("tile_list");
     if (half_) {
       half_push_ = u;
       half_push_.px_per_radian *= 0.5f;
       half_push_.max_radius_px *= 0.5f;
-      half_push_.tile_px = int32_t(kTile / 2);
       downsample_.emplace(k.gpu, shader_for("dof_half", color_format), std::vector<VkDescriptorType>(4, storage), 0u,
                           std::vector<gpu::SpecConstant>{}, k.name("half"));
       downsample_->bind_storage_image(0, k.image("color"));
-      downsample_->bind_storage_image(1, k.image("distances"));
+      downsample_->bind_storage_image(1, k.image("inv_distances"));
       downsample_->bind_storage_image(2, k.image("half_color"));
-      downsample_->bind_storage_image(3, k.image("half_distances"));
+      downsample_->bind_storage_image(3, k.image("half_inv_distances"));
       upsample_.emplace(k.gpu, shader_for("dof_upsample", color_format),
                         std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, storage},
                         uint32_t(sizeof u), std::vector<gpu::SpecConstant>{}, k.name("upsample"));
       upsample_->bind_sampled_image(0, k.image("depth"), sampler_);
       upsample_->bind_storage_image(1, k.image("color"));
       upsample_->bind_storage_image(2, k.image("half_dof"));
-      upsample_->bind_storage_image(3, k.image("distances"));
+      upsample_->bind_storage_image(3, k.image("inv_distances"));
       upsample_->bind_storage_image(4, k.image("dst"));
       upsample_->bind_storage_image(5, k.image("focus"));
       half_size_ = k.resource("half_color").size;
@@ -168,16 +196,17 @@ class DofKernel final : public PassKernel {
       return;
     }
     --step;  // the steps below are numbered from tiles on
-    const Extent t = tiles_of(size_);
-    if (step == 0) tiles_->dispatch(cmd, groups(t.width, 8), groups(t.height, 8), &push_);
-    if (step == 1) dilate_->dispatch(cmd, groups(t.width, 8), groups(t.height, 8));
+    const Extent t = tiles_of(size_), c = columns_of(size_);
+    if (step == 0) tiles_->dispatch(cmd, groups(c.width, 8), groups(c.height, 8), &push_);
+    if (step == 1) reduce_->dispatch(cmd, groups(t.width, 8), groups(t.height, 8));
+    if (step == 2) dilate_->dispatch(cmd, groups(t.width, 8), groups(t.height, 8));
     if (!half_) {
-      if (step == 2) gather_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+      if (step == 3) gather_->dispatch_indirect(cmd, *tile_list_, 0, &push_);
       return;
     }
-    if (step == 2) downsample_->dispatch(cmd, groups(half_size_.width, 8), groups(half_size_.height, 8));
-    if (step == 3) gather_->dispatch(cmd, groups(half_size_.width, 8), groups(half_size_.height, 8), &half_push_);
-    if (step == 4) upsample_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+    if (step == 3) downsample_->dispatch(cmd, groups(half_size_.width, 8), groups(half_size_.height, 8));
+    if (step == 4) gather_->dispatch_indirect(cmd, *tile_list_, 0, &half_push_);
+    if (step == 5) upsample_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
   }
 
  private:
@@ -186,8 +215,9 @@ class DofKernel final : public PassKernel {
   bool half_ = false;
   VkDevice device_ = VK_NULL_HANDLE;
   VkSampler sampler_ = VK_NULL_HANDLE;
-  std::optional<gpu::ComputeKernel> focus_, tiles_, dilate_, gather_, downsample_, upsample_;
+  std::optional<gpu::ComputeKernel> focus_, tiles_, reduce_, dilate_, gather_, downsample_, upsample_;
   std::optional<gpu::Buffer> spiral_, frame_;
+  const gpu::Buffer* tile_list_ = nullptr;  // the graph's (scratch buffer "tile_list")
   float smoothing_ = 0;
 };
 
@@ -234,35 +264,46 @@ PassType dof_pass() {
   };
   s.scratch = [](const ShapeQuery& q) {
     const Extent size = q.inputs.at("color").size, t = tiles_of(size);
-    std::vector<ScratchSpec> out{{"tiles", {Format::r32f, t}}, {"near_tiles", {Format::r32f, t}},
-                                 {"distances", {Format::r32f, size}}, {"focus", {Format::r32f, {1, 1}}, true}};
+    std::vector<ScratchSpec> out{{"columns", {Format::r32f, columns_of(size)}}, {"tiles", {Format::r32f, t}},
+                                 {"near_tiles", {Format::r32f, t}},   {"inv_distances", {Format::r32f, size}},
+                                 {"focus", {Format::r32f, {1, 1}}, true}};
+    ScratchSpec list{"tile_list", {}};
+    list.buffer_bytes = tile_list_bytes(size);
+    out.push_back(list);
     if (q.params.flag("half_res")) {
       const Extent h{groups(size.width, 2), groups(size.height, 2)};
       out.push_back({"half_color", {Format::rgba16f, h}});
-      out.push_back({"half_distances", {Format::r32f, h}});
+      out.push_back({"half_inv_distances", {Format::r32f, h}});
       out.push_back({"half_dof", {Format::rgba16f, h}});
     }
     return out;
   };
   s.steps = [](const ShapeQuery& q) {
+    const bool half = q.params.flag("half_res");
+    StepSpec tiles{"tiles", {{"depth", Use::sampled_read}, {"focus", Use::storage_read}, {"columns", Use::storage_write},
+                             {"inv_distances", Use::storage_write}}};
+    if (!half) tiles.uses.insert(tiles.uses.end(), {{"color", Use::storage_read}, {"dst", Use::storage_write}});
     std::vector<StepSpec> steps{
         {"focus", {{"depth", Use::sampled_read}, {"focus", Use::storage_read_write}}},
-        {"tiles", {{"depth", Use::sampled_read}, {"focus", Use::storage_read}, {"tiles", Use::storage_write},
-                   {"distances", Use::storage_write}}},
-        {"dilate", {{"tiles", Use::storage_read}, {"near_tiles", Use::storage_write}}}};
-    if (!q.params.flag("half_res")) {
+        tiles,
+        {"reduce", {{"columns", Use::storage_read}, {"tiles", Use::storage_write}, {"tile_list", Use::buffer_write}}},
+        {"dilate", {{"tiles", Use::storage_read}, {"near_tiles", Use::storage_write},
+                    {"tile_list", Use::buffer_read_write}}}};
+    if (!half) {
       steps.push_back({"gather",
                        {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"near_tiles", Use::storage_read},
-                        {"distances", Use::storage_read}, {"focus", Use::storage_read}, {"dst", Use::storage_write}}});
+                        {"inv_distances", Use::storage_read}, {"focus", Use::storage_read}, {"tile_list", Use::indirect_read},
+                        {"dst", Use::storage_write}}});
       return steps;
     }
-    steps.push_back({"half", {{"color", Use::storage_read}, {"distances", Use::storage_read},
-                              {"half_color", Use::storage_write}, {"half_distances", Use::storage_write}}});
+    steps.push_back({"half", {{"color", Use::storage_read}, {"inv_distances", Use::storage_read},
+                              {"half_color", Use::storage_write}, {"half_inv_distances", Use::storage_write}}});
     steps.push_back({"gather", {{"depth", Use::sampled_read}, {"half_color", Use::storage_read},
-                                {"near_tiles", Use::storage_read}, {"half_distances", Use::storage_read},
-                                {"focus", Use::storage_read}, {"half_dof", Use::storage_write}}});
+                                {"near_tiles", Use::storage_read}, {"half_inv_distances", Use::storage_read},
+                                {"focus", Use::storage_read}, {"tile_list", Use::indirect_read},
+                                {"half_dof", Use::storage_write}}});
     steps.push_back({"upsample", {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"half_dof", Use::storage_read},
-                                  {"distances", Use::storage_read}, {"focus", Use::storage_read},
+                                  {"inv_distances", Use::storage_read}, {"focus", Use::storage_read},
                                   {"dst", Use::storage_write}}});
     return steps;
   };

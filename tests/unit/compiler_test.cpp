@@ -371,3 +371,45 @@ TEST_CASE("a history image keeps its memory and content from one frame to the ne
     for (const Barrier& b : s.barriers)
       if (b.resource == h) CHECK(b.old_layout == Layout::general);  // its content is kept
 }
+
+TEST_CASE("a tile list buffer is written, appended to and read as dispatch arguments behind buffer barriers") {
+  // dof: reduce empties the list (write), dilate appends (atomics), gather is dispatched from it (indirect).
+  Diagnostics d;
+  graph::GraphDesc g = parse_graph(kHeader + "display: guenter_1080p_590mm\ninputs: {c: rgba, z: z}\npasses:\n"
+                                   "  - {name: d, type: dof, in: {color: c, depth: z}, out: {dst: o}}\noutputs: [o]\n",
+                                   "b.yaml", d);
+  CompileOptions opt = graph_context(g, passes::builtin_registry(), default_config_dirs(), d);
+  auto plan = compile_graph(g, passes::builtin_registry(), opt, d);
+  INFO(d.format());
+  REQUIRE(plan);
+  const int list = plan->find_resource("d.tile_list");
+  REQUIRE(list >= 0);
+  const PlannedResource& r = plan->resources[size_t(list)];
+  CHECK(r.buffer);
+  CHECK(r.block == -1);
+  CHECK(r.bytes == 16 + 4 * uint64_t((1920 + 15) / 16) * ((1080 + 15) / 16));
+  auto barrier_on = [&](const std::string& step) -> const Barrier* {
+    for (const PlannedStep& s : plan->steps)
+      if (s.name == step)
+        for (const Barrier& b : s.barriers)
+          if (b.resource == list) return &b;
+    return nullptr;
+  };
+  // The append waits for the reset; the dispatch waits for the append, at the indirect stage and in the shader.
+  const Barrier* append = barrier_on("dilate");
+  REQUIRE(append);
+  CHECK(append->src_access == access_storage_write);
+  CHECK(append->dst_access == (access_storage_read | access_storage_write));
+  const Barrier* dispatch = barrier_on("gather");
+  REQUIRE(dispatch);
+  CHECK(dispatch->src_stages == stage_compute);
+  CHECK(dispatch->src_access == access_storage_write);
+  CHECK(dispatch->dst_stages == (stage_indirect | stage_compute));
+  CHECK(dispatch->dst_access == (access_indirect_read | access_storage_read));
+  // The next frame's reset waits for this frame's dispatch to have read its arguments (write after read).
+  const Barrier* reset = barrier_on("reduce");
+  REQUIRE(reset);
+  CHECK((reset->src_stages & stage_indirect) != 0);
+  CHECK(reset->old_layout == Layout::undefined);
+  CHECK(reset->new_layout == Layout::undefined);
+}

@@ -1,6 +1,7 @@
 // Depth-of-field optics against REFERENCE.md section 6 and hand-computed values.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -50,6 +51,29 @@ TEST_CASE("linear depth from each mapping at near 1 mm and far 1e9 mm matches th
   CHECK(depth_from_view(2, n, f, DepthMode::reversed) == Approx(0.5).epsilon(1e-8));
   CHECK(depth_from_view(4, n, f, DepthMode::reversed_infinite) == 0.25);
   CHECK(view_from_depth(0.25, n, f, DepthMode::reversed_infinite) == 4.0);
+}
+
+TEST_CASE("inverse depth is one fma of the stored depth in every mapping, to float32 precision") {
+  const double n = 1, f = 1e9;
+  for (DepthMode mode : {DepthMode::standard, DepthMode::reversed, DepthMode::reversed_infinite}) {
+    const InverseDepth inv = inverse_depth(n, f, mode);
+    double worst = 0;
+    for (int i = 0; i <= 400; ++i) {
+      const double z = std::pow(10.0, 9.0 * i / 400);  // 1 mm .. 1e9 mm, log-spaced
+      const double d = depth_from_view(z, n, f, mode);
+      // Double: the identity itself, to rounding. Standard-Z cancels 1/n − d·(1/n − 1/f) in the far field, so its
+      // bound grows as z/n times the double epsilon.
+      const double tolerance = 1e-12 + (mode == DepthMode::standard ? 4e-16 * z / n : 0.0);
+      CHECK(inv(d) == Approx(1.0 / z).epsilon(tolerance));
+      if (mode == DepthMode::standard) continue;  // standard-Z stored as float32 loses the far field (optics.md)
+      // As the shader evaluates it: float32 depth, float32 coefficients, one fma.
+      const float got = std::fma(float(inv.scale), float(d), float(inv.offset));
+      worst = std::max(worst, std::fabs(got * z - 1.0));
+    }
+    if (mode != DepthMode::standard) CHECK(worst < 4e-7);
+  }
+  CHECK(inverse_depth(n, f, DepthMode::reversed)(0.0) == Approx(1.0 / f));  // d = 0 is the far plane
+  CHECK(inverse_depth(n, f, DepthMode::reversed_infinite)(0.0) == 0.0);     // and here infinity
 }
 
 TEST_CASE("euclidean distance grows with the pixel's angle off the axis") {
