@@ -58,6 +58,8 @@ vrg_shader(distort_lut SOURCE distort_lut.comp)
 vrg_shader(dof_dilate SOURCE dof_dilate.comp)
 vrg_shader(dof_reduce SOURCE dof_reduce.comp)
 vrg_shader(raster_vert SOURCE raster.vert)
+vrg_shader(distort_mesh_vert SOURCE distort_mesh.vert)
+vrg_shader(distort_mesh_frag SOURCE distort_mesh.frag)
 vrg_shader(raster_frag SOURCE raster.frag)
 
 # The table from shader name to SPIR-V words.

@@ -15,6 +15,7 @@ namespace vrg::gpu {
 
 class Context;
 class Buffer;
+class Image;
 
 struct GraphicsPipelineDesc {
   std::string vertex_shader, fragment_shader;
@@ -24,6 +25,7 @@ struct GraphicsPipelineDesc {
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
   VkCompareOp depth_compare = VK_COMPARE_OP_GREATER;
   uint32_t uniform_buffers = 1;  // bindings 0..n-1, visible to both stages
+  std::vector<VkDescriptorType> bindings;  // when given: the types of bindings 0..n-1 instead of uniform buffers
   uint32_t push_constant_bytes = 0;
   std::vector<SpecConstant> spec;  // given to both stages
 };
@@ -36,6 +38,9 @@ class GraphicsPipeline {
   GraphicsPipeline& operator=(const GraphicsPipeline&) = delete;
 
   void bind_uniform_buffer(uint32_t binding, const Buffer& buffer) { set_.write_uniform_buffer(binding, buffer); }
+  void bind_sampled_image(uint32_t binding, const Image& image, VkSampler sampler) {
+    set_.write_sampled_image(binding, image, sampler);
+  }
   // Binds the pipeline and its descriptor set, and sets a full-image viewport and scissor.
   void bind(VkCommandBuffer cmd, uint32_t width, uint32_t height) const;
   void push(VkCommandBuffer cmd, const void* data) const { set_.push(cmd, data); }

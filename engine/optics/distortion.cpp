@@ -123,6 +123,12 @@ double warped_radius(const LensWarp& w, double r, int channel) {
   return w.channel_scale[static_cast<size_t>(channel)] * r * warp_factor(w, r);
 }
 
+glm::dvec2 warped_sample_px(const LensWarp& w, glm::dvec2 centre_px, double px_to_r, glm::dvec2 p_px, int channel) {
+  const glm::dvec2 d = p_px - centre_px;
+  const double r = glm::length(d) * px_to_r;
+  return r > 0 ? centre_px + d * (warped_radius(w, r, channel) / r) : centre_px;
+}
+
 double warp_slope(const LensWarp& w, double r) {
   switch (w.model) {
     case DistortionModel::none: return 1;

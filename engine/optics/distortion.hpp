@@ -42,6 +42,10 @@ LensWarp lens_warp(const DisplayProfile& p);
 double warp_factor(const LensWarp& w, double r);
 // s_c · r · g(r) (channel 0, 1, 2 = R, G, B); throws vrg::InputError for another channel.
 double warped_radius(const LensWarp& w, double r, int channel);
+// Where channel c of a panel point samples the rendered eye image, both in eye viewport pixels around the lens
+// centre: centre + (p − centre)·s_c·g(|p − centre|·px_to_r), px_to_r converting pixels to the model's units. The
+// distort pass evaluates this per pixel in its shader; its mesh method builds vertices from it.
+glm::dvec2 warped_sample_px(const LensWarp& w, glm::dvec2 centre_px, double px_to_r, glm::dvec2 p_px, int channel);
 // d(r·g(r))/dr, analytic.
 double warp_slope(const LensWarp& w, double r);
 

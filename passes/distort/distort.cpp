@@ -1,13 +1,18 @@
 // `distort`: the headset panel image (REFERENCE.md section 5). Both eyes side by side, each pre-warped with the
 // barrel distortion that cancels its lens, per color channel for lateral chromatic aberration, black outside the
 // rendered field. The model and its coefficients come from the display profile (`--set display.distortion.*`
-// overrides them); the formulas are engine/optics/distortion's, the shader only evaluates them per pixel.
+// overrides them); the formulas are engine/optics/distortion's. Three evaluations: `analytic` (the model per pixel
+// in a compute shader), `lut` (a per-channel sample map built once, interpolated per pixel) and `mesh` (a grid whose
+// vertices carry each channel's sample position, computed on the CPU and drawn by the raster pipeline).
 #include <algorithm>
 #include <cstring>
 #include <memory>
 #include <optional>
 
+#include "gpu/check.hpp"
 #include "gpu/compute_kernel.hpp"
+#include "gpu/context.hpp"
+#include "gpu/graphics_pipeline.hpp"
 #include "gpu/resources.hpp"
 #include "graph/pass_kernel.hpp"
 #include "optics/distortion.hpp"
@@ -32,8 +37,18 @@ struct DistortPush {  // shaders/distort.comp
   int32_t model;
 };
 
+// distort `method: mesh` (shaders/distort_mesh.vert): one vertex per grid point of each eye's viewport.
+struct MeshVertex {
+  float panel_px[2];
+  float sample_px[3][2];  // R, G, B: where the channel samples the eye image
+};
+
 class DistortKernel final : public PassKernel {
  public:
+  ~DistortKernel() override {
+    if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
+  }
+
   void prepare(const KernelContext& k) override {
     const optics::DisplayProfile& profile = *k.plan.display_profile;
     const optics::LensWarp w = optics::lens_warp(profile);
@@ -50,6 +65,11 @@ class DistortKernel final : public PassKernel {
     // radius scale in mm.
     const double panel_pitch_mm = profile.width_mm / (2.0 * eye.width);
     u.px_to_r = float(panel_pitch_mm / w.radius_scale_mm);
+    size_ = k.resource("dst").size;
+    if (k.pass.params.choice("method") == "mesh") {
+      prepare_mesh(k, w, {cl.x * eye.width, cl.y * eye.height}, {cr.x * eye.width, cr.y * eye.height}, u.px_to_r);
+      return;
+    }
     lut_ = k.pass.params.choice("method") == "lut";
     const int32_t n = int32_t(k.pass.params.integer("lut_size"));
     const auto storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
@@ -59,7 +79,6 @@ class DistortKernel final : public PassKernel {
     kernel_->bind_storage_image(0, k.image("left"));
     kernel_->bind_storage_image(1, k.image("right"));
     kernel_->bind_storage_image(2, k.image("dst"));
-    size_ = k.resource("dst").size;
     if (lut_) {
       kernel_->bind_storage_image(3, k.image("lut"));
       lut_push_ = {u, {int32_t(eye.width), int32_t(eye.height)}, n};
@@ -76,7 +95,11 @@ class DistortKernel final : public PassKernel {
     std::memcpy(frame_->mapped(), &index, sizeof index);
   }
 
-  void record(const KernelContext&, VkCommandBuffer cmd, int step) override {
+  void record(const KernelContext& k, VkCommandBuffer cmd, int step) override {
+    if (mesh_) {
+      record_mesh(k, cmd);
+      return;
+    }
     if (lut_ && step == 0) {
       build_->dispatch(cmd, groups(uint32_t(2 * lut_push_.n), 8), groups(uint32_t(lut_push_.n), 8), &lut_push_);
       return;
@@ -85,6 +108,87 @@ class DistortKernel final : public PassKernel {
   }
 
  private:
+  void prepare_mesh(const KernelContext& k, const optics::LensWarp& w, glm::dvec2 centre_left, glm::dvec2 centre_right,
+                    double px_to_r) {
+    const Extent eye = k.resource("left").size;
+    const uint32_t n = uint32_t(k.pass.params.integer("mesh_size"));
+    std::vector<MeshVertex> vertices;
+    std::vector<uint32_t> indices;
+    for (int e = 0; e < 2; ++e) {
+      const uint32_t base = uint32_t(vertices.size());
+      const glm::dvec2 centre = e == 0 ? centre_left : centre_right;
+      for (uint32_t j = 0; j < n; ++j)
+        for (uint32_t i = 0; i < n; ++i) {
+          // Grid points span the viewport's edges; pixel centres sit at +0.5, as in the analytic shader.
+          const glm::dvec2 local{double(i) / (n - 1) * eye.width, double(j) / (n - 1) * eye.height};
+          MeshVertex v{{float(local.x + e * eye.width), float(local.y)}, {}};
+          for (int c = 0; c < 3; ++c) {
+            const glm::dvec2 s = optics::warped_sample_px(w, centre, px_to_r, local, c);
+            v.sample_px[c][0] = float(s.x), v.sample_px[c][1] = float(s.y);
+          }
+          vertices.push_back(v);
+        }
+      for (uint32_t j = 0; j + 1 < n; ++j)
+        for (uint32_t i = 0; i + 1 < n; ++i) {
+          const uint32_t a = base + j * n + i, b = a + 1, c = a + n, d = c + 1;
+          indices.insert(indices.end(), {a, b, c, b, d, c});
+        }
+    }
+    index_count_ = uint32_t(indices.size() / 2);  // per eye
+    vertices_.emplace(k.gpu, vertices.size() * sizeof(MeshVertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, k.name("mesh vertices"));
+    std::memcpy(vertices_->mapped(), vertices.data(), vertices.size() * sizeof(MeshVertex));
+    indices_.emplace(k.gpu, indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, k.name("mesh indices"));
+    std::memcpy(indices_->mapped(), indices.data(), indices.size() * sizeof(uint32_t));
+
+    device_ = k.gpu.device();
+    VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    si.magFilter = si.minFilter = VK_FILTER_NEAREST;  // texelFetch: the shader filters, as the analytic one does
+    si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VK_CHECK(vkCreateSampler(device_, &si, nullptr, &sampler_));
+    k.gpu.name(sampler_, VK_OBJECT_TYPE_SAMPLER, k.name("eye sampler"));
+    gpu::GraphicsPipelineDesc d;
+    d.vertex_shader = "distort_mesh_vert";
+    d.fragment_shader = "distort_mesh_frag";
+    d.vertex_stride = sizeof(MeshVertex);
+    for (uint32_t a = 0; a < 4; ++a) d.attributes.push_back({a, 0, VK_FORMAT_R32G32_SFLOAT, a * 8});
+    d.color_formats = {k.image("dst").vk_format()};
+    d.bindings = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER};
+    d.push_constant_bytes = sizeof(MeshPush);
+    pipeline_.emplace(k.gpu, d, k.name("mesh"));
+    pipeline_->bind_sampled_image(0, k.image("left"), sampler_);
+    pipeline_->bind_sampled_image(1, k.image("right"), sampler_);
+    mesh_ = true;
+  }
+
+  void record_mesh(const KernelContext& k, VkCommandBuffer cmd) const {
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = k.image("dst").view();
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the two grids cover every panel pixel
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {size_.width, size_.height}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &color;
+    vkCmdBeginRendering(cmd, &ri);
+    pipeline_->bind(cmd, size_.width, size_.height);
+    const VkDeviceSize offset = 0;
+    const VkBuffer vb = vertices_->handle();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    vkCmdBindIndexBuffer(cmd, indices_->handle(), 0, VK_INDEX_TYPE_UINT32);
+    for (int32_t e = 0; e < 2; ++e) {
+      const MeshPush push{{float(size_.width), float(size_.height)}, e};
+      pipeline_->push(cmd, &push);
+      vkCmdDrawIndexed(cmd, index_count_, 1, uint32_t(e) * index_count_, 0, 0);
+    }
+    vkCmdEndRendering(cmd);
+  }
+
+  struct MeshPush {  // shaders/distort_mesh.vert, .frag
+    float panel_px[2];
+    int32_t eye;
+  };
   struct LutPush {  // shaders/distort_lut.comp
     DistortPush warp;
     int32_t eye_size[2];
@@ -95,7 +199,12 @@ class DistortKernel final : public PassKernel {
   Extent size_{};
   bool lut_ = false;
   std::optional<gpu::ComputeKernel> kernel_, build_;
-  std::optional<gpu::Buffer> frame_;
+  std::optional<gpu::Buffer> frame_, vertices_, indices_;
+  std::optional<gpu::GraphicsPipeline> pipeline_;
+  bool mesh_ = false;
+  uint32_t index_count_ = 0;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkSampler sampler_ = VK_NULL_HANDLE;
 };
 
 }  // namespace
@@ -110,8 +219,10 @@ PassType distort_pass() {
   s.outputs = {{"dst", Use::storage_write, {Format::rgba16f}, "the panel image: twice the eye width, rgba16f"}};
   s.params = {{"method", ParamType::choice, "", 0, 0, ParamValue{std::string("analytic")}, "",
                "analytic: the model per pixel; lut: sample positions interpolated from an N x N map per eye and "
-               "channel, built once", {"analytic", "lut"}},
-              {"lut_size", ParamType::integer, "", 2, 512, ParamValue{32LL}, "", "lut: grid points per side"}};
+               "channel, built once; mesh: an N x N grid per eye carrying each channel's sample position, drawn "
+               "by the raster pipeline", {"analytic", "lut", "mesh"}},
+              {"lut_size", ParamType::integer, "", 2, 512, ParamValue{32LL}, "", "lut: grid points per side"},
+              {"mesh_size", ParamType::integer, "", 2, 512, ParamValue{32LL}, "", "mesh: grid points per side"}};
   s.scratch = [](const ShapeQuery& q) {
     std::vector<ScratchSpec> out;
     const uint32_t n = uint32_t(q.params.integer("lut_size"));
@@ -120,6 +231,11 @@ PassType distort_pass() {
   };
   s.steps = [](const ShapeQuery& q) {
     std::vector<StepSpec> steps;
+    if (q.params.choice("method") == "mesh") {
+      StepSpec draw{"warp", {{"left", Use::sampled_read}, {"right", Use::sampled_read}, {"dst", Use::color_attachment}}};
+      draw.raster = true;
+      return std::vector<StepSpec>{draw};
+    }
     const bool lut = q.params.choice("method") == "lut";
     if (lut) steps.push_back({"lut", {{"lut", Use::storage_read_write}}});
     StepSpec warp{"warp", {{"left", Use::storage_read}, {"right", Use::storage_read}, {"dst", Use::storage_write}}};

@@ -231,7 +231,8 @@ PassType dof_pass() {
                  "a d32 depth buffer (with depth_mapping, near_mm, far_mm) or r32f linear view depth in mm"};
   depth.same_size_as = "color";
   s.inputs = {{"color", Use::storage_read, color_formats(), "the sharp image"}, depth};
-  s.outputs = {{"dst", Use::storage_write, {Format::rgba16f}, "the image with depth of field, rgba16f"}};
+  s.outputs = {{"dst", Use::storage_write, {Format::rgba16f, Format::rgba32f},
+                "the image with depth of field (rgba16f, or rgba32f with output_format)"}};
   s.params = {
       {"pupil_mm", ParamType::number, "mm", 0, 20, ParamValue{4.0}, "", "pupil (aperture) diameter A (EE267: 4)"},
       {"focus_mm", ParamType::number, "mm", 1e-3, 1e12, std::nullopt, "the depth under the gaze point",
@@ -253,9 +254,13 @@ PassType dof_pass() {
        "gather at half resolution (2x2 box, nearest distance), then upsample where out of focus"},
       {"eye", ParamType::choice, "", 0, 0, ParamValue{std::string("mono")}, "",
        "the eye whose frustum gives Euclidean distances", {"mono", "left", "right"}},
+      {"output_format", ParamType::choice, "", 0, 0, ParamValue{std::string("rgba16f")}, "",
+       "format of dst; rgba32f keeps the float32 gather unrounded (the exact reference of `vrgraph tradeoff`)",
+       {"rgba16f", "rgba32f"}},
   };
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
-    return OutputShape{Format::rgba16f, true, q.inputs.at("color").size, true};
+    const Format f = q.params.choice("output_format") == "rgba32f" ? Format::rgba32f : Format::rgba16f;
+    return OutputShape{f, true, q.inputs.at("color").size, true};
   };
   s.check = [](const ShapeQuery& q) {
     std::vector<std::string> errors;

@@ -154,3 +154,48 @@ TEST_CASE("the distortion LUT converges to the analytic warp as it grows and is 
   }
   CHECK(previous < 0.01);
 }
+
+TEST_CASE("the distortion mesh matches a CPU interpolation of the same mesh and converges to the analytic warp") {
+  const optics::DisplayProfile p = profile("rift_dk1");
+  const optics::LensWarp w = optics::lens_warp(p);
+  const double px_to_r = p.width_mm / double(2 * EW) / w.radius_scale_mm;
+  const io::ImageF g = grid_image();
+  const auto analytic = test::run_graph(distort_graph("rift_dk1"), {{"l", g}, {"r", g}}, 1, kSmallPanel).at("panel");
+  double previous = 1e9;
+  for (int n : {8, 32, 128}) {
+    std::vector<std::string> sets = kSmallPanel;
+    sets.push_back("d.method=mesh");
+    sets.push_back("d.mesh_size=" + std::to_string(n));
+    const auto mesh = test::run_graph(distort_graph("rift_dk1"), {{"l", g}, {"r", g}}, 1, sets).at("panel");
+    // Reference: the grid points' sample positions from the model, interpolated linearly over the same two
+    // triangles per cell (split along the diagonal from (i+1, j) to (i, j+1)), then bilinear sampling.
+    double worst = 0, sum = 0;
+    for (int eye = 0; eye < 2; ++eye) {
+      const glm::dvec2 c = optics::lens_center_uv(p, eye == 0 ? optics::Eye::left : optics::Eye::right);
+      const glm::dvec2 centre{c.x * EW, c.y * EH};
+      const glm::dvec2 cell{double(EW) / (n - 1), double(EH) / (n - 1)};
+      for (uint32_t y = 0; y < EH; ++y)
+        for (uint32_t x = 0; x < EW; ++x) {
+          const glm::dvec2 t = (glm::dvec2(x, y) + 0.5) / cell;
+          const int i = std::min(int(t.x), n - 2), j = std::min(int(t.y), n - 2);
+          const double u = t.x - i, v = t.y - j;
+          for (int ch = 0; ch < 3; ++ch) {
+            auto at = [&](int a, int b) { return optics::warped_sample_px(w, centre, px_to_r, glm::dvec2(a, b) * cell, ch); };
+            const glm::dvec2 s = u + v <= 1 ? at(i, j) + u * (at(i + 1, j) - at(i, j)) + v * (at(i, j + 1) - at(i, j))
+                                            : at(i + 1, j + 1) + (1 - u) * (at(i, j + 1) - at(i + 1, j + 1)) +
+                                                  (1 - v) * (at(i + 1, j) - at(i + 1, j + 1));
+            const double got = mesh.at(uint32_t(eye) * EW + x, y, ch);
+            worst = std::max(worst, std::fabs(bilinear(g, s.x, s.y, ch) - got));
+            sum += std::fabs(got - analytic.at(uint32_t(eye) * EW + x, y, ch));
+          }
+        }
+    }
+    const double mean = sum / double(2 * EW * EH * 3);
+    INFO("mesh " << n << "x" << n << ": max abs error against the CPU mesh " << worst << ", mean abs from analytic "
+                 << mean);
+    CHECK(worst < 1e-3);  // float attribute interpolation by the rasterizer, and rgba16f storage
+    CHECK(mean < previous);
+    previous = mean;
+  }
+  CHECK(previous < 0.01);
+}

@@ -35,12 +35,6 @@ double coc_px(double pupil, double focus, double z) {
   return optics::coc_radius_px(pupil, focus, z, v.distance_mm, v.pitch_mm);
 }
 
-double max_abs(const io::ImageF& a, const io::ImageF& b) {
-  double worst = 0;
-  for (size_t i = 0; i < a.data.size(); ++i) worst = std::max(worst, double(std::fabs(a.data[i] - b.data[i])));
-  return worst;
-}
-
 }  // namespace
 
 TEST_CASE("dof leaves an image at the focus distance and an image seen through pupil 0 unchanged") {
@@ -59,9 +53,10 @@ TEST_CASE("dof blurs a fronto-parallel plane like a CPU disc of the formula's ra
   REQUIRE(c < 11);
   const io::ImageF color = test::random_image(W, H, 4, 43);
   const io::ImageF z = io::ImageF::filled(W, H, 1, float(plane));
-  const io::ImageF out = run("focus_mm: 600, pupil_mm: 4, samples: disc", color, z);
-  // Reference: every in-image pixel at distance d <= c + 0.5 with coverage clamp(c − d + 0.5, 0, 1), equal weights.
-  double worst = 0;
+  // Reference, in double: every in-image pixel at distance d <= c + 0.5 with coverage clamp(c − d + 0.5, 0, 1),
+  // equal weights.
+  io::ImageF ref = io::ImageF::filled(W, H, 4, 0.0f);
+  std::vector<double> exact(size_t(W) * H * 4);
   const int r = int(std::ceil(c));
   for (int y = 0; y < int(H); ++y)
     for (int x = 0; x < int(W); ++x)
@@ -76,11 +71,24 @@ TEST_CASE("dof blurs a fronto-parallel plane like a CPU disc of the formula's ra
             sum += cov * color.at(uint32_t(qx), uint32_t(qy), ch);
             total += cov;
           }
-        const double ref = sum / total;
-        worst = std::max(worst, std::fabs(out.at(uint32_t(x), uint32_t(y), ch) - ref) / test::half_ulp(ref));
+        exact[(size_t(y) * W + size_t(x)) * 4 + size_t(ch)] = sum / total;
       }
-  INFO("max error " << worst << " half ulp");
-  CHECK(worst <= 2.0);  // float accumulation (radius-independent weights cancel) and one rgba16f store
+  SECTION("rgba16f output") {
+    const io::ImageF out = run("focus_mm: 600, pupil_mm: 4, samples: disc", color, z);
+    double worst = 0;
+    for (size_t i = 0; i < exact.size(); ++i)
+      worst = std::max(worst, std::fabs(out.data[i] - exact[i]) / test::half_ulp(exact[i]));
+    INFO("max error " << worst << " half ulp");
+    CHECK(worst <= 2.0);  // float accumulation (radius-independent weights cancel) and one rgba16f store
+  }
+  SECTION("rgba32f output, the tradeoff reference") {
+    const io::ImageF out = run("focus_mm: 600, pupil_mm: 4, samples: disc, output_format: rgba32f", color, z);
+    double worst = 0;
+    for (size_t i = 0; i < exact.size(); ++i) worst = std::max(worst, std::fabs(out.data[i] - exact[i]));
+    INFO("max abs error " << worst);
+    // About 50 float32 products summed and one division, on values in [0, 1]: a few float ulps of 1.
+    CHECK(worst <= 1e-6);
+  }
 }
 
 TEST_CASE("a sharp foreground does not bleed onto a blurred background and a blurred foreground spreads") {
