@@ -117,7 +117,7 @@ TEST_CASE("chromatic aberration splits a grid line by the signs of the channel s
     double sum = 0, weight = 0;
     for (uint32_t x = uint32_t(cx) + 3; x < EW; ++x) {
       const double v = panel.at(x, uint32_t(cy), ch);
-      sum += v * x;
+      sum += v * (x + 0.5);  // pixel centres
       weight += v;
     }
     REQUIRE(weight > 0);
@@ -130,9 +130,18 @@ TEST_CASE("chromatic aberration splits a grid line by the signs of the channel s
   const optics::LensWarp w = optics::lens_warp(p);
   const double px_to_r = p.width_mm / double(2 * EW) / w.radius_scale_mm;
   const double line_px = cx + 21.0 - (c.x * EW);  // the line's centre (pixels cx+20 and cx+21) from the lens centre
-  const double expected = c.x * EW + optics::unwarp_radius(w, line_px * px_to_r) / px_to_r;
-  INFO("green centroid " << centroid[1] << ", expected " << expected);
-  CHECK(std::fabs(centroid[1] - expected) < 1.0);
+  // Channel c samples at s_c·r·g(r), so its copy of the line lies at the r with r·g(r) = line radius / s_c.
+  for (int ch = 0; ch < 3; ++ch) {
+    const double expected =
+        c.x * EW + optics::unwarp_radius(w, line_px * px_to_r / w.channel_scale[size_t(ch)]) / px_to_r;
+    INFO("channel " << ch << " centroid " << centroid[ch] << ", expected " << expected);
+    CHECK(std::fabs(centroid[ch] - expected) < 0.25);
+  }
+  // And the split is the size the factors imply: R − B within a quarter pixel of the predicted split.
+  const double split = (optics::unwarp_radius(w, line_px * px_to_r / w.channel_scale[0]) -
+                        optics::unwarp_radius(w, line_px * px_to_r / w.channel_scale[2])) / px_to_r;
+  INFO("R - B split " << centroid[0] - centroid[2] << " px, predicted " << split);
+  CHECK(std::fabs((centroid[0] - centroid[2]) - split) < 0.25);
 }
 
 TEST_CASE("the distortion LUT converges to the analytic warp as it grows and is built once") {
