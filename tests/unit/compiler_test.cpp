@@ -349,16 +349,22 @@ TEST_CASE("a --set override replaces a parameter and a wrong target gets a did-y
         "--set src.gain=abc: error: parameter 'gain' of pass 'src' must be a finite number, got 'abc'");
 }
 
-TEST_CASE("a history image keeps its memory and content from one frame to the next") {
-  // The dof pass keeps its focus in a 1x1 history: never aliased, never discarded, made GENERAL once at setup.
+// One dof pass on a 1920x1080 input, compiled with the built-in passes.
+std::optional<Plan> compile_dof_plan() {
   Diagnostics d;
   graph::GraphDesc g = parse_graph(kHeader + "display: guenter_1080p_590mm\ninputs: {c: rgba, z: z}\npasses:\n"
                                    "  - {name: d, type: dof, in: {color: c, depth: z}, out: {dst: o}}\noutputs: [o]\n",
-                                   "h.yaml", d);
+                                   "dof.yaml", d);
   CompileOptions opt = graph_context(g, passes::builtin_registry(), default_config_dirs(), d);
   auto plan = compile_graph(g, passes::builtin_registry(), opt, d);
   INFO(d.format());
   REQUIRE(plan);
+  return plan;
+}
+
+TEST_CASE("a history image keeps its memory and content from one frame to the next") {
+  // The dof pass keeps its focus in a 1x1 history: never aliased, never discarded, made GENERAL once at setup.
+  const auto plan = compile_dof_plan();
   const int h = plan->find_resource("d.focus");
   REQUIRE(h >= 0);
   CHECK(plan->resources[size_t(h)].kind == ResourceKind::history);
@@ -374,14 +380,7 @@ TEST_CASE("a history image keeps its memory and content from one frame to the ne
 
 TEST_CASE("a tile list buffer is written, appended to and read as dispatch arguments behind buffer barriers") {
   // dof: reduce empties the list (write), dilate appends (atomics), gather is dispatched from it (indirect).
-  Diagnostics d;
-  graph::GraphDesc g = parse_graph(kHeader + "display: guenter_1080p_590mm\ninputs: {c: rgba, z: z}\npasses:\n"
-                                   "  - {name: d, type: dof, in: {color: c, depth: z}, out: {dst: o}}\noutputs: [o]\n",
-                                   "b.yaml", d);
-  CompileOptions opt = graph_context(g, passes::builtin_registry(), default_config_dirs(), d);
-  auto plan = compile_graph(g, passes::builtin_registry(), opt, d);
-  INFO(d.format());
-  REQUIRE(plan);
+  const auto plan = compile_dof_plan();
   const int list = plan->find_resource("d.tile_list");
   REQUIRE(list >= 0);
   const PlannedResource& r = plan->resources[size_t(list)];
