@@ -3,7 +3,8 @@
 // Lens distortion and chromatic-aberration correction (REFERENCE.md section 5): the panel image with both eyes side
 // by side, each pre-warped (barrel) around its lens centre. Panel pixel p of an eye at normalised radius r from
 // the lens centre samples that eye's rendered image at radius s_c·r·g(r) for channel c (bilinear, black outside
-// the rendered field). The model's numbers come from engine/optics/distortion.cpp; the shader stays generic.
+// the rendered field). The rendered image covers the eye's viewport, or the wider field of a raster pass with
+// `target: distortion`; to_image maps viewport pixels into it. The model's numbers come from engine/optics/distortion.cpp; the shader stays generic.
 #include "common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D left_eye;
@@ -17,8 +18,11 @@ layout(constant_id = 0) const int LUT_N = 32;
 layout(push_constant) uniform Push {
   vec4 k;                 // polynomial k1..k4, or panotools a, b, c, d
   vec4 channel_scale;     // s_R, s_G, s_B
+  vec4 to_image_left;     // xy: the rendered field's origin in viewport pixels; zw: rendered pixels per viewport pixel
+  vec4 to_image_right;
   vec2 centre_left_px;    // lens centre in each eye's viewport, pixels from its top-left corner
   vec2 centre_right_px;
+  vec2 viewport_px;       // one eye's viewport on the panel
   float px_to_r;          // panel pixels to the model's normalised radius (pitch / radius scale)
   int model;              // 0 none, 1 polynomial, 2 panotools
 } pc;
@@ -58,12 +62,13 @@ void main() {
   const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(p, panel))) return;
   const ivec2 eye_size = imageSize(left_eye);
-  const bool right = p.x >= eye_size.x;
-  const vec2 local = vec2(p - ivec2(right ? eye_size.x : 0, 0)) + 0.5;
-  const vec2 centre = right ? pc.centre_right_px : pc.centre_left_px;
+  const int viewport_w = int(pc.viewport_px.x);
+  const bool right = p.x >= viewport_w;
+  const vec2 local = vec2(p - ivec2(right ? viewport_w : 0, 0)) + 0.5;
   vec3 c;
 #ifdef USE_LUT
-  const vec2 gp = local / vec2(eye_size) * float(LUT_N - 1);
+  // The LUT holds rendered-image positions already.
+  const vec2 gp = local / pc.viewport_px * float(LUT_N - 1);
   const ivec2 gi = clamp(ivec2(floor(gp)), ivec2(0), ivec2(LUT_N - 2));
   const vec2 f = gp - vec2(gi);
   const ivec2 o = ivec2(right ? LUT_N : 0, 0), b = ivec2(0, LUT_N);
@@ -77,10 +82,15 @@ void main() {
   c.g = bilinear_channel(right, rg.zw, eye_size, 1);
   c.b = bilinear_channel(right, bl, eye_size, 2);
 #else
+  const vec2 centre = right ? pc.centre_right_px : pc.centre_left_px;
+  const vec4 to_image = right ? pc.to_image_right : pc.to_image_left;
   const vec2 d = local - centre;
   const float r = length(d) * pc.px_to_r;
   const float g = warp_factor(r);
-  for (int ch = 0; ch < 3; ++ch) c[ch] = bilinear_channel(right, centre + d * (g * pc.channel_scale[ch]), eye_size, ch);
+  for (int ch = 0; ch < 3; ++ch) {
+    const vec2 s = centre + d * (g * pc.channel_scale[ch]);  // viewport pixels
+    c[ch] = bilinear_channel(right, (s - to_image.xy) * to_image.zw, eye_size, ch);
+  }
 #endif
   imageStore(dst, p, vec4(c, 1.0));
 }

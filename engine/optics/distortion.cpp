@@ -254,7 +254,7 @@ double max_eye_radius(const DisplayProfile& p, const LensWarp& w) {
 
 namespace vrg::optics {
 
-vrg::Extent render_size_for_distortion(const DisplayProfile& p, const LensWarp& w, Eye eye) {
+DistortionTarget distortion_target(const DisplayProfile& p, const LensWarp& w, Eye eye) {
   const Extent view = eye_resolution(p);
   const glm::dvec2 c = lens_center_uv(p, eye == Eye::right ? Eye::right : Eye::left);
   const double cx = c.x * view.width, cy = c.y * view.height;
@@ -268,7 +268,14 @@ vrg::Extent render_size_for_distortion(const DisplayProfile& p, const LensWarp& 
   for (uint32_t i = 0; i <= view.width; ++i) visit(i, 0), visit(i, view.height);
   for (uint32_t j = 0; j <= view.height; ++j) visit(0, j), visit(view.width, j);
   const double texel = warp_factor(w, 0) * delta;  // a rendered pixel at the centre
-  return {uint32_t(std::ceil((x1 - x0) / texel - 1e-9)), uint32_t(std::ceil((y1 - y0) / texel - 1e-9))};
+  DistortionTarget t;
+  t.size = {uint32_t(std::ceil((x1 - x0) / texel - 1e-9)), uint32_t(std::ceil((y1 - y0) / texel - 1e-9))};
+  t.x0 = cx + x0 / delta, t.x1 = cx + x1 / delta, t.y0 = cy + y0 / delta, t.y1 = cy + y1 / delta;
+  return t;
+}
+
+vrg::Extent render_size_for_distortion(const DisplayProfile& p, const LensWarp& w, Eye eye) {
+  return distortion_target(p, w, eye).size;
 }
 
 }  // namespace vrg::optics

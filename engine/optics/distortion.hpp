@@ -90,4 +90,14 @@ namespace vrg::optics {
 // the viewport's border (the warp is monotonic in r). Green channel. Larger than the panel half for barrel warps.
 vrg::Extent render_size_for_distortion(const DisplayProfile& p, const LensWarp& w, Eye eye);
 
+// The same target with its placement: the rectangle [x0, x1] x [y0, y1] the warp samples, in panel pixels of the
+// eye's viewport (origin at its top-left; a barrel warp reaches outside [0, w] x [0, h]), rendered at `size`. A
+// raster pass renders the rectangle through the matching sub-frustum of the eye's; the distort pass maps a sample
+// s (viewport pixels) to rendered pixel (s − (x0, y0))·size/(x1 − x0, y1 − y0).
+struct DistortionTarget {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  vrg::Extent size;
+};
+DistortionTarget distortion_target(const DisplayProfile& p, const LensWarp& w, Eye eye);
+
 }  // namespace vrg::optics

@@ -15,6 +15,7 @@
 #include "gpu/graphics_pipeline.hpp"
 #include "gpu/resources.hpp"
 #include "graph/pass_kernel.hpp"
+#include "optics/display.hpp"
 #include "optics/distortion.hpp"
 #include "optics/profile.hpp"
 #include "optics/stereo.hpp"
@@ -31,11 +32,30 @@ const std::vector<Format> kRgba{Format::rgba8, Format::rgba16f, Format::rgba32f}
 struct DistortPush {  // shaders/distort.comp
   float k[4];
   float channel_scale[4];
-  float centre_left_px[2];
-  float centre_right_px[2];
+  float to_image[2][4];  // per eye: the rendered field's origin in viewport pixels, rendered pixels per viewport pixel
+  float centre_px[2][2];
+  float viewport_px[2];
   float px_to_r;
   int32_t model;
 };
+static_assert(sizeof(DistortPush) == 96);
+
+// Where each eye's rendered image lies in its viewport (shaders/distort.comp's to_image): the viewport itself, or
+// the wider field of a raster pass with `target: distortion`.
+struct EyeField {
+  glm::dvec2 origin{0, 0}, scale{1, 1};
+  glm::dvec2 to_image(glm::dvec2 viewport_px) const { return (viewport_px - origin) * scale; }
+};
+
+bool distortion_target(const ParamSet& p) { return p.choice("target") == "distortion"; }
+
+optics::Eye eye_of(int e) { return e == 0 ? optics::Eye::left : optics::Eye::right; }
+
+EyeField eye_field(const optics::DisplayProfile& profile, const optics::LensWarp& w, int eye, bool target) {
+  if (!target) return {};
+  const optics::DistortionTarget t = optics::distortion_target(profile, w, eye_of(eye));
+  return {{t.x0, t.y0}, {t.size.width / (t.x1 - t.x0), t.size.height / (t.y1 - t.y0)}};
+}
 
 // distort `method: mesh` (shaders/distort_mesh.vert): one vertex per grid point of each eye's viewport.
 struct MeshVertex {
@@ -56,18 +76,25 @@ class DistortKernel final : public PassKernel {
     u.model = int32_t(w.model);
     for (size_t i = 0; i < 4; ++i) u.k[i] = i < w.k.size() ? float(w.k[i]) : 0.0f;
     for (size_t c = 0; c < 3; ++c) u.channel_scale[c] = float(w.channel_scale[c]);
-    const Extent eye = k.resource("left").size;
-    const glm::dvec2 cl = optics::lens_center_uv(profile, optics::Eye::left);
-    const glm::dvec2 cr = optics::lens_center_uv(profile, optics::Eye::right);
-    u.centre_left_px[0] = float(cl.x * eye.width), u.centre_left_px[1] = float(cl.y * eye.height);
-    u.centre_right_px[0] = float(cr.x * eye.width), u.centre_right_px[1] = float(cr.y * eye.height);
+    // The eye's viewport on the panel: the eye image itself, unless it was rendered for the distortion target.
+    const bool target = distortion_target(k.pass.params);
+    const Extent viewport = target ? optics::eye_resolution(profile) : k.resource("left").size;
+    u.viewport_px[0] = float(viewport.width), u.viewport_px[1] = float(viewport.height);
+    for (int e = 0; e < 2; ++e) {
+      const glm::dvec2 c = optics::lens_center_uv(profile, eye_of(e));
+      centre_[e] = {c.x * viewport.width, c.y * viewport.height};
+      field_[e] = eye_field(profile, w, e, target);
+      u.centre_px[e][0] = float(centre_[e].x), u.centre_px[e][1] = float(centre_[e].y);
+      u.to_image[e][0] = float(field_[e].origin.x), u.to_image[e][1] = float(field_[e].origin.y);
+      u.to_image[e][2] = float(field_[e].scale.x), u.to_image[e][3] = float(field_[e].scale.y);
+    }
     // One rendered pixel per panel pixel: a panel pixel is width_mm / width_px wide, the model's unit is its
     // radius scale in mm.
-    const double panel_pitch_mm = profile.width_mm / (2.0 * eye.width);
+    const double panel_pitch_mm = profile.width_mm / (2.0 * viewport.width);
     u.px_to_r = float(panel_pitch_mm / w.radius_scale_mm);
     size_ = k.resource("dst").size;
     if (k.pass.params.choice("method") == "mesh") {
-      prepare_mesh(k, w, {cl.x * eye.width, cl.y * eye.height}, {cr.x * eye.width, cr.y * eye.height}, u.px_to_r);
+      prepare_mesh(k, w, viewport, u.px_to_r);
       return;
     }
     lut_ = k.pass.params.choice("method") == "lut";
@@ -81,7 +108,7 @@ class DistortKernel final : public PassKernel {
     kernel_->bind_storage_image(2, k.image("dst"));
     if (lut_) {
       kernel_->bind_storage_image(3, k.image("lut"));
-      lut_push_ = {u, {int32_t(eye.width), int32_t(eye.height)}, n};
+      lut_push_ = {u, n};
       frame_.emplace(k.gpu, 16, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, k.name("frame"));
       build_.emplace(k.gpu, "distort_lut", std::vector<VkDescriptorType>{storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
                      uint32_t(sizeof lut_push_), std::vector<gpu::SpecConstant>{}, k.name("lut"));
@@ -108,22 +135,20 @@ class DistortKernel final : public PassKernel {
   }
 
  private:
-  void prepare_mesh(const KernelContext& k, const optics::LensWarp& w, glm::dvec2 centre_left, glm::dvec2 centre_right,
-                    double px_to_r) {
-    const Extent eye = k.resource("left").size;
+  void prepare_mesh(const KernelContext& k, const optics::LensWarp& w, Extent eye, double px_to_r) {
     const uint32_t n = uint32_t(k.pass.params.integer("mesh_size"));
     std::vector<MeshVertex> vertices;
     std::vector<uint32_t> indices;
     for (int e = 0; e < 2; ++e) {
       const uint32_t base = uint32_t(vertices.size());
-      const glm::dvec2 centre = e == 0 ? centre_left : centre_right;
+      const glm::dvec2 centre = centre_[e];
       for (uint32_t j = 0; j < n; ++j)
         for (uint32_t i = 0; i < n; ++i) {
           // Grid points span the viewport's edges; pixel centres sit at +0.5, as in the analytic shader.
           const glm::dvec2 local{double(i) / (n - 1) * eye.width, double(j) / (n - 1) * eye.height};
           MeshVertex v{{float(local.x + e * eye.width), float(local.y)}, {}};
           for (int c = 0; c < 3; ++c) {
-            const glm::dvec2 s = optics::warped_sample_px(w, centre, px_to_r, local, c);
+            const glm::dvec2 s = field_[e].to_image(optics::warped_sample_px(w, centre, px_to_r, local, c));
             v.sample_px[c][0] = float(s.x), v.sample_px[c][1] = float(s.y);
           }
           vertices.push_back(v);
@@ -191,11 +216,12 @@ class DistortKernel final : public PassKernel {
   };
   struct LutPush {  // shaders/distort_lut.comp
     DistortPush warp;
-    int32_t eye_size[2];
     int32_t n;
   };
   DistortPush push_{};
   LutPush lut_push_{};
+  glm::dvec2 centre_[2];
+  EyeField field_[2];
   Extent size_{};
   bool lut_ = false;
   std::optional<gpu::ComputeKernel> kernel_, build_;
@@ -222,7 +248,10 @@ PassType distort_pass() {
                "channel, built once; mesh: an N x N grid per eye carrying each channel's sample position, drawn "
                "by the raster pipeline", {"analytic", "lut", "mesh"}},
               {"lut_size", ParamType::integer, "", 2, 512, ParamValue{32LL}, "", "lut: grid points per side"},
-              {"mesh_size", ParamType::integer, "", 2, 512, ParamValue{32LL}, "", "mesh: grid points per side"}};
+              {"mesh_size", ParamType::integer, "", 2, 512, ParamValue{32LL}, "", "mesh: grid points per side"},
+              {"target", ParamType::choice, "", 0, 0, ParamValue{std::string("viewport")}, "",
+               "the eye images' field: viewport (the panel half, one pixel per panel pixel) or distortion (raster "
+               "passes with target: distortion, at the size vrgraph optics reports)", {"viewport", "distortion"}}};
   s.scratch = [](const ShapeQuery& q) {
     std::vector<ScratchSpec> out;
     const uint32_t n = uint32_t(q.params.integer("lut_size"));
@@ -244,12 +273,20 @@ PassType distort_pass() {
     return steps;
   };
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
-    const Extent e = q.inputs.at("left").size;
+    const Extent e = distortion_target(q.params) && q.profile ? optics::eye_resolution(*q.profile) : q.inputs.at("left").size;
     return OutputShape{Format::rgba16f, true, Extent{2 * e.width, e.height}, true};
   };
   s.check = [](const ShapeQuery& q) {
     std::vector<std::string> errors;
     if (!q.profile) errors.push_back("a distort pass needs a headset profile ('display:')");
+    if (q.profile && distortion_target(q.params) && q.inputs.count("left")) {
+      const Extent want = optics::distortion_target(*q.profile, optics::lens_warp(*q.profile), optics::Eye::left).size;
+      const Extent got = q.inputs.at("left").size;
+      if (!(got == want))
+        errors.push_back("with 'target: distortion' the eye images must be " + extent_string(want) +
+                         " (the render target vrgraph optics reports; raster 'target: distortion' renders it), got " +
+                         extent_string(got));
+    }
     for (const std::string& e : same_format(q, "left", "right")) errors.push_back(e);
     return errors;
   };

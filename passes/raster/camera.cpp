@@ -4,6 +4,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "optics/display.hpp"
+#include "optics/distortion.hpp"
+
 namespace vrg::passes {
 
 EyeCamera eye_camera(const scene::Scene& s, const optics::DisplayProfile& display, optics::Eye eye,
@@ -33,7 +36,7 @@ bool sphere_in_frustum(const EyeCamera& cam, const glm::dvec3& centre, double ra
   return true;
 }
 
-EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, int x0, int y0, int x1, int y1) {
+EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, double x0, double y0, double x1, double y1) {
   EyeCamera c = full;
   const optics::Frustum& f = full.frustum;
   const double w = f.right - f.left, h = f.top - f.bottom;
@@ -53,8 +56,12 @@ scene::Scene pass_scene(const graph::PlannedPass& pass, const graph::Plan& plan)
 }
 
 EyeCamera pass_camera(const graph::PlannedPass& pass, const graph::Plan& plan, const scene::Scene& s) {
-  return eye_camera(s, *plan.display_profile, parse_eye(pass.params.choice("eye")),
-                    parse_depth_mode(pass.params.choice("depth")));
+  const optics::DisplayProfile& display = *plan.display_profile;
+  const optics::Eye eye = parse_eye(pass.params.choice("eye"));
+  const EyeCamera cam = eye_camera(s, display, eye, parse_depth_mode(pass.params.choice("depth")));
+  if (!pass.params.has("target") || pass.params.choice("target") != "distortion") return cam;
+  const optics::DistortionTarget t = optics::distortion_target(display, optics::lens_warp(display), eye);
+  return sub_camera(cam, optics::eye_resolution(display), t.x0, t.y0, t.x1, t.y1);
 }
 
 scene::Shading parse_shading(const std::string& name) {

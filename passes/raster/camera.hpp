@@ -32,10 +32,12 @@ bool sphere_in_frustum(const EyeCamera& cam, const glm::dvec3& centre, double ra
 // The camera of a sub-rectangle [x0, x1) x [y0, y1) of a `display`-sized image seen through `full`: the same eye,
 // an off-axis sub-frustum, so each pixel of a render of the rectangle at its own size has the ray of that display
 // pixel (a foveation layer, REFERENCE.md section 2).
-EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, int x0, int y0, int x1, int y1);
+// The rectangle may reach outside the display (a render target that widens the field for lens distortion).
+EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, double x0, double y0, double x1, double y1);
 
 // The scene a drawing pass renders (the graph's, with the pass's `shading` parameter if given) and the camera of
-// its `eye` and `depth` parameters: shared by raster and foveated_raster.
+// its `eye` and `depth` parameters: shared by raster and foveated_raster. With `target: distortion` the camera
+// widens to the field the distort pass samples (optics::distortion_target).
 scene::Scene pass_scene(const graph::PlannedPass& pass, const graph::Plan& plan);
 EyeCamera pass_camera(const graph::PlannedPass& pass, const graph::Plan& plan, const scene::Scene& s);
 

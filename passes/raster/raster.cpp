@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "graph/pass_kernel.hpp"
+#include "optics/distortion.hpp"
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
 #include "passes/raster/camera.hpp"
@@ -53,17 +54,26 @@ PassType raster_pass() {
       {"depth", ParamType::choice, "", 0, 0, ParamValue{std::string("reversed")}, "",
        "depth mapping: reversed (default), standard, or reversed_infinite (far plane at infinity)",
        {"reversed", "standard", "reversed_infinite"}},
+      {"target", ParamType::choice, "", 0, 0, ParamValue{std::string("viewport")}, "",
+       "viewport: the eye's field at `size`; distortion: the wider field a distort pass samples, at the size that "
+       "keeps one rendered pixel per panel pixel at the lens centre (vrgraph optics)", {"viewport", "distortion"}},
   };
   s.output_shape = [](const ShapeQuery& q, const std::string& slot) {
     const Format f = slot == "depth" ? Format::d32 : slot == "view_depth" ? Format::r32f : Format::rgba16f;
     // All attachments share one size: the `size` parameter, else the display's per-eye resolution.
     Extent size = q.display.value_or(Extent{1920, 1080});
     if (q.params.has("size")) size = {uint32_t(q.params.vec2("size")[0]), uint32_t(q.params.vec2("size")[1])};
+    if (q.params.choice("target") == "distortion" && q.profile)
+      size = optics::distortion_target(*q.profile, optics::lens_warp(*q.profile), parse_eye(q.params.choice("eye"))).size;
     return OutputShape{f, true, size, true};
   };
   s.check = [](const ShapeQuery& q) {
     std::vector<std::string> errors;
     if (!q.has_scene) errors.push_back("a raster pass needs a 'scene:' section in the graph (for example preset: ee267)");
+    if (q.params.choice("target") == "distortion" && q.params.has("size"))
+      errors.push_back("give either 'size' or 'target: distortion' (which sets the size), not both");
+    if (q.params.choice("target") == "distortion" && !q.profile)
+      errors.push_back("'target: distortion' needs a headset profile ('display:')");
     return errors;
   };
   return {s, [] { return std::make_unique<RasterKernel>(); }};

@@ -208,3 +208,46 @@ TEST_CASE("the distortion mesh matches a CPU interpolation of the same mesh and 
   }
   CHECK(previous < 0.01);
 }
+
+TEST_CASE("distort reads eye images rendered for the distortion target at the positions the model gives") {
+  // Eye images of the render target's size whose value is a linear ramp of the viewport position each rendered
+  // pixel shows, v = origin + (i + 0.5)/scale. Bilinear sampling reproduces a linear function exactly, so channel c
+  // of panel pixel p must read the ramp at the model's sample position for p (warped_sample_px).
+  for (const std::string name : {"cardboard_v1", "rift_dk1"}) {
+    const optics::DisplayProfile p = profile(name);
+    const optics::LensWarp w = optics::lens_warp(p);
+    const optics::DistortionTarget t = optics::distortion_target(p, w, optics::Eye::left);
+    const glm::dvec2 origin{t.x0, t.y0}, span{t.x1 - t.x0, t.y1 - t.y0};
+    auto ramp = [&](glm::dvec2 v, int c) {  // in [0, 1] over the target's field
+      const glm::dvec2 u = (v - origin) / span;
+      return c == 0 ? u.x : c == 1 ? u.y : 0.25 + 0.5 * u.x * 0.5 + 0.25 * u.y;
+    };
+    io::ImageF eye = io::ImageF::filled(t.size.width, t.size.height, 4, 1.0f);
+    for (uint32_t y = 0; y < t.size.height; ++y)
+      for (uint32_t x = 0; x < t.size.width; ++x)
+        for (int c = 0; c < 3; ++c)
+          eye.at(x, y, c) = float(ramp(origin + (glm::dvec2(x, y) + 0.5) / glm::dvec2(t.size.width, t.size.height) * span, c));
+    std::vector<std::string> sets = kSmallPanel;
+    sets.push_back("d.target=distortion");
+    const auto panel = test::run_graph(distort_graph(name), {{"l", eye}, {"r", eye}}, 1, sets).at("panel");
+    REQUIRE(panel.width == 2 * EW);
+    const double px_to_r = p.width_mm / double(2 * EW) / w.radius_scale_mm;
+    const glm::dvec2 c = optics::lens_center_uv(p, optics::Eye::left);
+    const glm::dvec2 centre{c.x * EW, c.y * EH};
+    double worst = 0;
+    int checked = 0;
+    for (uint32_t y = 0; y < EH; ++y)
+      for (uint32_t x = 0; x < EW; ++x)
+        for (int ch = 0; ch < 3; ++ch) {
+          const glm::dvec2 s = optics::warped_sample_px(w, centre, px_to_r, glm::dvec2(x, y) + 0.5, ch);
+          // Inside the field by more than a rendered pixel (the border clamps, and outside is black).
+          const glm::dvec2 m = (s - origin) / span * glm::dvec2(t.size.width, t.size.height);
+          if (m.x < 1 || m.y < 1 || m.x > t.size.width - 1 || m.y > t.size.height - 1) continue;
+          worst = std::max(worst, std::fabs(panel.at(x, y, ch) - ramp(s, ch)));
+          ++checked;
+        }
+    INFO(name << ": max abs error " << worst << " over " << checked << " samples");
+    CHECK(checked > int(EW * EH * 3) * 9 / 10);
+    CHECK(worst < 1e-3);  // float positions, and one rgba16f store of values in [0, 1]
+  }
+}
