@@ -56,7 +56,8 @@ PassType raster_pass() {
        {"reversed", "standard", "reversed_infinite"}},
       {"target", ParamType::choice, "", 0, 0, ParamValue{std::string("viewport")}, "",
        "viewport: the eye's field at `size`; distortion: the wider field a distort pass samples, at the size that "
-       "keeps one rendered pixel per panel pixel at the lens centre (vrgraph optics)", {"viewport", "distortion"}},
+       "keeps one rendered pixel per panel pixel at the lens centre (vrgraph optics; the viewport itself for a display "
+       "without a lens)", {"viewport", "distortion"}},
   };
   s.output_shape = [](const ShapeQuery& q, const std::string& slot) {
     const Format f = slot == "depth" ? Format::d32 : slot == "view_depth" ? Format::r32f : Format::rgba16f;
@@ -72,8 +73,6 @@ PassType raster_pass() {
     if (!q.has_scene) errors.push_back("a raster pass needs a 'scene:' section in the graph (for example preset: ee267)");
     if (q.params.choice("target") == "distortion" && q.params.has("size"))
       errors.push_back("give either 'size' or 'target: distortion' (which sets the size), not both");
-    if (q.params.choice("target") == "distortion" && !q.profile)
-      errors.push_back("'target: distortion' needs a headset profile ('display:')");
     return errors;
   };
   return {s, [] { return std::make_unique<RasterKernel>(); }};

@@ -107,6 +107,13 @@ TEST_CASE("every pass-level error message of the built-in passes is reported") {
        "scene shading_cost must be 0..1024 octaves"},
       {"scene: {preset: ee267, backdrop: maybe}\npasses:\n  - {name: r, type: raster, out: {color: c}}\noutputs: [c]\n",
        "scene backdrop must be true or false"},
+      {"display: rift_dk1\nscene: {preset: ee267}\npasses:\n  - {name: r, type: raster, out: {color: c}, "
+       "params: {size: [64, 64], target: distortion}}\noutputs: [c]\n",
+       "give either 'size' or 'target: distortion' (which sets the size), not both"},
+      {"display: rift_dk1\nresources: {g: {size: [640, 800]}}\npasses:\n  - {name: g, type: pattern, out: {dst: g}}\n"
+       "  - {name: d, type: distort, in: {left: g, right: g}, out: {dst: x}, params: {target: distortion}}\n"
+       "outputs: [x]\n",
+       "with 'target: distortion' the eye images must be 2124x2976"},
   };
   for (const auto& c : cases) {
     Diagnostics d;
