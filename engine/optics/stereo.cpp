@@ -82,4 +82,14 @@ glm::dmat4 eye_view(const glm::dmat4& head_view, Eye eye, double ipd_mm) {
   return glm::translate(glm::dmat4(1.0), glm::dvec3(-eye_offset_mm(eye, ipd_mm), 0, 0)) * head_view;
 }
 
+Frustum sub_frustum(const Frustum& f, vrg::Extent display, double x0, double y0, double x1, double y1) {
+  const double w = f.right - f.left, h = f.top - f.bottom;
+  Frustum s = f;
+  s.left = f.left + w * x0 / display.width;
+  s.right = f.left + w * x1 / display.width;
+  s.top = f.top - h * y0 / display.height;
+  s.bottom = f.top - h * y1 / display.height;
+  return s;
+}
+
 }  // namespace vrg::optics

@@ -3,6 +3,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/format.hpp"
 #include "optics/profile.hpp"
 
 namespace vrg::optics {
@@ -18,6 +19,12 @@ struct Frustum {
 // Headset: section 4's per-eye frustum through the thin-lens virtual image (mono: the left eye's frustum, what a
 // single-eye preview shows). Throws vrg::InputError for near <= 0 or a headset whose lens makes no virtual image.
 Frustum eye_frustum(const DisplayProfile& p, Eye eye, double near_mm);
+
+// The frustum of the rectangle [x0, x1] x [y0, y1] of a `display`-sized image seen through `f`: x grows right from
+// its left edge, y down from its top edge, and the rectangle may reach outside the image (a wider field). A pixel
+// of a render of the rectangle has the ray of the same point of the image (foveation layers, REFERENCE.md section
+// 2; the render target for lens distortion, section 5).
+Frustum sub_frustum(const Frustum& f, vrg::Extent display, double x0, double y0, double x1, double y1);
 
 // Where the eye's axis meets its viewport, u right and v down in [0, 1]. Headset (section 4): the lens centre in
 // the eye's half-panel, u = 1 - s/w' (left), s/w' (right), v = 0.5, with s the lens separation (mono: left).

@@ -38,13 +38,7 @@ bool sphere_in_frustum(const EyeCamera& cam, const glm::dvec3& centre, double ra
 
 EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, double x0, double y0, double x1, double y1) {
   EyeCamera c = full;
-  const optics::Frustum& f = full.frustum;
-  const double w = f.right - f.left, h = f.top - f.bottom;
-  // Display x grows right from the frustum's left edge; display y grows down from its top edge.
-  c.frustum.left = f.left + w * x0 / display.width;
-  c.frustum.right = f.left + w * x1 / display.width;
-  c.frustum.top = f.top - h * y0 / display.height;
-  c.frustum.bottom = f.top - h * y1 / display.height;
+  c.frustum = optics::sub_frustum(full.frustum, display, x0, y0, x1, y1);
   c.projection = optics::vulkan_projection(c.frustum, c.far_mm, c.depth);
   return c;
 }

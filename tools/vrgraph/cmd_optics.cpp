@@ -51,18 +51,25 @@ EyeFacts eye_facts(const DisplayProfile& p, Eye eye) {
   return {f, field_of_view(f), lens_center_uv(p, eye)};
 }
 
+nlohmann::json fov_json(const FieldOfView& f) {
+  return {{"left", f.left_deg}, {"right", f.right_deg}, {"top", f.top_deg}, {"bottom", f.bottom_deg}};
+}
+
+std::string fov_string(const FieldOfView& f) {
+  return "left " + fixed(f.left_deg, 2) + ", right " + fixed(f.right_deg, 2) + ", top " + fixed(f.top_deg, 2) +
+         ", bottom " + fixed(f.bottom_deg, 2) + " deg";
+}
+
 nlohmann::json eye_json(const EyeFacts& e) {
   return {{"frustum_mm", {{"left", e.frustum.left}, {"right", e.frustum.right}, {"bottom", e.frustum.bottom},
                           {"top", e.frustum.top}, {"near", e.frustum.near}}},
-          {"fov_deg", {{"left", e.fov.left_deg}, {"right", e.fov.right_deg}, {"top", e.fov.top_deg},
-                       {"bottom", e.fov.bottom_deg}}},
+          {"fov_deg", fov_json(e.fov)},
           {"center_uv", {e.center.x, e.center.y}}};
 }
 
 void print_eye(const char* name, const EyeFacts& e, const char* center_name) {
   std::printf("%s eye:\n", name);
-  std::printf("  field of view:      left %s, right %s, top %s, bottom %s deg\n", fixed(e.fov.left_deg, 2).c_str(),
-              fixed(e.fov.right_deg, 2).c_str(), fixed(e.fov.top_deg, 2).c_str(), fixed(e.fov.bottom_deg, 2).c_str());
+  std::printf("  field of view:      %s\n", fov_string(e.fov).c_str());
   std::printf("  frustum at near %s mm: left %s, right %s, bottom %s, top %s mm\n", fixed(kNearMm, 0).c_str(),
               fixed(e.frustum.left, 3).c_str(), fixed(e.frustum.right, 3).c_str(), fixed(e.frustum.bottom, 3).c_str(),
               fixed(e.frustum.top, 3).c_str());
@@ -88,10 +95,17 @@ int cmd_optics(const std::string& profile, const std::vector<std::string>& sets,
   if (hmd) mag = thin_lens_magnifier(p->focal_length_mm, p->lens_to_panel_mm, p->eye_relief_mm);
   // One rendered pixel per panel pixel at the lens centre after the distortion pre-warp (REFERENCE.md section 5).
   std::optional<Extent> render_left, render_right;
+  std::optional<FieldOfView> target_left, target_right;  // the field of a raster pass with target: distortion
   if (hmd && p->distortion.model != "none") {
     const LensWarp w = lens_warp(*p);
     render_left = render_size_for_distortion(*p, w, Eye::left);
     render_right = render_size_for_distortion(*p, w, Eye::right);
+    auto field = [&](Eye eye, const EyeFacts& e) {
+      const DistortionTarget t = distortion_target(*p, w, eye);
+      return field_of_view(sub_frustum(e.frustum, eye_res, t.x0, t.y0, t.x1, t.y1));
+    };
+    target_left = field(Eye::left, left);
+    target_right = field(Eye::right, right);
   }
 
   if (json) {
@@ -106,9 +120,11 @@ int cmd_optics(const std::string& profile, const std::vector<std::string>& sets,
                         {"eye_to_image_mm", mag->eye_to_image_mm}, {"lens_separation_mm", p->lens_separation_mm}};
     if (hmd) j["distortion"] = {{"model", p->distortion.model}, {"coefficients", p->distortion.coefficients},
                                 {"aberration", p->distortion.aberration}};
-    if (render_left)
+    if (render_left) {
       j["render_size_for_distortion"] = {{"left", {render_left->width, render_left->height}},
                                          {"right", {render_right->width, render_right->height}}};
+      j["render_target_fov_deg"] = {{"left", fov_json(*target_left)}, {"right", fov_json(*target_right)}};
+    }
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
@@ -140,9 +156,13 @@ int cmd_optics(const std::string& profile, const std::vector<std::string>& sets,
                 join(k, ", ").c_str(), fixed(p->distortion.aberration[0], 5).c_str(),
                 fixed(p->distortion.aberration[1], 5).c_str(), fixed(p->distortion.aberration[2], 5).c_str());
   }
-  if (render_left)
+  if (render_left) {
     std::printf("render target:      left %s, right %s (one rendered pixel per panel pixel at the lens centre)\n",
                 extent_string(*render_left).c_str(), extent_string(*render_right).c_str());
+    std::printf("  its field, left:   %s\n", fov_string(*target_left).c_str());
+    std::printf("  its field, right:  %s\n", fov_string(*target_right).c_str());
+    std::printf("  (raster and distort passes with target: distortion render and read it)\n");
+  }
   return 0;
 }
 
