@@ -56,7 +56,8 @@ class FoveatedRasterKernel final : public PassKernel {
   std::optional<LayerComposite> composite_;
 };
 
-Extent display_of(const ShapeQuery& q) { return q.display.value_or(Extent{1920, 1080}); }
+// The composited image: the display's eye size, or the distortion target's.
+Extent display_of(const ShapeQuery& q) { return target_size(q.params, q.profile, q.display.value_or(Extent{1920, 1080})); }
 
 }  // namespace
 
@@ -75,8 +76,9 @@ PassType foveated_raster_pass() {
                       {"phong", "gouraud", "flat"}});
   s.params.push_back({"depth", ParamType::choice, "", 0, 0, ParamValue{std::string("reversed")}, "",
                       "depth mapping of every layer", {"reversed", "standard", "reversed_infinite"}});
+  s.params.push_back(target_param());
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
-    return OutputShape{Format::rgba16f, true, q.display.value_or(Extent{1920, 1080}), true};
+    return OutputShape{Format::rgba16f, true, display_of(q), true};
   };
   s.check = [](const ShapeQuery& q) {
     if (!q.has_scene) return std::vector<std::string>{"a foveated_raster pass needs a 'scene:' section in the graph"};

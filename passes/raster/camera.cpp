@@ -58,6 +58,18 @@ EyeCamera pass_camera(const graph::PlannedPass& pass, const graph::Plan& plan, c
   return sub_camera(cam, optics::eye_resolution(display), t.x0, t.y0, t.x1, t.y1);
 }
 
+graph::ParamSpec target_param() {
+  return {"target", graph::ParamType::choice, "", 0, 0, graph::ParamValue{std::string("viewport")}, "",
+          "viewport: the eye's field; distortion: the wider field a distort pass samples, at the size that keeps one "
+          "rendered pixel per panel pixel at the lens centre (vrgraph optics; the viewport itself for a display "
+          "without a lens)", {"viewport", "distortion"}};
+}
+
+vrg::Extent target_size(const graph::ParamSet& params, const optics::DisplayProfile* profile, vrg::Extent fallback) {
+  if (params.choice("target") != "distortion" || !profile) return fallback;
+  return optics::distortion_target(*profile, optics::lens_warp(*profile), parse_eye(params.choice("eye"))).size;
+}
+
 scene::Shading parse_shading(const std::string& name) {
   if (name == "gouraud") return scene::Shading::gouraud;
   if (name == "flat") return scene::Shading::flat;

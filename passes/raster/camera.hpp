@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 
 #include "core/format.hpp"
+#include "graph/pass_schema.hpp"
 #include "graph/plan.hpp"
 
 #include "optics/profile.hpp"
@@ -40,6 +41,11 @@ EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, double x0, doub
 // widens to the field the distort pass samples (optics::distortion_target).
 scene::Scene pass_scene(const graph::PlannedPass& pass, const graph::Plan& plan);
 EyeCamera pass_camera(const graph::PlannedPass& pass, const graph::Plan& plan, const scene::Scene& s);
+
+// The `target` parameter of the drawing passes (viewport | distortion), and the image size it implies: the
+// distortion target's for `distortion` (optics::distortion_target), else `fallback`.
+graph::ParamSpec target_param();
+vrg::Extent target_size(const graph::ParamSet& params, const optics::DisplayProfile* profile, vrg::Extent fallback);
 
 optics::Eye parse_eye(const std::string& name);
 scene::Shading parse_shading(const std::string& name);

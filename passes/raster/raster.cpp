@@ -7,7 +7,6 @@
 #include <optional>
 
 #include "graph/pass_kernel.hpp"
-#include "optics/distortion.hpp"
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
 #include "passes/raster/camera.hpp"
@@ -54,19 +53,14 @@ PassType raster_pass() {
       {"depth", ParamType::choice, "", 0, 0, ParamValue{std::string("reversed")}, "",
        "depth mapping: reversed (default), standard, or reversed_infinite (far plane at infinity)",
        {"reversed", "standard", "reversed_infinite"}},
-      {"target", ParamType::choice, "", 0, 0, ParamValue{std::string("viewport")}, "",
-       "viewport: the eye's field at `size`; distortion: the wider field a distort pass samples, at the size that "
-       "keeps one rendered pixel per panel pixel at the lens centre (vrgraph optics; the viewport itself for a display "
-       "without a lens)", {"viewport", "distortion"}},
+      target_param(),
   };
   s.output_shape = [](const ShapeQuery& q, const std::string& slot) {
     const Format f = slot == "depth" ? Format::d32 : slot == "view_depth" ? Format::r32f : Format::rgba16f;
     // All attachments share one size: the `size` parameter, else the display's per-eye resolution.
     Extent size = q.display.value_or(Extent{1920, 1080});
     if (q.params.has("size")) size = {uint32_t(q.params.vec2("size")[0]), uint32_t(q.params.vec2("size")[1])};
-    if (q.params.choice("target") == "distortion" && q.profile)
-      size = optics::distortion_target(*q.profile, optics::lens_warp(*q.profile), parse_eye(q.params.choice("eye"))).size;
-    return OutputShape{f, true, size, true};
+    return OutputShape{f, true, target_size(q.params, q.profile, size), true};
   };
   s.check = [](const ShapeQuery& q) {
     std::vector<std::string> errors;

@@ -7,6 +7,7 @@
 #include "gpu_fixture.hpp"
 #include "graph/context.hpp"
 #include "graph/params.hpp"
+#include "optics/distortion.hpp"
 #include "optics/profile.hpp"
 #include "passes/foveated_raster/layers.hpp"
 
@@ -100,4 +101,36 @@ TEST_CASE("foveated_raster periphery error decreases as the sampling factors dec
     CHECK(mean > 0);
     previous_mean = mean;
   }
+}
+
+TEST_CASE("foveated_raster on the distortion render target equals raster on it inside the fovea") {
+  // Both widen the eye's frustum to the field the lens warp samples (target: distortion), at its size; the fovea
+  // around the image centre must see the same rays.
+  const std::string g =
+      "vrgraph: 1\ndisplay: rift_cv1\nscene: {preset: single, tessellation: 8, backdrop: true}\npasses:\n"
+      "  - {name: full, type: raster, out: {color: full}, params: {eye: left, target: distortion}}\n"
+      "  - {name: fov, type: foveated_raster, out: {dst: fov}, params: {eye: left, target: distortion, m: 0.0275, "
+      "blend_px: 4}}\noutputs: [full, fov]\n";
+  const auto out = test::run_graph(g, {}, 1, {"display.resolution=[432,240]"});
+  const io::ImageF &full = out.at("full"), &fov = out.at("fov");
+  Diagnostics d;
+  auto profile = optics::load_profile("rift_cv1", graph::default_config_dirs(), {{"resolution", YAML::Load("[432, 240]"), {}}}, d);
+  REQUIRE(profile);
+  const Extent want = optics::render_size_for_distortion(*profile, optics::lens_warp(*profile), optics::Eye::left);
+  CHECK(full.extent() == want);
+  CHECK(fov.extent() == want);
+  CHECK(want.width > 216);  // wider than the 216x240 viewport
+  size_t compared = 0, identical = 0;
+  double worst_ulps = 0;
+  for (uint32_t y = want.height / 2 - 8; y < want.height / 2 + 8; ++y)
+    for (uint32_t x = want.width / 2 - 8; x < want.width / 2 + 8; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double a = full.at(x, y, c), b = fov.at(x, y, c);
+        ++compared;
+        identical += a == b;
+        worst_ulps = std::max(worst_ulps, std::fabs(a - b) / test::half_ulp(a));
+      }
+  INFO(compared << " values at the centre, " << identical << " identical, worst " << worst_ulps << " half ulp");
+  CHECK(worst_ulps <= 2.0);
+  CHECK(double(identical) / double(compared) >= 0.99);
 }
