@@ -11,9 +11,9 @@ passes:
   - {name: left, type: raster, out: {color: left_sharp, depth: left_depth}, params: {eye: left, target: distortion}}
   - {name: right, type: raster, out: {color: right_sharp, depth: right_depth}, params: {eye: right, target: distortion}}
   - {name: left_dof, type: dof, in: {color: left_sharp, depth: left_depth}, out: {dst: left_focused},
-     params: {pupil_mm: 4, eye: left}}
+     params: {pupil_mm: 4, eye: left, target: distortion}}
   - {name: right_dof, type: dof, in: {color: right_sharp, depth: right_depth}, out: {dst: right_focused},
-     params: {pupil_mm: 4, eye: right}}
+     params: {pupil_mm: 4, eye: right, target: distortion}}
   - {name: left_fovea, type: foveate, in: {src: left_focused}, out: {dst: left_eye}, params: {m: 0.0275}}
   - {name: right_fovea, type: foveate, in: {src: right_focused}, out: {dst: right_eye}, params: {m: 0.0275}}
   - {name: panel, type: distort, in: {left: left_eye, right: right_eye}, out: {dst: panel}, params: {target: distortion}}

@@ -22,6 +22,7 @@
 #include "graph/pass_kernel.hpp"
 #include "optics/depth.hpp"
 #include "optics/display.hpp"
+#include "optics/distortion.hpp"
 #include "optics/profile.hpp"
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
@@ -89,6 +90,11 @@ class DofKernel final : public PassKernel {
     // The frustum for Euclidean distances: the eye's, when the graph has a scene camera.
     optics::Frustum f{-1, 1, -1, 1, 1};
     if (s) f = eye_camera(*s, *k.plan.display_profile, parse_eye(p.choice("eye")), optics::DepthMode::reversed).frustum;
+    if (s && p.choice("target") == "distortion") {  // the depth image covers the wider field of the lens warp
+      const optics::DisplayProfile& d = *k.plan.display_profile;
+      const optics::DistortionTarget t = optics::distortion_target(d, optics::lens_warp(d), parse_eye(p.choice("eye")));
+      f = optics::sub_frustum(f, optics::eye_resolution(d), t.x0, t.y0, t.x1, t.y1);
+    }
     u.tan_frustum[0] = float(f.left / f.near), u.tan_frustum[1] = float(f.right / f.near);
     u.tan_frustum[2] = float(f.bottom / f.near), u.tan_frustum[3] = float(f.top / f.near);
 
@@ -254,6 +260,9 @@ PassType dof_pass() {
        "gather at half resolution (2x2 box, nearest distance), then upsample where out of focus"},
       {"eye", ParamType::choice, "", 0, 0, ParamValue{std::string("mono")}, "",
        "the eye whose frustum gives Euclidean distances", {"mono", "left", "right"}},
+      {"target", ParamType::choice, "", 0, 0, ParamValue{std::string("viewport")}, "",
+       "the field the images cover, for Euclidean distances: the eye's viewport, or the distortion render target "
+       "(raster target: distortion)", {"viewport", "distortion"}},
       {"output_format", ParamType::choice, "", 0, 0, ParamValue{std::string("rgba16f")}, "",
        "format of dst; rgba32f keeps the float32 gather unrounded (the exact reference of `vrgraph tradeoff`)",
        {"rgba16f", "rgba32f"}},
