@@ -87,13 +87,13 @@ class DofKernel final : public PassKernel {
       u.focus_px[0] = int32_t(std::floor(g[0]));
       u.focus_px[1] = int32_t(std::floor(g[1]));
     }
-    // The frustum for Euclidean distances: the eye's, when the graph has a scene camera.
-    optics::Frustum f{-1, 1, -1, 1, 1};
-    if (s) f = eye_camera(*s, *k.plan.display_profile, parse_eye(p.choice("eye")), optics::DepthMode::reversed).frustum;
-    if (s && p.choice("target") == "distortion") {  // the depth image covers the wider field of the lens warp
-      const optics::DisplayProfile& d = *k.plan.display_profile;
-      const optics::DistortionTarget t = optics::distortion_target(d, optics::lens_warp(d), parse_eye(p.choice("eye")));
-      f = optics::sub_frustum(f, optics::eye_resolution(d), t.x0, t.y0, t.x1, t.y1);
+    // The frustum for Euclidean distances: the display profile's, for the eye (its angles do not depend on near).
+    const optics::DisplayProfile& display = *k.plan.display_profile;
+    const optics::Eye eye = parse_eye(p.choice("eye"));
+    optics::Frustum f = optics::eye_frustum(display, eye, 1.0);
+    if (p.choice("target") == "distortion") {  // the depth image covers the wider field of the lens warp
+      const optics::DistortionTarget t = optics::distortion_target(display, optics::lens_warp(display), eye);
+      f = optics::sub_frustum(f, optics::eye_resolution(display), t.x0, t.y0, t.x1, t.y1);
     }
     u.tan_frustum[0] = float(f.left / f.near), u.tan_frustum[1] = float(f.right / f.near);
     u.tan_frustum[2] = float(f.bottom / f.near), u.tan_frustum[3] = float(f.top / f.near);

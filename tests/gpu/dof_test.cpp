@@ -206,3 +206,27 @@ TEST_CASE("dof focus smoothing starts at the gaze depth and holds it for a still
   CHECK(once.at(48, 32, 0) == color.at(48, 32, 0));
   CHECK(once.at(5, 5, 0) != color.at(5, 5, 0));
 }
+
+TEST_CASE("dof with euclidean distance keeps a sphere around the eye in focus and axial depth does not") {
+  // Axial depth z = D / sqrt(1 + x² + y²) (x, y: the pixel's tan-angles through the profile's frustum) puts every
+  // pixel at Euclidean distance D, so focusing at D leaves the image exactly as it was. Read as axial depth, the
+  // same image is nearer off the axis: with a 12 mm pupil, 2.5 px of blur at the corners.
+  Diagnostics d;
+  auto p = optics::load_profile("guenter_1080p_590mm", graph::default_config_dirs(), d);
+  REQUIRE(p);
+  const optics::Frustum f = optics::eye_frustum(*p, optics::Eye::mono, 1.0);
+  const double D = 600;
+  const io::ImageF color = test::random_image(W, H, 4, 61);
+  io::ImageF z = io::ImageF::filled(W, H, 1, 0.0f);
+  for (uint32_t y = 0; y < H; ++y)
+    for (uint32_t x = 0; x < W; ++x) {
+      const double tx = (f.left + (f.right - f.left) * (x + 0.5) / W) / f.near;
+      const double ty = (f.top + (f.bottom - f.top) * (y + 0.5) / H) / f.near;
+      z.at(x, y, 0) = float(D / std::sqrt(1 + tx * tx + ty * ty));
+    }
+  const double corner_coc = coc_px(12, D, z.at(0, 0, 0));
+  INFO("axial reading: circle of confusion " << corner_coc << " px at the corner");
+  REQUIRE(corner_coc > 1.0);
+  CHECK(run("focus_mm: 600, pupil_mm: 12, distance: euclidean", color, z).data == color.data);
+  CHECK(run("focus_mm: 600, pupil_mm: 12, distance: axial", color, z).data != color.data);
+}
