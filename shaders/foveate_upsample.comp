@@ -10,7 +10,7 @@
 #define BLOCK 8
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(constant_id = 0) const int WINDOW = 4;
-layout(set = 0, binding = 0, rgba16f) uniform readonly image2D layer;
+layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D layer;
 layout(set = 0, binding = 1) uniform writeonly image2D dst;
 
 void main() {

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,8 @@ struct ShapeQuery {
   std::optional<Extent> display;
   bool has_scene = false;
   const optics::DisplayProfile* profile = nullptr;  // the graph's display profile, when it has one
+  std::set<std::string> outputs = {};               // the output slots the graph connects
+  bool connects(const std::string& slot) const { return outputs.count(slot) != 0; }
 };
 
 struct ScratchSpec {

@@ -47,9 +47,11 @@ std::string plan_text(const Plan& plan) {
                     " images\n";
   for (const std::string& n : plan.notes) out += "note: " + n + "\n";
   out += "\nexecution order:\n";
+  size_t name_w = 14, type_w = 12;  // columns widen for long names, keeping a space after each
+  for (const PlannedPass& p : plan.passes) name_w = std::max(name_w, p.name.size() + 1), type_w = std::max(type_w, p.type.size() + 1);
   for (size_t i = 0; i < plan.passes.size(); ++i) {
     const PlannedPass& p = plan.passes[i];
-    out += "  " + pad(std::to_string(i + 1) + ".", 4) + pad(p.name, 14) + pad(p.type, 12);
+    out += "  " + pad(std::to_string(i + 1) + ".", 4) + pad(p.name, name_w) + pad(p.type, type_w);
     if (!p.inputs.empty()) out += "in: " + bindings_string(plan, p.inputs) + "  ";
     out += "out: " + bindings_string(plan, p.outputs);
     if (p.step_count > 1) {

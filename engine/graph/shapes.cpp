@@ -209,7 +209,8 @@ void shape_resources(Build& b) {
                          p.in.at(spec.name) + "' at " + extent_string(shapes[spec.name].size) + ", but slot '" +
                          spec.same_size_as + "' gets '" + p.in.at(spec.same_size_as) + "' at " +
                          extent_string(shapes[spec.same_size_as].size) + "; they must match");
-    const ShapeQuery q{p.params, shapes, b.options.display, b.options.scene != nullptr, b.options.display_profile.get()};
+    ShapeQuery q{p.params, shapes, b.options.display, b.options.scene != nullptr, b.options.display_profile.get()};
+    for (const auto& [slot, res] : p.out) q.outputs.insert(slot);
     if (schema.check)
       for (const std::string& e : schema.check(q)) b.diag.error(p.desc->loc, "pass '" + p.desc->name + "': " + e);
     const int pass_index = int(b.plan.passes.size());

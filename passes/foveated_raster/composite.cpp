@@ -12,8 +12,8 @@ constexpr uint32_t kUpsampleBlock = 8;  // BLOCK in shaders/foveate_upsample.com
 
 LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::FoveationPlan& plan, double blend_px,
                                const std::function<std::string(size_t)>& image,
-                               const std::function<bool(size_t)>& full_size) {
-  size_ = k.resource("dst").size;
+                               const std::function<bool(size_t)>& full_size, const std::string& target) {
+  size_ = k.resource(target).size;
   const size_t n = plan.layers.size();
   const std::vector<VkDescriptorType> two(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
   for (size_t c = 0; c < n; ++c) {
@@ -23,10 +23,10 @@ LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::Fove
     pushes_.push_back({{l.x0, l.y0, l.x1, l.y1}, {l.x0, l.y0}, c == 0 ? 0.0f : float(blend_px), exact ? 1 : 0});
     if (c == 0 && !exact && l.render_px.width < size_.width) {
       const int window = int(std::ceil(kUpsampleBlock * double(l.render_px.width) / size_.width)) + 2;
-      upsample_.emplace(k.gpu, "foveate_upsample", two, 0u, std::vector<gpu::SpecConstant>{{0, window}},
-                        k.name("upsample layer" + std::to_string(i)));
+      upsample_.emplace(k.gpu, shader_for("foveate_upsample", k.resource(image(i)).format), two, 0u,
+                        std::vector<gpu::SpecConstant>{{0, window}}, k.name("upsample layer" + std::to_string(i)));
       upsample_->bind_storage_image(0, k.image(image(i)));
-      upsample_->bind_storage_image(1, k.image("dst"));
+      upsample_->bind_storage_image(1, k.image(target));
       kernels_.emplace_back(nullptr);  // the upsample stands in for it
       continue;
     }
@@ -34,7 +34,7 @@ LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::Fove
         k.gpu, shader_for("foveate_composite", k.resource(image(i)).format), two, uint32_t(sizeof(CompositePush)),
         std::vector<gpu::SpecConstant>{}, k.name("composite layer" + std::to_string(i))));
     kernels_.back()->bind_storage_image(0, k.image(image(i)));
-    kernels_.back()->bind_storage_image(1, k.image("dst"));
+    kernels_.back()->bind_storage_image(1, k.image(target));
   }
 }
 

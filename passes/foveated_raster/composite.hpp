@@ -19,9 +19,10 @@ namespace vrg::passes {
 class LayerComposite {
  public:
   // `image(i)` names layer i's image; `full_size(i)` says it is a full-size image read one texel per pixel at the
-  // layer's square (the post-process fovea is the input itself). The images are written into binding "dst".
+  // layer's square (the post-process fovea is the input itself). The images are written into binding `target`.
   LayerComposite(const graph::KernelContext& k, const optics::FoveationPlan& plan, double blend_px,
-                 const std::function<std::string(size_t)>& image, const std::function<bool(size_t)>& full_size);
+                 const std::function<std::string(size_t)>& image, const std::function<bool(size_t)>& full_size,
+                 const std::string& target = "dst");
   // Composite step c: 0 is the outermost layer, then inward.
   void record(VkCommandBuffer cmd, size_t c) const;
 

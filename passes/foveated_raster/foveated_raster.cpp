@@ -2,7 +2,8 @@
 // of the foveation plan is drawn as its own raster step, at its own resolution, through the off-axis sub-frustum of
 // its square, drawing only the objects inside that sub-frustum; one compute step then composites the layers into a
 // full-resolution image (upsample, blend across each boundary). The fovea (factor 1) sees exactly the rays of a
-// full-resolution render of the same eye.
+// full-resolution render of the same eye. With `view_depth` connected, each layer also writes its linear view depth
+// and those are composited the same way, for a depth-of-field pass after it.
 #include <memory>
 #include <optional>
 
@@ -22,6 +23,7 @@ using namespace graph;
 
 std::string color_name(size_t i) { return "layer" + std::to_string(i); }
 std::string depth_name(size_t i) { return "layer" + std::to_string(i) + "_depth"; }
+std::string view_name(size_t i) { return "layer" + std::to_string(i) + "_view"; }
 
 class FoveatedRasterKernel final : public PassKernel {
  public:
@@ -30,12 +32,15 @@ class FoveatedRasterKernel final : public PassKernel {
     plan_ = foveated_layers(k.pass.params, *k.plan.display_profile, display);
     const scene::Scene s = pass_scene(k.pass, k.plan);
     const EyeCamera full = pass_camera(k.pass, k.plan, s);
+    view_depth_ = k.connected("view_depth");
     for (size_t i = 0; i < plan_.layers.size(); ++i) {
       const optics::LayerPlan& l = plan_.layers[i];
       renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, s, sub_camera(full, display, l.x0, l.y0, l.x1, l.y1),
-                                                              l.render_px, false, k.name(color_name(i))));
+                                                              l.render_px, view_depth_, k.name(color_name(i))));
     }
-    composite_.emplace(k, plan_, k.pass.params.number("blend_px"), color_name, [](size_t) { return false; });
+    const double blend = k.pass.params.number("blend_px");
+    composite_.emplace(k, plan_, blend, color_name, [](size_t) { return false; });
+    if (view_depth_) depth_composite_.emplace(k, plan_, blend, view_name, [](size_t) { return false; }, "view_depth");
   }
 
   void update(const KernelContext&, long long frame) override {
@@ -43,17 +48,20 @@ class FoveatedRasterKernel final : public PassKernel {
   }
 
   void record(const KernelContext& k, VkCommandBuffer cmd, int step) override {
-    const size_t n = renderers_.size();
-    if (size_t(step) < n)
-      renderers_[size_t(step)]->record(cmd, k.image(color_name(size_t(step))), k.image(depth_name(size_t(step))), nullptr);
+    const size_t n = renderers_.size(), i = size_t(step);
+    if (i < n)
+      renderers_[i]->record(cmd, k.image(color_name(i)), k.image(depth_name(i)), view_depth_ ? &k.image(view_name(i)) : nullptr);
+    else if (i < 2 * n)
+      composite_->record(cmd, i - n);
     else
-      composite_->record(cmd, size_t(step) - n);
+      depth_composite_->record(cmd, i - 2 * n);
   }
 
  private:
   optics::FoveationPlan plan_;
   std::vector<std::unique_ptr<SceneRenderer>> renderers_;
-  std::optional<LayerComposite> composite_;
+  std::optional<LayerComposite> composite_, depth_composite_;
+  bool view_depth_ = false;
 };
 
 // The composited image: the display's eye size, or the distortion target's.
@@ -66,7 +74,9 @@ PassType foveated_raster_pass() {
   s.type = "foveated_raster";
   s.summary = "Foveated rendering: each layer drawn at its own resolution through its sub-frustum, then composited.";
   s.kind = PassKind::raster;
-  s.outputs = {{"dst", Use::storage_write, {Format::rgba16f}, "the composited full-resolution image, rgba16f"}};
+  s.outputs = {{"dst", Use::storage_write, {Format::rgba16f}, "the composited full-resolution image, rgba16f"},
+               {"view_depth", Use::storage_write, {Format::r32f},
+                "linear axial view depth in mm, composited from the layers like the color", true}};
   s.params = foveation_params();
   s.params.push_back({"blend_px", ParamType::number, "px", 0, 1024, ParamValue{16.0}, "",
                       "width of the blend band inside each inner layer's boundary"});
@@ -77,8 +87,8 @@ PassType foveated_raster_pass() {
   s.params.push_back({"depth", ParamType::choice, "", 0, 0, ParamValue{std::string("reversed")}, "",
                       "depth mapping of every layer", {"reversed", "standard", "reversed_infinite"}});
   s.params.push_back(target_param());
-  s.output_shape = [](const ShapeQuery& q, const std::string&) {
-    return OutputShape{Format::rgba16f, true, display_of(q), true};
+  s.output_shape = [](const ShapeQuery& q, const std::string& slot) {
+    return OutputShape{slot == "view_depth" ? Format::r32f : Format::rgba16f, true, display_of(q), true};
   };
   s.check = [](const ShapeQuery& q) {
     if (!q.has_scene) return std::vector<std::string>{"a foveated_raster pass needs a 'scene:' section in the graph"};
@@ -90,6 +100,7 @@ PassType foveated_raster_pass() {
       for (size_t i = 0; i < plan->layers.size(); ++i) {
         out.push_back({color_name(i), {Format::rgba16f, plan->layers[i].render_px}});
         out.push_back({depth_name(i), {Format::d32, plan->layers[i].render_px}});
+        if (q.connects("view_depth")) out.push_back({view_name(i), {Format::r32f, plan->layers[i].render_px}});
       }
     return out;
   };
@@ -97,9 +108,13 @@ PassType foveated_raster_pass() {
     std::vector<StepSpec> steps;
     const auto plan = plan_if_valid(q, display_of(q));
     const size_t n = plan ? plan->layers.size() : 0;
-    for (size_t i = 0; i < n; ++i)
-      steps.push_back({color_name(i), {{color_name(i), Use::color_attachment}, {depth_name(i), Use::depth_attachment}}, true});
+    for (size_t i = 0; i < n; ++i) {
+      StepSpec draw{color_name(i), {{color_name(i), Use::color_attachment}, {depth_name(i), Use::depth_attachment}}, true};
+      if (q.connects("view_depth")) draw.uses.push_back({view_name(i), Use::color_attachment});
+      steps.push_back(draw);
+    }
     add_composite_steps(steps, n, color_name);
+    if (q.connects("view_depth")) add_composite_steps(steps, n, view_name, "view_depth", "depth composite");
     return steps;
   };
   return {s, [] { return std::make_unique<FoveatedRasterKernel>(); }};

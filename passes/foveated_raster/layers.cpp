@@ -65,11 +65,12 @@ std::vector<std::string> plan_errors(const ShapeQuery& q, Extent display, const 
   return {};
 }
 
-void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std::function<std::string(size_t)>& image) {
+void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std::function<std::string(size_t)>& image,
+                         const std::string& target, const std::string& label) {
   for (size_t c = 0; c < layers; ++c) {
     const size_t i = layers - 1 - c;
-    steps.push_back({"composite layer" + std::to_string(i),
-                     {{image(i), Use::storage_read}, {"dst", c == 0 ? Use::storage_write : Use::storage_read_write}}});
+    steps.push_back({label + " layer" + std::to_string(i),
+                     {{image(i), Use::storage_read}, {target, c == 0 ? Use::storage_write : Use::storage_read_write}}});
   }
 }
 

@@ -35,7 +35,8 @@ std::vector<std::string> plan_errors(const graph::ShapeQuery& q, Extent display,
 // Composite steps, outermost layer first (written over the whole image), then each inner layer blended over it.
 // `image(i)` names the image layer i is read from.
 void add_composite_steps(std::vector<graph::StepSpec>& steps, size_t layers,
-                         const std::function<std::string(size_t)>& image);
+                         const std::function<std::string(size_t)>& image, const std::string& target = "dst",
+                         const std::string& label = "composite");
 
 // Parameter entries shared by the foveation passes: m, w0, gaze, layers, s2..s4, scheme.
 std::vector<graph::ParamSpec> foveation_params();

@@ -134,3 +134,50 @@ TEST_CASE("foveated_raster on the distortion render target equals raster on it i
   CHECK(worst_ulps <= 2.0);
   CHECK(double(identical) / double(compared) >= 0.99);
 }
+
+TEST_CASE("foveated_raster composites a linear view depth that equals raster's in the fovea") {
+  const double m = 0.05, blend = 8;
+  const std::vector<double> s{1, 2, 4};
+  const std::string g = "vrgraph: 1\ndisplay: guenter_1080p_590mm\nscene: {preset: single, tessellation: 8, backdrop: true}\n"
+                        "passes:\n  - {name: full, type: raster, out: {color: c, view_depth: full}}\n"
+                        "  - {name: fov, type: foveated_raster, out: {dst: f, view_depth: fov}, params: {" +
+                        params(m, s, blend) + "}}\noutputs: [full, fov]\n";
+  const auto out = test::run_graph(g, {}, 1, kSmallDisplay);
+  const io::ImageF &full = out.at("full"), &fov = out.at("fov");
+  REQUIRE(fov.extent() == full.extent());
+  const optics::FoveationPlan plan = plan_for(m, s, blend);
+  const optics::LayerPlan& fovea = plan.layers[0];
+  double worst_fovea = 0, sum = 0;
+  size_t inside = 0, far_off = 0, off_edge = 0;
+  for (uint32_t y = 0; y < uint32_t(H); ++y)
+    for (uint32_t x = 0; x < uint32_t(W); ++x) {
+      const double a = full.at(x, y, 0), b = fov.at(x, y, 0), rel = std::fabs(a - b) / a;
+      const bool in_fovea = int(x) > fovea.x0 + blend && int(x) < fovea.x1 - blend - 1 && int(y) > fovea.y0 + blend &&
+                            int(y) < fovea.y1 - blend - 1;
+      if (in_fovea) {
+        worst_fovea = std::max(worst_fovea, rel);
+        ++inside;
+      }
+      sum += std::min(rel, 1.0);
+      if (rel <= 0.05) continue;
+      ++far_off;
+      // Off by more than 5%: only next to a depth edge of the full render, within the outer layer's texel (4 px)
+      // and the bilinear footprint.
+      bool edge = false;
+      for (int dy = -5; dy <= 5 && !edge; ++dy)
+        for (int dx = -5; dx <= 5 && !edge; ++dx) {
+          const int qx = int(x) + dx, qy = int(y) + dy;
+          if (qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
+          edge = std::fabs(full.at(uint32_t(qx), uint32_t(qy), 0) - a) > 0.05 * a;
+        }
+      off_edge += !edge;
+    }
+  const double mean = sum / (W * H);
+  INFO("fovea: " << inside << " pixels, worst relative error " << worst_fovea << "; whole image: mean " << mean << ", "
+                 << far_off << " pixels off by more than 5%, " << off_edge << " of them away from a depth edge");
+  REQUIRE(inside > 1000);
+  CHECK(worst_fovea < 1e-6);  // the same rays, float32 both sides
+  // The periphery is upsampled: smooth surfaces interpolate closely, and only depth edges move.
+  CHECK(mean < 0.01);
+  CHECK(off_edge == 0);
+}
