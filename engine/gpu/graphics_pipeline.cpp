@@ -94,4 +94,23 @@ void GraphicsPipeline::bind(VkCommandBuffer cmd, uint32_t width, uint32_t height
   vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
+void GraphicsPipeline::begin(VkCommandBuffer cmd, uint32_t width, uint32_t height, uint32_t color_count,
+                             const VkRenderingAttachmentInfo* colors, const VkRenderingAttachmentInfo* depth) const {
+  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  ri.renderArea = {{0, 0}, {width, height}};
+  ri.layerCount = 1;
+  ri.colorAttachmentCount = color_count;
+  ri.pColorAttachments = colors;
+  ri.pDepthAttachment = depth;
+  vkCmdBeginRendering(cmd, &ri);
+  bind(cmd, width, height);
+}
+
+void GraphicsPipeline::bind_mesh(VkCommandBuffer cmd, const Buffer& vertices, const Buffer& indices) {
+  const VkDeviceSize offset = 0;
+  const VkBuffer vb = vertices.handle();
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+  vkCmdBindIndexBuffer(cmd, indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+}
+
 }  // namespace vrg::gpu

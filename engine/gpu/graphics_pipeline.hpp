@@ -43,6 +43,11 @@ class GraphicsPipeline {
   }
   // Binds the pipeline and its descriptor set, and sets a full-image viewport and scissor.
   void bind(VkCommandBuffer cmd, uint32_t width, uint32_t height) const;
+  // Begins dynamic rendering over [0, width) x [0, height) into the attachments, then binds as bind() does.
+  void begin(VkCommandBuffer cmd, uint32_t width, uint32_t height, uint32_t color_count,
+             const VkRenderingAttachmentInfo* colors, const VkRenderingAttachmentInfo* depth) const;
+  // Binds an indexed mesh at vertex binding 0 (uint32 indices).
+  static void bind_mesh(VkCommandBuffer cmd, const Buffer& vertices, const Buffer& indices);
   void push(VkCommandBuffer cmd, const void* data) const { set_.push(cmd, data); }
 
  private:

@@ -191,17 +191,8 @@ class DistortKernel final : public PassKernel {
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the two grids cover every panel pixel
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, {size_.width, size_.height}};
-    ri.layerCount = 1;
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachments = &color;
-    vkCmdBeginRendering(cmd, &ri);
-    pipeline_->bind(cmd, size_.width, size_.height);
-    const VkDeviceSize offset = 0;
-    const VkBuffer vb = vertices_->handle();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-    vkCmdBindIndexBuffer(cmd, indices_->handle(), 0, VK_INDEX_TYPE_UINT32);
+    pipeline_->begin(cmd, size_.width, size_.height, 1, &color, nullptr);
+    gpu::GraphicsPipeline::bind_mesh(cmd, *vertices_, *indices_);
     for (int32_t e = 0; e < 2; ++e) {
       const MeshPush push{{float(size_.width), float(size_.height)}, e};
       pipeline_->push(cmd, &push);

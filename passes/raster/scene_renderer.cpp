@@ -109,18 +109,8 @@ void SceneRenderer::record(VkCommandBuffer cmd, const gpu::Image& color_image, c
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   depth.clearValue.depthStencil = {reversed ? 0.0f : 1.0f, 0};
-  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  ri.renderArea = {{0, 0}, {size_.width, size_.height}};
-  ri.layerCount = 1;
-  ri.colorAttachmentCount = view_depth_ ? 2 : 1;
-  ri.pColorAttachments = color;
-  ri.pDepthAttachment = &depth;
-  vkCmdBeginRendering(cmd, &ri);
-  pipeline_->bind(cmd, size_.width, size_.height);
-  const VkDeviceSize offset = 0;
-  const VkBuffer vb = vertices_->handle();
-  vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-  vkCmdBindIndexBuffer(cmd, indices_->handle(), 0, VK_INDEX_TYPE_UINT32);
+  pipeline_->begin(cmd, size_.width, size_.height, view_depth_ ? 2 : 1, color, &depth);
+  gpu::GraphicsPipeline::bind_mesh(cmd, *vertices_, *indices_);
   for (const Draw& d : draws_) {
     const int32_t object = d.object;
     pipeline_->push(cmd, &object);
