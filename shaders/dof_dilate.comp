@@ -18,5 +18,5 @@ void main() {
   for (int y = -1; y <= 1; ++y)
     for (int x = -1; x <= 1; ++x) worst = max(worst, imageLoad(tiles, clamp_to_image(t + ivec2(x, y), size)).r);
   imageStore(near_tiles, t, vec4(worst));
-  if (worst >= 0.5) tile_list.tile[atomicAdd(tile_list.groups_x, 1u)] = pack_tile(t);
+  if (worst >= 0.5) append_tile(t);
 }

@@ -58,7 +58,8 @@ vec4 gather(ivec2 p, ivec2 size, float reach, vec4 centre) {
 
 void main() {
   const ivec2 size = imageSize(dst);
-  const ivec2 t = unpack_tile(tile_list.tile[gl_WorkGroupID.x]);
+  const ivec2 t = workgroup_tile();
+  if (t.x < 0) return;  // a group of the last row past the end of the list
   const ivec2 p = t * TILE + ivec2(gl_LocalInvocationID.xy);
   if (any(greaterThanEqual(p, size))) return;
   // Tiles hold full-resolution radii; at half resolution (TILE 8) a radius is half as many pixels.

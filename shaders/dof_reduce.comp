@@ -15,6 +15,7 @@ void main() {
     tile_list.groups_x = 0;
     tile_list.groups_y = 1;
     tile_list.groups_z = 1;
+    tile_list.count = 0;
   }
   const ivec2 size = imageSize(tiles);
   if (any(greaterThanEqual(t, size))) return;

@@ -48,7 +48,7 @@ static_assert(sizeof(DofPush) == 52);
 Extent tiles_of(Extent e) { return {groups(e.width, kTile), groups(e.height, kTile)}; }
 // The largest circle of confusion per 1x16 tile column (shaders/dof_tiles.comp).
 Extent columns_of(Extent e) { return {e.width, groups(e.height, kTile)}; }
-// shaders/dof_tiles.glsl: a VkDispatchIndirectCommand (padded to 16 bytes), then one uint per tile.
+// shaders/dof_tiles.glsl: a VkDispatchIndirectCommand and the tile count (16 bytes), then one uint per tile.
 uint64_t tile_list_bytes(Extent e) { return 16 + 4 * uint64_t(tiles_of(e).pixels()); }
 
 class DofKernel final : public PassKernel {

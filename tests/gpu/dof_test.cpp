@@ -230,3 +230,22 @@ TEST_CASE("dof with euclidean distance keeps a sphere around the eye in focus an
   CHECK(run("focus_mm: 600, pupil_mm: 12, distance: euclidean", color, z).data == color.data);
   CHECK(run("focus_mm: 600, pupil_mm: 12, distance: axial", color, z).data != color.data);
 }
+
+TEST_CASE("dof gathers every tile of an image with more tiles than one dispatch row holds") {
+  // 2900x2900 has 182 x 182 = 33124 tiles: more than the 32768 groups of one dispatch row (shaders/dof_tiles.glsl),
+  // so the gather's indirect dispatch has two rows. A blurred plane must change every tile of a noise image.
+  constexpr uint32_t S = 2900, T = 16, tiles = (S + T - 1) / T;
+  REQUIRE(tiles * tiles > 32768);
+  const io::ImageF color = test::random_image(S, S, 4, 67);
+  const io::ImageF z = io::ImageF::filled(S, S, 1, 1200.0f);
+  const io::ImageF out = test::run_graph(dof_graph("focus_mm: 600, pupil_mm: 4, samples: spiral, taps: 4"),
+                                         {{"color", color}, {"z", z}}).at("out");
+  std::vector<int> changed(size_t(tiles) * tiles, 0);
+  for (uint32_t y = 0; y < S; ++y)
+    for (uint32_t x = 0; x < S; ++x)
+      if (out.at(x, y, 0) != color.at(x, y, 0)) changed[size_t(y / T) * tiles + x / T] = 1;
+  size_t untouched = 0;
+  for (int c : changed) untouched += c == 0;
+  INFO(untouched << " of " << changed.size() << " tiles left sharp");
+  CHECK(untouched == 0);
+}
