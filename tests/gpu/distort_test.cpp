@@ -101,13 +101,20 @@ TEST_CASE("distort matches a CPU evaluation of the model for Cardboard and the R
 
 TEST_CASE("chromatic aberration splits a grid line by the signs of the channel scales") {
   // Rift DK1: s_R = 0.985 < 1 < s_B = 1.015. Red samples nearer the centre, so content appears farther out in red.
+  // A vertical line placed where green shows it 6 px inside the edge of the eye's field, on the lens centre's row,
+  // where the split is widest.
   const optics::DisplayProfile p = profile("rift_dk1");
-  io::ImageF g = io::ImageF::filled(EW, EH, 4, 0.0f);
+  const optics::LensWarp w = optics::lens_warp(p);
+  const double px_to_r = p.width_mm / double(2 * EW) / w.radius_scale_mm;
   const glm::dvec2 c = optics::lens_center_uv(p, optics::Eye::left);
-  const int cx = int(c.x * EW), cy = int(c.y * EH);
+  const double cx = c.x * EW;
+  const int cy = int(c.y * EH);
+  const double edge_r = (EW - cx - 6) * px_to_r;                      // panel radius 6 px inside the edge
+  const int lx = int(std::lround(cx + optics::warped_radius(w, edge_r, 1) / px_to_r));  // eye pixels lx-1, lx
+  io::ImageF g = io::ImageF::filled(EW, EH, 4, 0.0f);
   for (uint32_t y = 0; y < EH; ++y)
     for (uint32_t x = 0; x < EW; ++x) {
-      const bool line = x == uint32_t(cx + 20) || x == uint32_t(cx + 21);  // a vertical line off the lens centre
+      const bool line = int(x) == lx - 1 || int(x) == lx;
       for (int ch = 0; ch < 3; ++ch) g.at(x, y, ch) = line ? 1.0f : 0.0f;
       g.at(x, y, 3) = 1.0f;
     }
@@ -126,21 +133,18 @@ TEST_CASE("chromatic aberration splits a grid line by the signs of the channel s
   INFO("line centroid along the lens centre's row: R " << centroid[0] << ", G " << centroid[1] << ", B " << centroid[2]);
   CHECK(centroid[0] > centroid[1]);
   CHECK(centroid[1] > centroid[2]);
-  // The green line sits where the inverse warp puts it: the panel radius r with r·g(r) = the line's eye radius.
-  const optics::LensWarp w = optics::lens_warp(p);
-  const double px_to_r = p.width_mm / double(2 * EW) / w.radius_scale_mm;
-  const double line_px = cx + 21.0 - (c.x * EW);  // the line's centre (pixels cx+20 and cx+21) from the lens centre
   // Channel c samples at s_c·r·g(r), so its copy of the line lies at the r with r·g(r) = line radius / s_c.
+  const double line_r = (lx - cx) * px_to_r;  // the line's centre (between pixels lx-1 and lx), model units
   for (int ch = 0; ch < 3; ++ch) {
-    const double expected =
-        c.x * EW + optics::unwarp_radius(w, line_px * px_to_r / w.channel_scale[size_t(ch)]) / px_to_r;
+    const double expected = cx + optics::unwarp_radius(w, line_r / w.channel_scale[size_t(ch)]) / px_to_r;
     INFO("channel " << ch << " centroid " << centroid[ch] << ", expected " << expected);
     CHECK(std::fabs(centroid[ch] - expected) < 0.25);
   }
   // And the split is the size the factors imply: R − B within a quarter pixel of the predicted split.
-  const double split = (optics::unwarp_radius(w, line_px * px_to_r / w.channel_scale[0]) -
-                        optics::unwarp_radius(w, line_px * px_to_r / w.channel_scale[2])) / px_to_r;
+  const double split = (optics::unwarp_radius(w, line_r / w.channel_scale[0]) -
+                        optics::unwarp_radius(w, line_r / w.channel_scale[2])) / px_to_r;
   INFO("R - B split " << centroid[0] - centroid[2] << " px, predicted " << split);
+  CHECK(split > 1.0);  // at the edge of the field the channels lie more than a pixel apart
   CHECK(std::fabs((centroid[0] - centroid[2]) - split) < 0.25);
 }
 
