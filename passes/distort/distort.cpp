@@ -232,8 +232,9 @@ PassType distort_pass() {
   s.summary = "Headset panel image: both eyes side by side, barrel pre-warped per channel around each lens centre.";
   SlotSpec right{"right", Use::storage_read, kRgba, "the right eye's image (size and format of left)"};
   right.same_size_as = "left";
-  s.inputs = {{"left", Use::storage_read, kRgba, "the left eye's image, one pixel per panel pixel"}, right};
-  s.outputs = {{"dst", Use::storage_write, {Format::rgba16f}, "the panel image: twice the eye width, rgba16f"}};
+  s.inputs = {{"left", Use::storage_read, kRgba,
+                "the left eye's image: its viewport at one pixel per panel pixel, or the distortion target"}, right};
+  s.outputs = {{"dst", Use::storage_write, {Format::rgba16f}, "the panel image: both eye viewports side by side, rgba16f"}};
   s.params = {{"method", ParamType::choice, "", 0, 0, ParamValue{std::string("analytic")}, "",
                "analytic: the model per pixel; lut: sample positions interpolated from an N x N map per eye and "
                "channel, built once; mesh: an N x N grid per eye carrying each channel's sample position, drawn "
