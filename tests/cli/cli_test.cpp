@@ -214,6 +214,23 @@ TEST_CASE("optics prints what a headset profile implies and reports bad profiles
   bad = vrgraph("optics rift_cv1 --set lens_to_panel_mm=41");
   CHECK(bad.status == 2);
   CHECK(bad.out.find("lens_to_panel_mm (41) must be less than focal_length_mm (40)") != std::string::npos);
+  bad = vrgraph("optics rift_cv1 --set lens");
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("--set lens: error: expected --set display.KEY=VALUE (or KEY=VALUE)") != std::string::npos);
+  // A profile whose distortion is not a mapping cannot have its fields set.
+  const fs::path dir = temp_dir("optics");
+  write_text(dir / "h.yaml", "kind: headset\nresolution: [1280, 800]\nwidth_mm: 149.76\nheight_mm: 93.6\nipd_mm: 64\n"
+                             "lens_separation_mm: 63.5\nfocal_length_mm: 40\nlens_to_panel_mm: 39\neye_relief_mm: 12\n"
+                             "distortion: 3\n");
+  bad = vrgraph("optics " + (dir / "h.yaml").string() + " --set distortion.model=polynomial");
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("cannot set distortion.model: the profile's 'distortion' is not a mapping") != std::string::npos);
+}
+
+TEST_CASE("a scene override on a graph without a scene is an error with exit 2") {
+  const Result r = vrgraph("check " + src("configs/graphs/demo.yaml") + " --set scene.spin=1");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("--set scene.spin=1: error: the graph has no 'scene:' section to override") != std::string::npos);
 }
 
 TEST_CASE("a raster pass without a scene and an unknown display are graph errors with exit 2") {
@@ -279,8 +296,22 @@ TEST_CASE("foveabench measures layered rendering against full resolution") {
 }
 
 TEST_CASE("foveabench rejects bad arguments with exit 2") {
-  CHECK(foveabench("--m abc --no-measure").status == 2);
-  CHECK(foveabench("--m-range 0.05:0.01:0.01 --no-measure").status == 2);
+  const struct {
+    const char* args;
+    const char* message;
+  } cases[] = {
+      {"--m abc --no-measure", "--m abc: 'abc' is not a number"},
+      {"--m -0.01 --no-measure", "m must be >= 0"},
+      {"--m-range 0.05:0.01:0.01 --no-measure", "needs FIRST <= LAST and STEP > 0"},
+      {"--m-range 0.01-0.05 --no-measure", "expected FIRST:LAST:STEP"},
+      {"--m 0.02 --gaze 400 --no-measure", "--gaze 400: expected X,Y"},
+  };
+  for (const auto& c : cases) {
+    const Result r = foveabench(c.args);
+    INFO(c.args << "\n" << r.out);
+    CHECK(r.status == 2);
+    CHECK(r.out.find(c.message) != std::string::npos);
+  }
   CHECK(foveabench("--layers 9 --no-measure").status == 2);
   const Result r = foveabench("--display nowhere --no-measure --m 0.02");
   CHECK(r.status == 2);
@@ -318,6 +349,18 @@ TEST_CASE("tradeoff measures settings against a reference and more spiral taps e
   CHECK(mean_abs(many) < mean_abs(few));
   CHECK(vrgraph("tradeoff " + (dir / "g.yaml").string() + " --pass nope --reference samples=disc --setting taps=4")
             .status == 2);
+}
+
+TEST_CASE("tradeoff refuses a setting that changes the output's size") {
+  const fs::path dir = temp_dir("tradeoff_size");
+  write_text(dir / "g.yaml", "vrgraph: 1\nscene: {preset: single, tessellation: 2}\npasses:\n"
+                             "  - {name: r, type: raster, out: {color: c}, params: {size: [32, 24]}}\noutputs: [c]\n");
+  const Result r = vrgraph("tradeoff " + (dir / "g.yaml").string() + " --pass r --reference shading=phong "
+                           "--setting size=[16,12] --frames 1 --warmup 0");
+  INFO(r.out);
+  CHECK(r.status == 2);
+  CHECK(r.out.find("setting 'size=[16,12]' changes the output's size or channels; it cannot be compared") !=
+        std::string::npos);
 }
 
 TEST_CASE("distortion coefficients that fold the image are a profile error with exit 2") {

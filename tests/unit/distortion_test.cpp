@@ -220,3 +220,18 @@ TEST_CASE("the render target for distortion is the panel half without a warp and
   CHECK(e.width > half.width);
   CHECK(e.height > half.height);
 }
+
+TEST_CASE("lens warps the profile cannot make and inverses the warp cannot give are errors") {
+  // A profile built by hand, past the loader's checks: lens_warp still refuses what it cannot evaluate.
+  DisplayProfile p = profile("rift_dk1");
+  p.distortion.coefficients = {1, 2};
+  CHECK_THROWS_WITH(lens_warp(p), Catch::Contains("panotools distortion takes 4 coefficients [a, b, c, d], got 2"));
+  p = profile("cardboard_v1");
+  p.lens_to_panel_mm = 0;  // polynomial radius unit: the lens-to-panel distance
+  CHECK_THROWS_WITH(lens_warp(p), Catch::Contains("the distortion's radius scale is"));
+  // k1 = -0.5: r·g(r) = r − r³/2 peaks at r = sqrt(2/3) with sqrt(2/3)·(2/3) = 0.5443; nothing maps to 0.6.
+  CHECK_THROWS_WITH(unwarp_radius(polynomial({-0.5}), 0.6), Catch::Contains("never reaches"));
+  CHECK_NOTHROW(unwarp_radius(polynomial({-0.5}), 0.5));
+  CHECK_THROWS_WITH(fit_inverse(kCardboard, 0), Catch::Contains("needs r_s_max > 0"));
+  CHECK_THROWS_WITH(fit_inverse(kCardboard, 1, 0), Catch::Contains("at least one term"));
+}

@@ -110,6 +110,9 @@ TEST_CASE("every pass-level error message of the built-in passes is reported") {
       {"display: rift_dk1\nscene: {preset: ee267}\npasses:\n  - {name: r, type: raster, out: {color: c}, "
        "params: {size: [64, 64], target: distortion}}\noutputs: [c]\n",
        "give either 'size' or 'target: distortion' (which sets the size), not both"},
+      {"resources: {g: {size: [64, 64]}}\npasses:\n  - {name: g, type: pattern, out: {dst: g}}\n"
+       "  - {name: d, type: distort, in: {left: g, right: g}, out: {dst: x}}\noutputs: [x]\n",
+       "a distort pass needs a headset profile ('display:')"},
       {"display: rift_dk1\nresources: {g: {size: [640, 800]}}\npasses:\n  - {name: g, type: pattern, out: {dst: g}}\n"
        "  - {name: d, type: distort, in: {left: g, right: g}, out: {dst: x}, params: {target: distortion}}\n"
        "outputs: [x]\n",

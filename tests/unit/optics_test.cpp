@@ -225,7 +225,10 @@ TEST_CASE("the projection maps the frustum corners to NDC corners with y down an
     CHECK(depth_from_view(200, 100, far, c.mode) == Approx(c.mid_d).epsilon(1e-14));
     CHECK(view_from_depth(c.mid_d, 100, far, c.mode) == Approx(200).epsilon(1e-13));
   }
-  CHECK_THROWS_AS(vulkan_projection(f, 50, DepthMode::reversed), InputError);  // far before near
+  CHECK_THROWS_WITH(vulkan_projection(f, 50, DepthMode::reversed),
+                    Catch::Contains("must be finite and beyond the near plane"));  // far before near
+  const Frustum inverted{40, -40, -20, 20, 100};
+  CHECK_THROWS_WITH(vulkan_projection(inverted, 1000, DepthMode::reversed), Catch::Contains("the frustum is empty"));
   CHECK_NOTHROW(vulkan_projection(f, std::numeric_limits<double>::infinity(), DepthMode::reversed_infinite));
 }
 

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include "commands.hpp"
 #include "core/stats.hpp"
@@ -24,12 +23,21 @@ struct Result {
   double ms = 0, max_abs = 0, mean_abs = 0, psnr_db = 0;
 };
 
-// "samples=spiral,taps=16" -> {"PASS.samples=spiral", "PASS.taps=16"}
+// "samples=spiral,taps=16" -> {"PASS.samples=spiral", "PASS.taps=16"}; a comma inside brackets belongs to a
+// sequence value ("gaze=[400,250]").
 std::vector<std::string> overrides(const std::string& pass, const std::string& setting) {
   std::vector<std::string> out;
-  std::stringstream ss(setting);
   std::string kv;
-  while (std::getline(ss, kv, ',')) out.push_back(pass + "." + kv);
+  int depth = 0;
+  for (char c : setting + ",") {
+    depth += c == '[' ? 1 : c == ']' ? -1 : 0;
+    if (c == ',' && depth <= 0) {
+      if (!kv.empty()) out.push_back(pass + "." + kv);
+      kv.clear();
+    } else {
+      kv += c;
+    }
+  }
   return out;
 }
 
