@@ -9,7 +9,10 @@
 #include "common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D layer;
-layout(set = 0, binding = 1, rgba16f) uniform image2D dst;
+#ifndef DST_FORMAT
+#define DST_FORMAT rgba16f  // the composited color; r32f for foveated_raster's view depth
+#endif
+layout(set = 0, binding = 1, DST_FORMAT) uniform image2D dst;
 layout(push_constant) uniform Push {
   ivec4 rect;      // x0, y0, x1, y1 of the layer's square in display pixels
   ivec2 origin;    // exact != 0: where the square starts in `layer` (a full-size source image)

@@ -12,12 +12,12 @@ ComputeKernel::ComputeKernel(Context& ctx, std::string_view shader, std::vector<
                              uint32_t push_constant_bytes, std::vector<SpecConstant> spec, std::string_view name)
     : ctx_(ctx), set_(ctx, bindings, VK_SHADER_STAGE_COMPUTE_BIT, push_constant_bytes, std::string(name)) {
   const std::string label(name);
-  module_ = create_shader_module(ctx, shader, label);
+  const ShaderModule module(ctx, shader, label);
   const Specialization specialization(spec);
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-  ci.stage.module = module_;
+  ci.stage.module = module.handle();
   ci.stage.pName = "main";
   ci.stage.pSpecializationInfo = specialization.info();
   ci.layout = set_.pipeline_layout();
@@ -27,7 +27,6 @@ ComputeKernel::ComputeKernel(Context& ctx, std::string_view shader, std::vector<
 
 ComputeKernel::~ComputeKernel() {
   vkDestroyPipeline(ctx_.device(), pipeline_, nullptr);
-  vkDestroyShaderModule(ctx_.device(), module_, nullptr);
 }
 
 void ComputeKernel::dispatch(VkCommandBuffer cmd, uint32_t groups_x, uint32_t groups_y, const void* push) const {

@@ -35,7 +35,6 @@ class ComputeKernel {
  private:
   Context& ctx_;
   DescriptorBinding set_;
-  VkShaderModule module_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
 };
 

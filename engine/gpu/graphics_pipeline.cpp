@@ -14,14 +14,13 @@ GraphicsPipeline::GraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& des
            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, desc.push_constant_bytes, std::string(name)) {
   const VkDevice dev = ctx.device();
   const std::string label(name);
-  vs_ = create_shader_module(ctx, desc.vertex_shader, label);
-  fs_ = create_shader_module(ctx, desc.fragment_shader, label);
+  const ShaderModule vs(ctx, desc.vertex_shader, label), fs(ctx, desc.fragment_shader, label);
   const Specialization specialization(desc.spec);
   VkPipelineShaderStageCreateInfo st[2]{};
   for (int i = 0; i < 2; ++i) {
     st[i].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     st[i].stage = i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
-    st[i].module = i == 0 ? vs_ : fs_;
+    st[i].module = i == 0 ? vs.handle() : fs.handle();
     st[i].pName = "main";
     st[i].pSpecializationInfo = specialization.info();
   }
@@ -75,15 +74,9 @@ GraphicsPipeline::GraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& des
   gi.layout = set_.pipeline_layout();
   VK_CHECK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &gi, nullptr, &pipeline_));
   ctx.name(pipeline_, VK_OBJECT_TYPE_PIPELINE, label);
-
 }
 
-GraphicsPipeline::~GraphicsPipeline() {
-  const VkDevice dev = ctx_.device();
-  vkDestroyPipeline(dev, pipeline_, nullptr);
-  vkDestroyShaderModule(dev, vs_, nullptr);
-  vkDestroyShaderModule(dev, fs_, nullptr);
-}
+GraphicsPipeline::~GraphicsPipeline() { vkDestroyPipeline(ctx_.device(), pipeline_, nullptr); }
 
 void GraphicsPipeline::bind(VkCommandBuffer cmd, uint32_t width, uint32_t height) const {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);

@@ -53,7 +53,6 @@ class GraphicsPipeline {
  private:
   Context& ctx_;
   DescriptorBinding set_;
-  VkShaderModule vs_ = VK_NULL_HANDLE, fs_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
 };
 

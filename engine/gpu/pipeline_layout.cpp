@@ -9,16 +9,16 @@
 
 namespace vrg::gpu {
 
-VkShaderModule create_shader_module(Context& ctx, std::string_view shader, const std::string& label) {
+ShaderModule::ShaderModule(Context& ctx, std::string_view shader, const std::string& label) : ctx_(ctx) {
   const std::span<const uint32_t> code = shaders::spirv(shader);
   VkShaderModuleCreateInfo mi{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   mi.codeSize = code.size_bytes();
   mi.pCode = code.data();
-  VkShaderModule m = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateShaderModule(ctx.device(), &mi, nullptr, &m));
-  ctx.name(m, VK_OBJECT_TYPE_SHADER_MODULE, label + " (" + std::string(shader) + ")");
-  return m;
+  VK_CHECK(vkCreateShaderModule(ctx.device(), &mi, nullptr, &module_));
+  ctx.name(module_, VK_OBJECT_TYPE_SHADER_MODULE, label + " (" + std::string(shader) + ")");
 }
+
+ShaderModule::~ShaderModule() { vkDestroyShaderModule(ctx_.device(), module_, nullptr); }
 
 Specialization::Specialization(const std::vector<SpecConstant>& spec) {
   for (const SpecConstant& s : spec) {

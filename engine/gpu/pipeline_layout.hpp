@@ -21,7 +21,20 @@ struct SpecConstant {
   int32_t value;
 };
 
-VkShaderModule create_shader_module(Context& ctx, std::string_view shader, const std::string& label);
+// A shader module from the build-time SPIR-V table, kept only while its pipeline is created (Vulkan allows
+// destroying it then), and destroyed on every path, a failed pipeline creation included.
+class ShaderModule {
+ public:
+  ShaderModule(Context& ctx, std::string_view shader, const std::string& label);
+  ~ShaderModule();
+  ShaderModule(const ShaderModule&) = delete;
+  ShaderModule& operator=(const ShaderModule&) = delete;
+  VkShaderModule handle() const { return module_; }
+
+ private:
+  Context& ctx_;
+  VkShaderModule module_ = VK_NULL_HANDLE;
+};
 
 // Specialization info for int32 constants; keeps the storage the VkSpecializationInfo points into.
 class Specialization {

@@ -49,6 +49,7 @@ struct Executor::Impl {
   std::vector<gpu::MemoryBlock> blocks;
   std::vector<std::unique_ptr<PassKernel>> kernels;
   std::vector<Segment> segments;
+  std::vector<bool> step_wall_clock;  // by step: timed by fence wall time (its own segment), else by timestamps
   VkQueryPool queries = VK_NULL_HANDLE;
   VkFence fence = VK_NULL_HANDLE;
   bool read_back = false;
@@ -121,10 +122,12 @@ struct Executor::Impl {
     // a submission of its own, timed by wall clock (about 0.06 ms of submit and wait each); a GPU records compute
     // steps back to back and times them with timestamps.
     const bool wall_clock_everything = options.wall_clock_all || ctx.is_cpu();
+    step_wall_clock.assign(plan.steps.size(), false);
     for (int i = 0; i < int(plan.steps.size()); ++i) {
       const bool raster = plan.steps[size_t(i)].raster || wall_clock_everything;
       if (raster || segments.empty() || segments.back().wall_clock) segments.push_back({{}, raster});
       segments.back().steps.push_back(i);
+      step_wall_clock[size_t(i)] = raster;
     }
     VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
@@ -237,11 +240,15 @@ FrameTiming Executor::run_frame() {
     const uint64_t mask = m.ctx.timestamp_valid_bits() >= 64 ? ~0ull : (1ull << m.ctx.timestamp_valid_bits()) - 1;
     for (const Segment& s : m.segments) {
       if (s.wall_clock) continue;
+      // A segment's steps are consecutive: one read of their begin and end stamps.
+      const int first = s.steps.front();
+      std::vector<uint64_t> stamps(2 * s.steps.size());
+      VK_CHECK(vkGetQueryPoolResults(m.ctx.device(), m.queries, uint32_t(2 * first), uint32_t(stamps.size()),
+                                     stamps.size() * sizeof(uint64_t), stamps.data(), sizeof(uint64_t),
+                                     VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
       for (int i : s.steps) {
-        uint64_t stamps[2];
-        VK_CHECK(vkGetQueryPoolResults(m.ctx.device(), m.queries, uint32_t(2 * i), 2, sizeof stamps, stamps, 8,
-                                       VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-        t.step_ms[size_t(i)] = double((stamps[1] - stamps[0]) & mask) * m.ctx.timestamp_period_ns() * 1e-6;
+        const size_t k = size_t(2 * (i - first));
+        t.step_ms[size_t(i)] = double((stamps[k + 1] - stamps[k]) & mask) * m.ctx.timestamp_period_ns() * 1e-6;
       }
     }
   }
@@ -283,12 +290,13 @@ io::ImageF Executor::read_output(const std::string& name) {
 }
 
 bool Executor::timed_by_wall_clock(int pass) const {
-  if (impl_->options.wall_clock_all || impl_->ctx.is_cpu()) return true;
   const PlannedPass& p = impl_->plan.passes[size_t(pass)];
   for (int k = 0; k < p.step_count; ++k)
-    if (impl_->plan.steps[size_t(p.first_step + k)].raster) return true;
+    if (step_timed_by_wall_clock(p.first_step + k)) return true;
   return false;
 }
+
+bool Executor::step_timed_by_wall_clock(int step) const { return impl_->step_wall_clock[size_t(step)]; }
 
 uint64_t Executor::bytes_of(int resource) const {
   if (const auto& buf = impl_->buffers[size_t(resource)]) return buf->size();

@@ -42,7 +42,8 @@ class Executor {
   io::ImageF read_output(const std::string& name);
 
   // How a pass is timed: GPU timestamps (compute steps), or fence wall time (raster steps, PLATFORM.md).
-  bool timed_by_wall_clock(int pass) const;  // true when any of its steps draws
+  bool timed_by_wall_clock(int pass) const;  // true when any of its steps is
+  bool step_timed_by_wall_clock(int step) const;
   uint64_t bytes_of(int resource) const;  // the device's real size of an image
 
  private:

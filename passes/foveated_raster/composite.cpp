@@ -30,8 +30,12 @@ LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::Fove
       kernels_.emplace_back(nullptr);  // the upsample stands in for it
       continue;
     }
+    // The blend reads `target` back, so its format qualifier must be the target's own.
+    const std::string shader = k.resource(target).format == Format::r32f
+                                   ? std::string("foveate_composite_into_r32f")
+                                   : shader_for("foveate_composite", k.resource(image(i)).format);
     kernels_.push_back(std::make_unique<gpu::ComputeKernel>(
-        k.gpu, shader_for("foveate_composite", k.resource(image(i)).format), two, uint32_t(sizeof(CompositePush)),
+        k.gpu, shader, two, uint32_t(sizeof(CompositePush)),
         std::vector<gpu::SpecConstant>{}, k.name("composite layer" + std::to_string(i))));
     kernels_.back()->bind_storage_image(0, k.image(image(i)));
     kernels_.back()->bind_storage_image(1, k.image(target));

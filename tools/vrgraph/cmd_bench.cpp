@@ -122,7 +122,7 @@ int cmd_bench(const RunArgs& args) {
           const size_t st = size_t(p.first_step + k);
           nlohmann::json js = summary_json(summarize(step_ms[st]));
           js["name"] = s.plan.steps[st].name;
-          js["timed_by"] = ex.timed_by_wall_clock(s.plan.steps[st].pass) ? "wall clock" : "timestamps";
+          js["timed_by"] = ex.step_timed_by_wall_clock(int(st)) ? "wall clock" : "timestamps";
           jp["steps"].push_back(js);
         }
       j["passes"].push_back(jp);
@@ -152,7 +152,7 @@ int cmd_bench(const RunArgs& args) {
         const Summary x = summarize(step_ms[st]);
         std::printf("  %-25s %9.3f %9.3f %9.3f %9.3f %29.2f%s\n", s.plan.steps[st].name.c_str(), x.median, x.p95, x.min,
                     x.max, cp.median > 0 ? x.median / cp.median : 0.0,
-                    ex.timed_by_wall_clock(s.plan.steps[st].pass) ? " (wall)" : "");
+                    ex.step_timed_by_wall_clock(int(st)) ? " (wall)" : "");
       }
   }
   std::printf("%-27s %9.3f %9.3f %9.3f %9.3f   (submit to fence)\n", "frame", frame.median, frame.p95, frame.min,
