@@ -7,6 +7,11 @@ const std::vector<Format>& color_formats() {
   return f;
 }
 
+const std::vector<Format>& rgba_formats() {
+  static const std::vector<Format> f{Format::rgba8, Format::rgba16f, Format::rgba32f};
+  return f;
+}
+
 std::string shader_for(const std::string& base, Format f) { return base + "_" + std::string(format_name(f)); }
 
 Format float_format(Format f) { return format_channels(f) == 1 ? Format::r32f : Format::rgba32f; }

@@ -11,6 +11,8 @@ namespace vrg::passes {
 
 // Formats a compute shader can read and write as a storage image.
 const std::vector<Format>& color_formats();
+// The four-channel ones: rgba8, rgba16f, rgba32f.
+const std::vector<Format>& rgba_formats();
 
 // The shader variant that reads `f`, e.g. shader_for("copy", rgba16f) = "copy_rgba16f".
 std::string shader_for(const std::string& base, Format f);

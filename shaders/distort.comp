@@ -15,26 +15,7 @@ layout(set = 0, binding = 2) uniform writeonly image2D dst;
 layout(set = 0, binding = 3, rgba32f) uniform readonly image2D lut;
 layout(constant_id = 0) const int LUT_N = 32;
 #endif
-layout(push_constant) uniform Push {
-  vec4 k;                 // polynomial k1..k4, or panotools a, b, c, d
-  vec4 channel_scale;     // s_R, s_G, s_B
-  vec4 to_image_left;     // xy: the rendered field's origin in viewport pixels; zw: rendered pixels per viewport pixel
-  vec4 to_image_right;
-  vec2 centre_left_px;    // lens centre in each eye's viewport, pixels from its top-left corner
-  vec2 centre_right_px;
-  vec2 viewport_px;       // one eye's viewport on the panel
-  float px_to_r;          // panel pixels to the model's normalised radius (pitch / radius scale)
-  int model;              // 0 none, 1 polynomial, 2 panotools
-} pc;
-
-float warp_factor(float r) {
-  if (pc.model == 1) {
-    const float r2 = r * r;
-    return 1.0 + r2 * (pc.k.x + r2 * (pc.k.y + r2 * (pc.k.z + r2 * pc.k.w)));
-  }
-  if (pc.model == 2) return ((pc.k.x * r + pc.k.y) * r + pc.k.z) * r + pc.k.w;
-  return 1.0;
-}
+#include "distort.glsl"
 
 float bilinear_channel(bool right, vec2 pos, ivec2 size, int c) {
   // Black outside the rendered field: a sample must land inside the image.

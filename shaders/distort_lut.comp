@@ -9,27 +9,8 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0) uniform writeonly image2D lut;  // rgba32f, 2N x 2N
 layout(set = 0, binding = 1, std140) uniform Frame { int index; } frame;
-layout(push_constant) uniform Push {
-  vec4 k;
-  vec4 channel_scale;
-  vec4 to_image_left;
-  vec4 to_image_right;
-  vec2 centre_left_px;
-  vec2 centre_right_px;
-  vec2 viewport_px;
-  float px_to_r;
-  int model;
-  int n;
-} pc;
-
-float warp_factor(float r) {
-  if (pc.model == 1) {
-    const float r2 = r * r;
-    return 1.0 + r2 * (pc.k.x + r2 * (pc.k.y + r2 * (pc.k.z + r2 * pc.k.w)));
-  }
-  if (pc.model == 2) return ((pc.k.x * r + pc.k.y) * r + pc.k.z) * r + pc.k.w;
-  return 1.0;
-}
+#define DISTORT_LUT_BUILD
+#include "distort.glsl"
 
 void main() {
   if (frame.index != 0) return;  // computed once: the history keeps it

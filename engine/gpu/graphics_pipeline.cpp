@@ -8,9 +8,7 @@ namespace vrg::gpu {
 
 GraphicsPipeline::GraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& desc, std::string_view name)
     : ctx_(ctx),
-      set_(ctx,
-           desc.bindings.empty() ? std::vector<VkDescriptorType>(desc.uniform_buffers, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)
-                                 : desc.bindings,
+      set_(ctx, desc.bindings,
            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, desc.push_constant_bytes, std::string(name)) {
   const VkDevice dev = ctx.device();
   const std::string label(name);

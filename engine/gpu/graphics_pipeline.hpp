@@ -1,4 +1,4 @@
-// A graphics pipeline for dynamic rendering (Vulkan 1.3), with one descriptor set of uniform buffers: the one way
+// A graphics pipeline for dynamic rendering (Vulkan 1.3), with one descriptor set: the one way
 // raster passes draw. Viewport and scissor are dynamic; the y flip is in the projection matrix (engine/optics).
 #pragma once
 
@@ -24,8 +24,7 @@ struct GraphicsPipelineDesc {
   std::vector<VkFormat> color_formats;
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
   VkCompareOp depth_compare = VK_COMPARE_OP_GREATER;
-  uint32_t uniform_buffers = 1;  // bindings 0..n-1, visible to both stages
-  std::vector<VkDescriptorType> bindings;  // when given: the types of bindings 0..n-1 instead of uniform buffers
+  std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};  // set 0, bindings 0..n-1, both stages
   uint32_t push_constant_bytes = 0;
   std::vector<SpecConstant> spec;  // given to both stages
 };

@@ -52,6 +52,18 @@ std::string image_usage_string(VkImageUsageFlags usage) {
   return out.empty() ? "none" : out;
 }
 
+// ---- Sampler ----
+
+Sampler::Sampler(Context& ctx, std::string_view name) : ctx_(ctx) {
+  VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  si.magFilter = si.minFilter = VK_FILTER_NEAREST;
+  si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  VK_CHECK(vkCreateSampler(ctx.device(), &si, nullptr, &sampler_));
+  ctx.name(sampler_, VK_OBJECT_TYPE_SAMPLER, std::string(name));
+}
+
+Sampler::~Sampler() { vkDestroySampler(ctx_.device(), sampler_, nullptr); }
+
 // ---- Buffer ----
 
 Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, std::string_view name, BufferMemory where)
@@ -67,17 +79,17 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, std::s
     ctx.name(buffer_, VK_OBJECT_TYPE_BUFFER, n);
     VkMemoryRequirements req{};
     vkGetBufferMemoryRequirements(ctx.device(), buffer_, &req);
-    if (where == BufferMemory::device_local) {
-      memory_ = allocate(ctx, req.size, ctx.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT),
-                         n + " memory");
-      VK_CHECK(vkBindBufferMemory(ctx.device(), buffer_, memory_, 0));
-      return;
-    }
     const VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-    auto type = ctx.try_find_memory_type(req.memoryTypeBits, host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
-    memory_ = allocate(ctx, req.size, type ? *type : ctx.find_memory_type(req.memoryTypeBits, host), n + " memory");
+    uint32_t type = 0;
+    if (where == BufferMemory::device_local) {
+      type = ctx.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    } else {
+      const auto cached = ctx.try_find_memory_type(req.memoryTypeBits, host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
+      type = cached ? *cached : ctx.find_memory_type(req.memoryTypeBits, host);
+    }
+    memory_ = allocate(ctx, req.size, type, n + " memory");
     VK_CHECK(vkBindBufferMemory(ctx.device(), buffer_, memory_, 0));
-    VK_CHECK(vkMapMemory(ctx.device(), memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
+    if (where == BufferMemory::host_mapped) VK_CHECK(vkMapMemory(ctx.device(), memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
   } catch (...) {
     release();
     throw;

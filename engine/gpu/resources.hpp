@@ -113,6 +113,21 @@ class MemoryBlock {
   VkDeviceSize size_ = 0;
 };
 
+// A nearest-filter, clamp-to-edge sampler: for shaders that fetch texels themselves (texelFetch) from images
+// bound as sampled, such as depth buffers, which cannot be storage images.
+class Sampler {
+ public:
+  Sampler(Context& ctx, std::string_view name);
+  ~Sampler();
+  Sampler(const Sampler&) = delete;
+  Sampler& operator=(const Sampler&) = delete;
+  VkSampler handle() const { return sampler_; }
+
+ private:
+  Context& ctx_;
+  VkSampler sampler_ = VK_NULL_HANDLE;
+};
+
 // "transfer-src|storage": for messages about images and buffers.
 std::string image_usage_string(VkImageUsageFlags usage);
 

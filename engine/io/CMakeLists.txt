@@ -3,6 +3,7 @@ add_library(vrg_io STATIC
   atomic_file.cpp
   exr.cpp
   image.cpp
+  image_error.cpp
   pixels.cpp
   png.cpp
   svg_plot.cpp

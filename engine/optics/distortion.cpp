@@ -256,13 +256,13 @@ namespace vrg::optics {
 
 DistortionTarget distortion_target(const DisplayProfile& p, const LensWarp& w, Eye eye) {
   const Extent view = eye_resolution(p);
-  const glm::dvec2 c = lens_center_uv(p, eye == Eye::right ? Eye::right : Eye::left);
+  const glm::dvec2 c = lens_center_uv(p, eye);
   const double cx = c.x * view.width, cy = c.y * view.height;
-  const double delta = (p.width_mm / p.width_px) / w.radius_scale_mm;  // one panel pixel in the model's units
+  const double delta = pixel_pitch_mm(p) / w.radius_scale_mm;  // one panel pixel in the model's units
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
   auto visit = [&](double px, double py) {  // a panel point: where it samples, in the model's units
-    const double dx = (px - cx) * delta, dy = (py - cy) * delta, r = std::hypot(dx, dy);
-    const double k = r > 0 ? warp_factor(w, r) : warp_factor(w, 0);
+    const double dx = (px - cx) * delta, dy = (py - cy) * delta;
+    const double k = warp_factor(w, std::hypot(dx, dy));
     x0 = std::min(x0, dx * k), x1 = std::max(x1, dx * k), y0 = std::min(y0, dy * k), y1 = std::max(y1, dy * k);
   };
   for (uint32_t i = 0; i <= view.width; ++i) visit(i, 0), visit(i, view.height);

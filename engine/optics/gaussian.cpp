@@ -1,6 +1,7 @@
 #include "optics/gaussian.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace vrg::optics {
 
@@ -33,7 +34,7 @@ std::vector<double> binomial_half_kernel(int radius) {
 }
 
 double gaussian_sigma_for_half_response(double cutoff_cycles_per_px) {
-  return std::sqrt(std::log(2.0) / 2.0) / (M_PI * cutoff_cycles_per_px);
+  return std::sqrt(std::log(2.0) / 2.0) / (std::numbers::pi * cutoff_cycles_per_px);
 }
 
 }  // namespace vrg::optics

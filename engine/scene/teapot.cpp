@@ -61,7 +61,7 @@ glm::dvec3 teapot_to_model(const glm::dvec3& data_point, double scale_mm) {
 Mesh tessellate_teapot(int level, double scale_mm) {
   if (level < 1 || level > 64)
     throw std::invalid_argument("teapot tessellation level must be in 1..64, got " + std::to_string(level));
-  const auto patches = teapot_patches();
+  const auto& patches = teapot_patches();
   Mesh mesh;
   const size_t per_patch = size_t(level + 1) * size_t(level + 1);
   mesh.positions.reserve(patches.size() * per_patch);

@@ -13,7 +13,7 @@
 namespace vrg::scene {
 
 // The 32 patches of the embedded data, control points row-major (u major) as in the data, in data units (Z up).
-std::vector<std::array<glm::dvec3, 16>> teapot_patches();
+const std::vector<std::array<glm::dvec3, 16>>& teapot_patches();
 
 // Parses text in the data file's format (comment lines starting with '#', the patch count, one line of 16
 // one-based control-point indices per patch, the point count, one line 'x,y,z' per point). Throws

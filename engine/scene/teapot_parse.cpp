@@ -105,7 +105,7 @@ std::vector<std::array<glm::dvec3, 16>> parse_teapot_patches(std::string_view te
   return patches;
 }
 
-std::vector<std::array<glm::dvec3, 16>> teapot_patches() {
+const std::vector<std::array<glm::dvec3, 16>>& teapot_patches() {
   static const std::vector<std::array<glm::dvec3, 16>> parsed =
       parse_teapot_patches(teapot_data_text(), "engine/scene/data/utah_teapot.txt");
   return parsed;

@@ -14,7 +14,6 @@ namespace {
 
 using namespace graph;
 
-const std::vector<Format> kRgba{Format::rgba8, Format::rgba16f, Format::rgba32f};
 
 class AnaglyphKernel final : public PassKernel {
  public:
@@ -54,10 +53,10 @@ PassType anaglyph_pass() {
   PassSchema s;
   s.type = "anaglyph";
   s.summary = "Red-cyan anaglyph of a left and a right eye image (linear RGB, clamped to [0, 1]).";
-  SlotSpec right{"right", Use::storage_read, kRgba, "the right eye's image (same size and format as left)"};
+  SlotSpec right{"right", Use::storage_read, rgba_formats(), "the right eye's image (same size and format as left)"};
   right.same_size_as = "left";
-  s.inputs = {{"left", Use::storage_read, kRgba, "the left eye's image"}, right};
-  s.outputs = {{"dst", Use::storage_write, kRgba, "the anaglyph (format of left unless declared)"}};
+  s.inputs = {{"left", Use::storage_read, rgba_formats(), "the left eye's image"}, right};
+  s.outputs = {{"dst", Use::storage_write, rgba_formats(), "the anaglyph (format of left unless declared)"}};
   s.params = {{"method", ParamType::choice, "", 0, 0, ParamValue{std::string("dubois")}, "",
                "gray (EE267), color, half_color, or dubois (least-squares red-cyan)", optics::anaglyph_method_names()}};
   s.output_shape = [](const ShapeQuery& q, const std::string&) { return like_input(q, "left"); };

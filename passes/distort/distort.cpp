@@ -21,13 +21,13 @@
 #include "optics/stereo.hpp"
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
+#include "passes/raster/camera.hpp"
 
 namespace vrg::passes {
 namespace {
 
 using namespace graph;
 
-const std::vector<Format> kRgba{Format::rgba8, Format::rgba16f, Format::rgba32f};
 
 struct DistortPush {  // shaders/distort.comp
   float k[4];
@@ -47,8 +47,6 @@ struct EyeField {
   glm::dvec2 to_image(glm::dvec2 viewport_px) const { return (viewport_px - origin) * scale; }
 };
 
-bool distortion_target(const ParamSet& p) { return p.choice("target") == "distortion"; }
-
 optics::Eye eye_of(int e) { return e == 0 ? optics::Eye::left : optics::Eye::right; }
 
 EyeField eye_field(const optics::DisplayProfile& profile, const optics::LensWarp& w, int eye, bool target) {
@@ -65,10 +63,6 @@ struct MeshVertex {
 
 class DistortKernel final : public PassKernel {
  public:
-  ~DistortKernel() override {
-    if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
-  }
-
   void prepare(const KernelContext& k) override {
     const optics::DisplayProfile& profile = *k.plan.display_profile;
     const optics::LensWarp w = optics::lens_warp(profile);
@@ -77,7 +71,7 @@ class DistortKernel final : public PassKernel {
     for (size_t i = 0; i < 4; ++i) u.k[i] = i < w.k.size() ? float(w.k[i]) : 0.0f;
     for (size_t c = 0; c < 3; ++c) u.channel_scale[c] = float(w.channel_scale[c]);
     // The eye's viewport on the panel: the eye image itself, unless it was rendered for the distortion target.
-    const bool target = distortion_target(k.pass.params);
+    const bool target = on_distortion_target(k.pass.params);
     const Extent viewport = target ? optics::eye_resolution(profile) : k.resource("left").size;
     u.viewport_px[0] = float(viewport.width), u.viewport_px[1] = float(viewport.height);
     for (int e = 0; e < 2; ++e) {
@@ -165,12 +159,7 @@ class DistortKernel final : public PassKernel {
     indices_.emplace(k.gpu, indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, k.name("mesh indices"));
     std::memcpy(indices_->mapped(), indices.data(), indices.size() * sizeof(uint32_t));
 
-    device_ = k.gpu.device();
-    VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    si.magFilter = si.minFilter = VK_FILTER_NEAREST;  // texelFetch: the shader filters, as the analytic one does
-    si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    VK_CHECK(vkCreateSampler(device_, &si, nullptr, &sampler_));
-    k.gpu.name(sampler_, VK_OBJECT_TYPE_SAMPLER, k.name("eye sampler"));
+    sampler_.emplace(k.gpu, k.name("eye sampler"));  // texelFetch: the shader filters, as the analytic one does
     gpu::GraphicsPipelineDesc d;
     d.vertex_shader = "distort_mesh_vert";
     d.fragment_shader = "distort_mesh_frag";
@@ -180,8 +169,8 @@ class DistortKernel final : public PassKernel {
     d.bindings = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER};
     d.push_constant_bytes = sizeof(MeshPush);
     pipeline_.emplace(k.gpu, d, k.name("mesh"));
-    pipeline_->bind_sampled_image(0, k.image("left"), sampler_);
-    pipeline_->bind_sampled_image(1, k.image("right"), sampler_);
+    pipeline_->bind_sampled_image(0, k.image("left"), sampler_->handle());
+    pipeline_->bind_sampled_image(1, k.image("right"), sampler_->handle());
     mesh_ = true;
   }
 
@@ -215,13 +204,12 @@ class DistortKernel final : public PassKernel {
   EyeField field_[2];
   Extent size_{};
   bool lut_ = false;
+  std::optional<gpu::Sampler> sampler_;  // before the pipeline whose descriptors name it
   std::optional<gpu::ComputeKernel> kernel_, build_;
   std::optional<gpu::Buffer> frame_, vertices_, indices_;
   std::optional<gpu::GraphicsPipeline> pipeline_;
   bool mesh_ = false;
   uint32_t index_count_ = 0;
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkSampler sampler_ = VK_NULL_HANDLE;
 };
 
 }  // namespace
@@ -230,9 +218,9 @@ PassType distort_pass() {
   PassSchema s;
   s.type = "distort";
   s.summary = "Headset panel image: both eyes side by side, barrel pre-warped per channel around each lens centre.";
-  SlotSpec right{"right", Use::storage_read, kRgba, "the right eye's image (size and format of left)"};
+  SlotSpec right{"right", Use::storage_read, rgba_formats(), "the right eye's image (size and format of left)"};
   right.same_size_as = "left";
-  s.inputs = {{"left", Use::storage_read, kRgba,
+  s.inputs = {{"left", Use::storage_read, rgba_formats(),
                 "the left eye's image: its viewport at one pixel per panel pixel, or the distortion target"}, right};
   s.outputs = {{"dst", Use::storage_write, {Format::rgba16f}, "the panel image: both eye viewports side by side, rgba16f"}};
   s.params = {{"method", ParamType::choice, "", 0, 0, ParamValue{std::string("analytic")}, "",
@@ -241,9 +229,8 @@ PassType distort_pass() {
                "by the raster pipeline", {"analytic", "lut", "mesh"}},
               {"lut_size", ParamType::integer, "", 2, 512, ParamValue{32LL}, "", "lut: grid points per side"},
               {"mesh_size", ParamType::integer, "", 2, 512, ParamValue{32LL}, "", "mesh: grid points per side"},
-              {"target", ParamType::choice, "", 0, 0, ParamValue{std::string("viewport")}, "",
-               "the eye images' field: viewport (the panel half, one pixel per panel pixel) or distortion (raster "
-               "passes with target: distortion, at the size vrgraph optics reports)", {"viewport", "distortion"}}};
+              target_param("the eye images' field: viewport (the panel half, one pixel per panel pixel) or "
+                           "distortion (raster passes with target: distortion, at the size vrgraph optics reports)")};
   s.scratch = [](const ShapeQuery& q) {
     std::vector<ScratchSpec> out;
     const uint32_t n = uint32_t(q.params.integer("lut_size"));
@@ -265,13 +252,13 @@ PassType distort_pass() {
     return steps;
   };
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
-    const Extent e = distortion_target(q.params) && q.profile ? optics::eye_resolution(*q.profile) : q.inputs.at("left").size;
+    const Extent e = on_distortion_target(q.params) && q.profile ? optics::eye_resolution(*q.profile) : q.inputs.at("left").size;
     return OutputShape{Format::rgba16f, true, Extent{2 * e.width, e.height}, true};
   };
   s.check = [](const ShapeQuery& q) {
     std::vector<std::string> errors;
     if (!q.profile) errors.push_back("a distort pass needs a headset profile ('display:')");
-    if (q.profile && distortion_target(q.params) && q.inputs.count("left")) {
+    if (q.profile && on_distortion_target(q.params) && q.inputs.count("left")) {
       const Extent want = optics::distortion_target(*q.profile, optics::lens_warp(*q.profile), optics::Eye::left).size;
       const Extent got = q.inputs.at("left").size;
       if (!(got == want))

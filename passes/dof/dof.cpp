@@ -53,10 +53,6 @@ uint64_t tile_list_bytes(Extent e) { return 16 + 4 * uint64_t(tiles_of(e).pixels
 
 class DofKernel final : public PassKernel {
  public:
-  ~DofKernel() override {
-    if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
-  }
-
   void prepare(const KernelContext& k) override {
     const ParamSet& p = k.pass.params;
     const Extent size = k.resource("color").size;
@@ -66,10 +62,7 @@ class DofKernel final : public PassKernel {
     const scene::Scene* s = k.plan.scene.get();
     const double near_mm = p.has("near_mm") ? p.number("near_mm") : s ? s->camera.near_mm : 100.0;
     const double far_mm = p.has("far_mm") ? p.number("far_mm") : s ? s->camera.far_mm : 100000.0;
-    optics::DepthMode mode = optics::DepthMode::reversed;
-    for (optics::DepthMode m : {optics::DepthMode::standard, optics::DepthMode::reversed_infinite})
-      if (p.choice("depth_mapping") == optics::depth_mode_name(m)) mode = m;
-    const optics::InverseDepth inv = optics::inverse_depth(near_mm, far_mm, mode);
+    const optics::InverseDepth inv = optics::inverse_depth(near_mm, far_mm, parse_depth_mode(p.choice("depth_mapping")));
     u.inv_scale = float(inv.scale), u.inv_offset = float(inv.offset);
     const bool euclidean = p.choice("distance") == "euclidean";
     // shaders/dof.glsl: LINEAR_DEPTH, EUCLIDEAN (and the gather's TILE, id 0).
@@ -90,20 +83,11 @@ class DofKernel final : public PassKernel {
     // The frustum for Euclidean distances: the display profile's, for the eye (its angles do not depend on near).
     const optics::DisplayProfile& display = *k.plan.display_profile;
     const optics::Eye eye = parse_eye(p.choice("eye"));
-    optics::Frustum f = optics::eye_frustum(display, eye, 1.0);
-    if (p.choice("target") == "distortion") {  // the depth image covers the wider field of the lens warp
-      const optics::DistortionTarget t = optics::distortion_target(display, optics::lens_warp(display), eye);
-      f = optics::sub_frustum(f, optics::eye_resolution(display), t.x0, t.y0, t.x1, t.y1);
-    }
+    const optics::Frustum f = target_frustum(p, display, eye, optics::eye_frustum(display, eye, 1.0));
     u.tan_frustum[0] = float(f.left / f.near), u.tan_frustum[1] = float(f.right / f.near);
     u.tan_frustum[2] = float(f.bottom / f.near), u.tan_frustum[3] = float(f.top / f.near);
 
-    device_ = k.gpu.device();
-    VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    si.magFilter = si.minFilter = VK_FILTER_NEAREST;
-    si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    VK_CHECK(vkCreateSampler(device_, &si, nullptr, &sampler_));
-    k.gpu.name(sampler_, VK_OBJECT_TYPE_SAMPLER, k.name("depth sampler"));
+    sampler_.emplace(k.gpu, k.name("depth sampler"));
 
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     // The frame's focus, smoothed over frames in a 1x1 history (shaders/dof_focus.comp); every later step reads it.
@@ -111,7 +95,7 @@ class DofKernel final : public PassKernel {
     smoothing_ = float(p.number("focus_smoothing"));
     focus_.emplace(k.gpu, "dof_focus", std::vector<VkDescriptorType>{sampled, storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
                    uint32_t(sizeof u), depth_spec, k.name("focus"));
-    focus_->bind_sampled_image(0, k.image("depth"), sampler_);
+    focus_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
     focus_->bind_storage_image(1, k.image("focus"));
     focus_->bind_uniform_buffer(2, *frame_);
     const Format color_format = k.resource("color").format;
@@ -122,7 +106,7 @@ class DofKernel final : public PassKernel {
     if (!half_) tile_bindings.insert(tile_bindings.end(), {storage, storage});
     tiles_.emplace(k.gpu, half_ ? std::string("dof_tiles") : shader_for("dof_tiles_copy", color_format), tile_bindings,
                    uint32_t(sizeof u), depth_spec, k.name("tiles"));
-    tiles_->bind_sampled_image(0, k.image("depth"), sampler_);
+    tiles_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
     tiles_->bind_storage_image(1, k.image("columns"));
     tiles_->bind_storage_image(2, k.image("inv_distances"));
     tiles_->bind_storage_image(3, k.image("focus"));
@@ -155,7 +139,7 @@ class DofKernel final : public PassKernel {
                     std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, uniform, storage, list},
                     uint32_t(sizeof u), std::vector<gpu::SpecConstant>{{0, int32_t(half_ ? kTile / 2 : kTile)}},
                     k.name("gather"));
-    gather_->bind_sampled_image(0, k.image("depth"), sampler_);
+    gather_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
     gather_->bind_storage_image(1, k.image(half_ ? "half_color" : "color"));
     gather_->bind_storage_image(2, k.image("near_tiles"));
     gather_->bind_storage_image(3, k.image(half_ ? "half_dof" : "dst"));
@@ -177,7 +161,7 @@ class DofKernel final : public PassKernel {
       upsample_.emplace(k.gpu, shader_for("dof_upsample", color_format),
                         std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, storage},
                         uint32_t(sizeof u), std::vector<gpu::SpecConstant>{}, k.name("upsample"));
-      upsample_->bind_sampled_image(0, k.image("depth"), sampler_);
+      upsample_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
       upsample_->bind_storage_image(1, k.image("color"));
       upsample_->bind_storage_image(2, k.image("half_dof"));
       upsample_->bind_storage_image(3, k.image("inv_distances"));
@@ -219,8 +203,7 @@ class DofKernel final : public PassKernel {
   DofPush push_{}, half_push_{};
   Extent size_{}, half_size_{};
   bool half_ = false;
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkSampler sampler_ = VK_NULL_HANDLE;
+  std::optional<gpu::Sampler> sampler_;  // before the kernels whose descriptors name it
   std::optional<gpu::ComputeKernel> focus_, tiles_, reduce_, dilate_, gather_, downsample_, upsample_;
   std::optional<gpu::Buffer> spiral_, frame_;
   const gpu::Buffer* tile_list_ = nullptr;  // the graph's (scratch buffer "tile_list")
@@ -260,9 +243,8 @@ PassType dof_pass() {
        "gather at half resolution (2x2 box, nearest distance), then upsample where out of focus"},
       {"eye", ParamType::choice, "", 0, 0, ParamValue{std::string("mono")}, "",
        "the eye whose frustum gives Euclidean distances", {"mono", "left", "right"}},
-      {"target", ParamType::choice, "", 0, 0, ParamValue{std::string("viewport")}, "",
-       "the field the images cover, for Euclidean distances: the eye's viewport, or the distortion render target "
-       "(raster target: distortion)", {"viewport", "distortion"}},
+      target_param("the field the images cover, for Euclidean distances: the eye's viewport, or the distortion "
+                   "render target (raster target: distortion)"),
       {"output_format", ParamType::choice, "", 0, 0, ParamValue{std::string("rgba16f")}, "",
        "format of dst; rgba32f keeps the float32 gather unrounded (the exact reference of `vrgraph tradeoff`)",
        {"rgba16f", "rgba32f"}},

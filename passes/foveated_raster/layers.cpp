@@ -9,10 +9,11 @@ namespace vrg::passes {
 using namespace graph;
 
 std::vector<ParamSpec> foveation_params() {
+  const optics::AcuityModel defaults;
   return {
-      {"m", ParamType::number, "deg/deg", 0, 1e9, ParamValue{0.0275}, "",
+      {"m", ParamType::number, "deg/deg", 0, 1e9, ParamValue{defaults.m}, "",
        "acuity slope: MAR grows by m degrees per cycle per degree of eccentricity (EE267 0.0275)"},
-      {"w0", ParamType::number, "deg", 0, 1, ParamValue{1.0 / 48.0}, "", "MAR at the fovea, degrees per cycle"},
+      {"w0", ParamType::number, "deg", 0, 1, ParamValue{defaults.w0_deg}, "", "MAR at the fovea, degrees per cycle"},
       {"gaze", ParamType::vec2, "px", -1e6, 1e6, std::nullopt, "the image centre",
        "gaze point in the eye's image, pixels from its top-left corner; may lie off the image"},
       {"layers", ParamType::integer, "", 1, 4, ParamValue{3LL}, "", "layer count, the fovea included"},

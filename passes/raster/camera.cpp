@@ -52,22 +52,37 @@ scene::Scene pass_scene(const graph::PlannedPass& pass, const graph::Plan& plan)
 EyeCamera pass_camera(const graph::PlannedPass& pass, const graph::Plan& plan, const scene::Scene& s) {
   const optics::DisplayProfile& display = *plan.display_profile;
   const optics::Eye eye = parse_eye(pass.params.choice("eye"));
-  const EyeCamera cam = eye_camera(s, display, eye, parse_depth_mode(pass.params.choice("depth")));
-  if (!pass.params.has("target") || pass.params.choice("target") != "distortion") return cam;
-  const optics::DistortionTarget t = optics::distortion_target(display, optics::lens_warp(display), eye);
-  return sub_camera(cam, optics::eye_resolution(display), t.x0, t.y0, t.x1, t.y1);
+  EyeCamera cam = eye_camera(s, display, eye, parse_depth_mode(pass.params.choice("depth")));
+  if (!on_distortion_target(pass.params)) return cam;
+  cam.frustum = target_frustum(pass.params, display, eye, cam.frustum);
+  cam.projection = optics::vulkan_projection(cam.frustum, cam.far_mm, cam.depth);
+  return cam;
 }
 
-graph::ParamSpec target_param() {
+graph::ParamSpec target_param(const std::string& description) {
   return {"target", graph::ParamType::choice, "", 0, 0, graph::ParamValue{std::string("viewport")}, "",
-          "viewport: the eye's field; distortion: the wider field a distort pass samples, at the size that keeps one "
-          "rendered pixel per panel pixel at the lens centre (vrgraph optics; the viewport itself for a display "
-          "without a lens)", {"viewport", "distortion"}};
+          description.empty()
+              ? "viewport: the eye's field; distortion: the wider field a distort pass samples, at the size that keeps "
+                "one rendered pixel per panel pixel at the lens centre (vrgraph optics; the viewport itself for a "
+                "display without a lens)"
+              : description,
+          {"viewport", "distortion"}};
+}
+
+bool on_distortion_target(const graph::ParamSet& params) {
+  return params.has("target") && params.choice("target") == "distortion";
 }
 
 vrg::Extent target_size(const graph::ParamSet& params, const optics::DisplayProfile* profile, vrg::Extent fallback) {
-  if (params.choice("target") != "distortion" || !profile) return fallback;
+  if (!on_distortion_target(params) || !profile) return fallback;
   return optics::distortion_target(*profile, optics::lens_warp(*profile), parse_eye(params.choice("eye"))).size;
+}
+
+optics::Frustum target_frustum(const graph::ParamSet& params, const optics::DisplayProfile& display, optics::Eye eye,
+                               const optics::Frustum& f) {
+  if (!on_distortion_target(params)) return f;
+  const optics::DistortionTarget t = optics::distortion_target(display, optics::lens_warp(display), eye);
+  return optics::sub_frustum(f, optics::eye_resolution(display), t.x0, t.y0, t.x1, t.y1);
 }
 
 scene::Shading parse_shading(const std::string& name) {

@@ -42,10 +42,16 @@ EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, double x0, doub
 scene::Scene pass_scene(const graph::PlannedPass& pass, const graph::Plan& plan);
 EyeCamera pass_camera(const graph::PlannedPass& pass, const graph::Plan& plan, const scene::Scene& s);
 
-// The `target` parameter of the drawing passes (viewport | distortion), and the image size it implies: the
-// distortion target's for `distortion` (optics::distortion_target), else `fallback`.
-graph::ParamSpec target_param();
+// The `target` parameter (viewport | distortion) of the passes that draw or read an eye image: `description`
+// says what it means for the pass, the default is the drawing passes'.
+graph::ParamSpec target_param(const std::string& description = "");
+// Whether the pass's image is the distortion render target (optics::distortion_target).
+bool on_distortion_target(const graph::ParamSet& params);
+// The image size that implies: the distortion target's for `distortion`, else `fallback`.
 vrg::Extent target_size(const graph::ParamSet& params, const optics::DisplayProfile* profile, vrg::Extent fallback);
+// The frustum of that image: the eye's `f`, or for `distortion` the wider field of the target.
+optics::Frustum target_frustum(const graph::ParamSet& params, const optics::DisplayProfile& display, optics::Eye eye,
+                               const optics::Frustum& f);
 
 optics::Eye parse_eye(const std::string& name);
 scene::Shading parse_shading(const std::string& name);

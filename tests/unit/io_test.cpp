@@ -32,6 +32,7 @@
 #include "io/atomic_file.hpp"
 #include "io/exr.hpp"
 #include "io/image.hpp"
+#include "io/image_error.hpp"
 #include "io/png.hpp"
 
 namespace fs = std::filesystem;
@@ -590,4 +591,21 @@ TEST_CASE("PNG depth preview maps finite min..max to 255..0 and non-finite to 0"
   const Png flat = read_png(path);
   CHECK(int(flat.px[0]) == 255);
   CHECK(int(flat.px[1]) == 255);
+}
+
+TEST_CASE("image error compares color channels on values clamped to 0..1") {
+  ImageF a = ImageF::filled(2, 1, 4, 0.0f), b = ImageF::filled(2, 1, 4, 0.0f);
+  b.at(0, 0, 0) = 0.5f;  // one error of 0.5
+  b.at(1, 0, 1) = 3.0f;  // clamped to 1: an error of 1
+  b.at(1, 0, 3) = 1.0f;  // alpha: not compared
+  const vrg::io::ImageError e = vrg::io::image_error(a, b);
+  CHECK(e.values == 6);
+  CHECK(e.max_abs == 1.0);
+  CHECK(e.mean_abs == Approx(1.5 / 6));
+  CHECK(e.psnr_db == Approx(10 * std::log10(6 / 1.25)));  // peak 1: 10·log10(n / Σe²)
+  const auto first = vrg::io::image_error(a, b, [](uint32_t x, uint32_t) { return x == 0; });
+  CHECK(first.values == 3);
+  CHECK(first.max_abs == 0.5);
+  CHECK(std::isinf(vrg::io::image_error(a, a).psnr_db));
+  CHECK(std::isnan(vrg::io::image_error(a, b, [](uint32_t, uint32_t) { return false; }).mean_abs));
 }

@@ -6,6 +6,7 @@
 #include "core/stats.hpp"
 #include "graph/context.hpp"
 #include "graph/executor.hpp"
+#include "io/image_error.hpp"
 #include "passes/builtin.hpp"
 #include "passes/foveated_raster/layers.hpp"
 
@@ -55,33 +56,19 @@ struct ImageError {
   double fovea_max_abs = 0, psnr_db = 0, mean_abs = 0;
 };
 
-// Against the full-resolution image: max abs inside the fovea outside its blend band, PSNR and mean abs outside
-// the fovea, on values clamped to [0, 1].
+// Against the full-resolution image (io::image_error): max abs inside the fovea outside its blend band, PSNR and
+// mean abs outside the fovea.
 ImageError compare(const io::ImageF& a, const io::ImageF& b, const optics::FoveationPlan& plan, double blend_px) {
-  ImageError r;
   const optics::LayerPlan& fovea = plan.layers.front();
   const int band = plan.layers.size() > 1 ? int(std::ceil(blend_px)) + 1 : 0;
-  double sq = 0, abs_sum = 0;
-  size_t n = 0;
-  for (uint32_t y = 0; y < a.height; ++y)
-    for (uint32_t x = 0; x < a.width; ++x) {
-      const bool in_fovea = int(x) >= fovea.x0 && int(x) < fovea.x1 && int(y) >= fovea.y0 && int(y) < fovea.y1;
-      const bool in_core = int(x) >= fovea.x0 + band && int(x) < fovea.x1 - band && int(y) >= fovea.y0 + band &&
-                           int(y) < fovea.y1 - band;
-      for (int c = 0; c < 3; ++c) {
-        const double va = std::clamp(double(a.at(x, y, c)), 0.0, 1.0), vb = std::clamp(double(b.at(x, y, c)), 0.0, 1.0);
-        const double e = std::fabs(va - vb);
-        if (in_core) r.fovea_max_abs = std::max(r.fovea_max_abs, e);
-        if (!in_fovea) {
-          sq += e * e;
-          abs_sum += e;
-          ++n;
-        }
-      }
-    }
-  r.mean_abs = n ? abs_sum / double(n) : std::nan("");
-  r.psnr_db = n ? (sq > 0 ? 10 * std::log10(double(n) / sq) : INFINITY) : std::nan("");
-  return r;
+  auto in_fovea = [&](uint32_t x, uint32_t y) {
+    return int(x) >= fovea.x0 && int(x) < fovea.x1 && int(y) >= fovea.y0 && int(y) < fovea.y1;
+  };
+  auto in_core = [&](uint32_t x, uint32_t y) {
+    return int(x) >= fovea.x0 + band && int(x) < fovea.x1 - band && int(y) >= fovea.y0 + band && int(y) < fovea.y1 - band;
+  };
+  const io::ImageError periphery = io::image_error(a, b, [&](uint32_t x, uint32_t y) { return !in_fovea(x, y); });
+  return {io::image_error(a, b, in_core).max_abs, periphery.psnr_db, periphery.mean_abs};
 }
 
 }  // namespace

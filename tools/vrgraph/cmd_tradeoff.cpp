@@ -12,6 +12,7 @@
 #include "graph/context.hpp"
 #include "graph/executor.hpp"
 #include "io/atomic_file.hpp"
+#include "io/image_error.hpp"
 #include "io/svg_plot.hpp"
 #include "passes/builtin.hpp"
 
@@ -76,17 +77,8 @@ int cmd_tradeoff(const TradeoffArgs& a) {
     const io::ImageF img = run_setting(ctx, a, setting, r.ms);
     if (!(img.extent() == ref.extent()) || img.channels != ref.channels)
       throw InputError("setting '" + setting + "' changes the output's size or channels; it cannot be compared");
-    double sq = 0, sum = 0;
-    for (size_t i = 0; i < img.data.size(); ++i) {
-      if (img.channels == 4 && i % 4 == 3) continue;  // alpha
-      const double e = std::fabs(std::clamp(double(img.data[i]), 0.0, 1.0) - std::clamp(double(ref.data[i]), 0.0, 1.0));
-      r.max_abs = std::max(r.max_abs, e);
-      sum += e;
-      sq += e * e;
-    }
-    const double n = double(img.data.size()) * (img.channels == 4 ? 0.75 : 1.0);
-    r.mean_abs = sum / n;
-    r.psnr_db = sq > 0 ? 10 * std::log10(n / sq) : INFINITY;
+    const io::ImageError e = io::image_error(img, ref);
+    r.max_abs = e.max_abs, r.mean_abs = e.mean_abs, r.psnr_db = e.psnr_db;
     rows.push_back(r);
   }
   std::printf("%s, pass '%s', %d frames, on %s\n", a.graph.graph.c_str(), a.pass.c_str(), a.frames,
