@@ -24,36 +24,45 @@ layout(set = 0, binding = 5, std140) uniform Spiral { vec4 unit_offset[1024]; } 
 
 float weight(float c) { const float r = max(c, 0.5); return 1.0 / (3.14159265 * r * r); }
 
+// The sampling pattern is a specialization constant, not a branch per tap on a push constant, which lavapipe
+// would pay for on both sides (shaders/dof.glsl).
+layout(constant_id = 3) const bool SPIRAL = false;
+
+struct Gather {
+  vec4 sum;
+  float total;
+};
+
+// Adds neighbour p + o to the gather when its disc reaches the pixel.
+void tap(inout Gather g, ivec2 p, ivec2 o, ivec2 size, float reach, float inv0, float c0, float inv_focus) {
+  if (o == ivec2(0)) return;
+  const ivec2 q = p + o;
+  if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) return;
+  const float d = length(vec2(o));
+  if (d > reach + 0.5) return;
+  const float inv_q = imageLoad(inv_distances, q).r;
+  const float cq = coc_px(inv_q, inv_focus);
+  const float reach_q = inv_q < inv0 ? min(cq, c0) : cq;  // q behind the pixel: limited by the pixel's disc
+  const float coverage = clamp(reach_q - d + 0.5, 0.0, 1.0);
+  if (coverage <= 0.0) return;
+  const float w = coverage * weight(cq);
+  g.sum += imageLoad(color, q) * w;
+  g.total += w;
+}
+
 vec4 gather(ivec2 p, ivec2 size, float reach, vec4 centre) {
   const float inv_focus = inverse_focus();
   const float inv0 = imageLoad(inv_distances, p).r;
   const float c0 = coc_px(inv0, inv_focus);
-  vec4 sum = centre * weight(c0);
-  float total = weight(c0);
-  const int r = int(ceil(reach));
-  const int count = pc.taps > 0 ? pc.taps : (2 * r + 1) * (2 * r + 1);
-  for (int i = 0; i < count; ++i) {
-    ivec2 o;
-    if (pc.taps > 0) {
-      o = ivec2(round(spiral.unit_offset[i].xy * reach));
-    } else {
-      o = ivec2(i % (2 * r + 1), i / (2 * r + 1)) - r;
-    }
-    if (o == ivec2(0)) continue;
-    const ivec2 q = p + o;
-    if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
-    const float d = length(vec2(o));
-    if (d > reach + 0.5) continue;
-    const float inv_q = imageLoad(inv_distances, q).r;
-    const float cq = coc_px(inv_q, inv_focus);
-    const float reach_q = inv_q < inv0 ? min(cq, c0) : cq;  // q behind the pixel: limited by the pixel's disc
-    const float coverage = clamp(reach_q - d + 0.5, 0.0, 1.0);
-    if (coverage <= 0.0) continue;
-    const float w = coverage * weight(cq);
-    sum += imageLoad(color, q) * w;
-    total += w;
+  Gather g = Gather(centre * weight(c0), weight(c0));
+  if (SPIRAL) {
+    for (int i = 0; i < pc.taps; ++i) tap(g, p, ivec2(round(spiral.unit_offset[i].xy * reach)), size, reach, inv0, c0, inv_focus);
+  } else {  // every pixel of the disc's bounding square, row by row
+    const int r = int(ceil(reach));
+    for (int y = -r; y <= r; ++y)
+      for (int x = -r; x <= r; ++x) tap(g, p, ivec2(x, y), size, reach, inv0, c0, inv_focus);
   }
-  return sum / total;
+  return g.sum / g.total;
 }
 
 void main() {

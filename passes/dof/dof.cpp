@@ -65,7 +65,7 @@ class DofKernel final : public PassKernel {
     const optics::InverseDepth inv = optics::inverse_depth(near_mm, far_mm, parse_depth_mode(p.choice("depth_mapping")));
     u.inv_scale = float(inv.scale), u.inv_offset = float(inv.offset);
     const bool euclidean = p.choice("distance") == "euclidean";
-    // shaders/dof.glsl: LINEAR_DEPTH, EUCLIDEAN (and the gather's TILE, id 0).
+    // shaders/dof.glsl: LINEAR_DEPTH, EUCLIDEAN (and the gather's TILE, id 0, and SPIRAL, id 3).
     const std::vector<gpu::SpecConstant> depth_spec{{1, linear ? 1 : 0}, {2, euclidean ? 1 : 0}};
     u.pupil_mm = float(p.number("pupil_mm"));
     u.px_per_radian = float(0.5 * view.distance_mm / view.pitch_mm);
@@ -137,7 +137,8 @@ class DofKernel final : public PassKernel {
     const Format gathered = half_ ? Format::rgba16f : color_format;
     gather_.emplace(k.gpu, shader_for("dof_gather", gathered),
                     std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, uniform, storage, list},
-                    uint32_t(sizeof u), std::vector<gpu::SpecConstant>{{0, int32_t(half_ ? kTile / 2 : kTile)}},
+                    uint32_t(sizeof u),
+                    std::vector<gpu::SpecConstant>{{0, int32_t(half_ ? kTile / 2 : kTile)}, {3, u.taps > 0 ? 1 : 0}},
                     k.name("gather"));
     gather_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
     gather_->bind_storage_image(1, k.image(half_ ? "half_color" : "color"));
