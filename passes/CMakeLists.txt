@@ -12,6 +12,7 @@ add_library(vrg_passes STATIC
   foveated_raster/foveated_raster.cpp
   foveated_raster/layers.cpp
   gaussian/gaussian.cpp
+  gaussian/separable_blur.cpp
   pattern/pattern.cpp
   raster/camera.cpp
   raster/raster.cpp

@@ -12,7 +12,6 @@
 // [1 8 28 56 70 56 28 8 1]/256 (the others) at the layer's resolution.
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <memory>
 #include <optional>
 
@@ -23,15 +22,13 @@
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
 #include "passes/foveated_raster/composite.hpp"
+#include "passes/gaussian/separable_blur.hpp"
 #include "passes/foveated_raster/layers.hpp"
 
 namespace vrg::passes {
 namespace {
 
 using namespace graph;
-
-constexpr int kMaxBlurRadius = 32;  // the register-blocked blur (shaders/gaussian_blocked.comp)
-constexpr uint32_t kBlurBlock = 4;  // BLOCK there
 
 std::string layer_name(size_t i) { return "layer" + std::to_string(i); }
 std::string temp_name(size_t i) { return "layer" + std::to_string(i) + "_blur"; }
@@ -41,7 +38,7 @@ std::vector<double> layer_kernel(const ParamSet& p, const optics::LayerPlan& l, 
   if (p.choice("kernel") == "ee267") return optics::binomial_half_kernel(i == 1 ? 2 : 4);
   double sigma = optics::gaussian_sigma_for_half_response(0.5);
   if (l.blur_radius_px > 0) sigma = l.blur_radius_px / l.sampling_factor;  // fixed split (lecture 4)
-  return optics::gaussian_half_kernel(sigma, std::min(optics::default_gaussian_radius(sigma), kMaxBlurRadius));
+  return optics::gaussian_half_kernel(sigma, std::min(optics::default_gaussian_radius(sigma), SeparableBlur::kMaxBlockedRadius));
 }
 
 class FoveateKernel final : public PassKernel {
@@ -53,8 +50,6 @@ class FoveateKernel final : public PassKernel {
     const Format src = k.resource("src").format;
     const size_t n = plan_.layers.size();
     const std::vector<VkDescriptorType> two(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
-    const std::vector<VkDescriptorType> blur{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                                             VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
     for (size_t i = 1; i < n; ++i) {
       const optics::LayerPlan& l = plan_.layers[i];
       Layer L;
@@ -65,24 +60,8 @@ class FoveateKernel final : public PassKernel {
                                                           k.name("downsample " + layer_name(i)));
       L.downsample->bind_storage_image(0, k.image("src"));
       L.downsample->bind_storage_image(1, k.image(layer_name(i)));
-      const std::vector<double> w = layer_kernel(p, l, i);
-      const int radius = int(w.size()) - 1;
-      L.weights = std::make_unique<gpu::Buffer>(k.gpu, 1024 * 16, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                                k.name("weights " + layer_name(i)));
-      std::vector<float> packed(4096, 0.0f);  // tap t = w(|t - radius|) in the x of vec4 t (gaussian_blocked.comp)
-      for (int t = 0; t <= 2 * radius; ++t) packed[size_t(4 * t)] = float(w[size_t(std::abs(t - radius))]);
-      std::memcpy(L.weights->mapped(), packed.data(), packed.size() * sizeof(float));
-      const std::vector<gpu::SpecConstant> spec{{0, radius}};
-      L.blur_x = std::make_unique<gpu::ComputeKernel>(k.gpu, "gaussian_blocked_x_rgba16f", blur, 0u, spec,
-                                                      k.name("blur x " + layer_name(i)));
-      L.blur_y = std::make_unique<gpu::ComputeKernel>(k.gpu, "gaussian_blocked_y_rgba16f", blur, 0u, spec,
-                                                      k.name("blur y " + layer_name(i)));
-      L.blur_x->bind_storage_image(0, k.image(layer_name(i)));
-      L.blur_x->bind_storage_image(1, k.image(temp_name(i)));
-      L.blur_x->bind_uniform_buffer(2, *L.weights);
-      L.blur_y->bind_storage_image(0, k.image(temp_name(i)));
-      L.blur_y->bind_storage_image(1, k.image(layer_name(i)));
-      L.blur_y->bind_uniform_buffer(2, *L.weights);
+      L.blur = std::make_unique<SeparableBlur>(k, layer_kernel(p, l, i), layer_name(i), temp_name(i), layer_name(i),
+                                               " " + layer_name(i));
       layers_.push_back(std::move(L));
     }
     // The fovea (layer 0) is the source itself, read one texel per pixel.
@@ -97,8 +76,7 @@ class FoveateKernel final : public PassKernel {
       const Layer& L = layers_[size_t(step) / per_layer];
       const int kind = step % int(per_layer);
       if (kind == 0) L.downsample->dispatch(cmd, groups(L.size.width, 8), groups(L.size.height, 8), L.rect.data());
-      if (kind == 1) L.blur_x->dispatch(cmd, groups(groups(L.size.width, kBlurBlock), 8), groups(L.size.height, 8));
-      if (kind == 2) L.blur_y->dispatch(cmd, groups(L.size.width, 8), groups(groups(L.size.height, kBlurBlock), 8));
+      if (kind > 0) L.blur->record(cmd, kind - 1, L.size);
       return;
     }
     composite_->record(cmd, size_t(step) - blur_steps);
@@ -108,8 +86,8 @@ class FoveateKernel final : public PassKernel {
   struct Layer {
     std::array<int32_t, 4> rect{};
     Extent size{};
-    std::unique_ptr<gpu::ComputeKernel> downsample, blur_x, blur_y;
-    std::unique_ptr<gpu::Buffer> weights;
+    std::unique_ptr<gpu::ComputeKernel> downsample;
+    std::unique_ptr<SeparableBlur> blur;  // its own blur radius: in place through the layer's temporary
   };
   optics::FoveationPlan plan_;
   std::vector<Layer> layers_;
