@@ -242,8 +242,7 @@ PassType dof_pass() {
        "share of the previous frame's focus kept each frame (1/d_f smoothed exponentially; 0: none)"},
       {"half_res", ParamType::boolean, "", 0, 1, ParamValue{false}, "",
        "gather at half resolution (2x2 box, nearest distance), then upsample where out of focus"},
-      {"eye", ParamType::choice, "", 0, 0, ParamValue{std::string("mono")}, "",
-       "the eye whose frustum gives Euclidean distances", {"mono", "left", "right"}},
+      eye_param("the eye whose frustum gives Euclidean distances"),
       target_param("the field the images cover, for Euclidean distances: the eye's viewport, or the distortion "
                    "render target (raster target: distortion)"),
       {"output_format", ParamType::choice, "", 0, 0, ParamValue{std::string("rgba16f")}, "",

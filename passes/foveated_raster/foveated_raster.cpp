@@ -80,13 +80,8 @@ PassType foveated_raster_pass() {
   s.params = foveation_params();
   s.params.push_back({"blend_px", ParamType::number, "px", 0, 1024, ParamValue{16.0}, "",
                       "width of the blend band inside each inner layer's boundary"});
-  s.params.push_back({"eye", ParamType::choice, "", 0, 0, ParamValue{std::string("mono")}, "", "mono, left or right eye",
-                      {"mono", "left", "right"}});
-  s.params.push_back({"shading", ParamType::choice, "", 0, 0, std::nullopt, "the scene's", "phong, gouraud or flat",
-                      {"phong", "gouraud", "flat"}});
-  s.params.push_back({"depth", ParamType::choice, "", 0, 0, ParamValue{std::string("reversed")}, "",
-                      "depth mapping of every layer", {"reversed", "standard", "reversed_infinite"}});
-  s.params.push_back(target_param());
+  for (const ParamSpec& p : {eye_param(), shading_param(), depth_param("depth mapping of every layer"), target_param()})
+    s.params.push_back(p);
   s.output_shape = [](const ShapeQuery& q, const std::string& slot) {
     return OutputShape{slot == "view_depth" ? Format::r32f : Format::rgba16f, true, display_of(q), true};
   };

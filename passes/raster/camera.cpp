@@ -59,6 +59,21 @@ EyeCamera pass_camera(const graph::PlannedPass& pass, const graph::Plan& plan, c
   return cam;
 }
 
+graph::ParamSpec eye_param(const std::string& description) {
+  return {"eye", graph::ParamType::choice, "", 0, 0, graph::ParamValue{std::string("mono")}, "", description,
+          {"mono", "left", "right"}};
+}
+
+graph::ParamSpec shading_param() {
+  return {"shading", graph::ParamType::choice, "", 0, 0, std::nullopt, "the scene's", "phong, gouraud or flat",
+          {"phong", "gouraud", "flat"}};
+}
+
+graph::ParamSpec depth_param(const std::string& description) {
+  return {"depth", graph::ParamType::choice, "", 0, 0, graph::ParamValue{std::string("reversed")}, "", description,
+          {"reversed", "standard", "reversed_infinite"}};
+}
+
 graph::ParamSpec target_param(const std::string& description) {
   return {"target", graph::ParamType::choice, "", 0, 0, graph::ParamValue{std::string("viewport")}, "",
           description.empty()

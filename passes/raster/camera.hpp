@@ -42,6 +42,11 @@ EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, double x0, doub
 scene::Scene pass_scene(const graph::PlannedPass& pass, const graph::Plan& plan);
 EyeCamera pass_camera(const graph::PlannedPass& pass, const graph::Plan& plan, const scene::Scene& s);
 
+// The parameters the drawing passes share, parsed by parse_eye, parse_shading and parse_depth_mode below.
+graph::ParamSpec eye_param(const std::string& description = "mono, left or right eye");
+graph::ParamSpec shading_param();
+graph::ParamSpec depth_param(const std::string& description);
+
 // The `target` parameter (viewport | distortion) of the passes that draw or read an eye image: `description`
 // says what it means for the pass, the default is the drawing passes'.
 graph::ParamSpec target_param(const std::string& description = "");

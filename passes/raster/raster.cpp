@@ -44,15 +44,11 @@ PassType raster_pass() {
                {"depth", Use::depth_attachment, {Format::d32}, "the depth buffer of the chosen mapping"},
                {"view_depth", Use::color_attachment, {Format::r32f}, "linear axial view depth in mm", true}};
   s.params = {
-      {"eye", ParamType::choice, "", 0, 0, ParamValue{std::string("mono")}, "", "mono, left or right eye",
-       {"mono", "left", "right"}},
-      {"shading", ParamType::choice, "", 0, 0, std::nullopt, "the scene's", "phong, gouraud or flat",
-       {"phong", "gouraud", "flat"}},
+      eye_param(),
+      shading_param(),
       {"size", ParamType::ivec2, "px", 1, 16384, std::nullopt, "the display's per-eye resolution",
        "render resolution; the eye's frustum is the same at any size"},
-      {"depth", ParamType::choice, "", 0, 0, ParamValue{std::string("reversed")}, "",
-       "depth mapping: reversed (default), standard, or reversed_infinite (far plane at infinity)",
-       {"reversed", "standard", "reversed_infinite"}},
+      depth_param("depth mapping: reversed (default), standard, or reversed_infinite (far plane at infinity)"),
       target_param(),
   };
   s.output_shape = [](const ShapeQuery& q, const std::string& slot) {
