@@ -11,6 +11,18 @@ const char* depth_mode_name(DepthMode m) {
   return "reversed";
 }
 
+const std::vector<std::string>& depth_mode_names() {
+  static const std::vector<std::string> names{depth_mode_name(DepthMode::reversed), depth_mode_name(DepthMode::standard),
+                                              depth_mode_name(DepthMode::reversed_infinite)};
+  return names;
+}
+
+std::optional<DepthMode> parse_depth_mode(const std::string& name) {
+  for (DepthMode m : {DepthMode::reversed, DepthMode::standard, DepthMode::reversed_infinite})
+    if (name == depth_mode_name(m)) return m;
+  return std::nullopt;
+}
+
 // REFERENCE.md section 6, Vulkan depth d in [0, 1] (no 2d - 1 step as in WebGL).
 double depth_from_view(double z, double n, double f, DepthMode mode) {
   switch (mode) {

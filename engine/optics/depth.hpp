@@ -1,12 +1,18 @@
 // Vulkan depth mappings and their closed-form inverses (REFERENCE.md section 6).
 #pragma once
 
+#include <optional>
+#include <string>
+#include <vector>
+
 namespace vrg::optics {
 
 // reversed is the default (DESIGN.md, engine rules): float32 keeps about 1e-7 relative precision at every depth.
 enum class DepthMode { reversed, standard, reversed_infinite };
 
 const char* depth_mode_name(DepthMode m);  // "reversed" | "standard" | "reversed_infinite"
+const std::vector<std::string>& depth_mode_names();  // all three, the default (reversed) first
+std::optional<DepthMode> parse_depth_mode(const std::string& name);
 
 // z: axial view depth in mm (distance along the camera's -z axis, > 0), not the Euclidean distance.
 // standard: near -> 0, far -> 1; reversed: near -> 1, far -> 0; reversed_infinite: d = n/z (far ignored).

@@ -235,7 +235,7 @@ PassType dof_pass() {
       {"distance", ParamType::choice, "", 0, 0, ParamValue{std::string("axial")}, "",
        "axial (view depth) or euclidean (along the pixel's ray)", {"axial", "euclidean"}},
       {"depth_mapping", ParamType::choice, "", 0, 0, ParamValue{std::string("reversed")}, "",
-       "how a d32 depth buffer was written", {"reversed", "standard", "reversed_infinite"}},
+       "how a d32 depth buffer was written", optics::depth_mode_names()},
       {"near_mm", ParamType::number, "mm", 1e-6, 1e12, std::nullopt, "the scene camera's", "near plane of the depth buffer"},
       {"far_mm", ParamType::number, "mm", 1e-6, 1e15, std::nullopt, "the scene camera's", "far plane of the depth buffer"},
       {"focus_smoothing", ParamType::number, "", 0, 0.999, ParamValue{0.0}, "",

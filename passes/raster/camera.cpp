@@ -71,7 +71,7 @@ graph::ParamSpec shading_param() {
 
 graph::ParamSpec depth_param(const std::string& description) {
   return {"depth", graph::ParamType::choice, "", 0, 0, graph::ParamValue{std::string("reversed")}, "", description,
-          {"reversed", "standard", "reversed_infinite"}};
+          optics::depth_mode_names()};
 }
 
 graph::ParamSpec target_param(const std::string& description) {
@@ -115,9 +115,7 @@ optics::Eye parse_eye(const std::string& name) {
 }
 
 optics::DepthMode parse_depth_mode(const std::string& name) {
-  if (name == "reversed") return optics::DepthMode::reversed;
-  if (name == "standard") return optics::DepthMode::standard;
-  if (name == "reversed_infinite") return optics::DepthMode::reversed_infinite;
+  if (const auto m = optics::parse_depth_mode(name)) return *m;
   throw std::logic_error("unknown depth mapping '" + name + "'");
 }
 
