@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# Debian's glslang config does not find Threads itself (PLATFORM.md, build recipes).
+# Debian's glslang config does not find Threads itself (docs/platform.md, build recipes).
 find_package(Threads REQUIRED)
 find_package(Vulkan REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)

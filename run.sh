@@ -34,7 +34,7 @@ build() {
   cmake --build --preset release
 }
 
-# Tests and the demo pin lavapipe so results do not depend on other installed drivers (PLATFORM.md).
+# Tests and the demo pin lavapipe so results do not depend on other installed drivers (docs/platform.md).
 export VK_ICD_FILENAMES="${VK_ICD_FILENAMES:-/usr/share/vulkan/icd.d/lvp_icd.x86_64.json}"
 
 case "${1:-}" in

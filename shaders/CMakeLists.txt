@@ -1,6 +1,6 @@
 # GLSL compiled to SPIR-V at build time and embedded in the binaries. A GLSL error fails the build; glslangValidator
 # prints the shader file and line. Variants differ by -D defines (an imageLoad needs a format qualifier on lavapipe,
-# PLATFORM.md), so one source serves every input format.
+# docs/platform.md), so one source serves every input format.
 set(VRG_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(VRG_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${VRG_SPIRV_DIR})

@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Anaglyph merge (REFERENCE.md section 7): out = clamp(M_L·left + M_R·right, 0, 1) in linear RGB, alpha 1.
+// Anaglyph merge (docs/anaglyph.md): out = clamp(M_L·left + M_R·right, 0, 1) in linear RGB, alpha 1.
 // The matrices come from engine/optics/anaglyph.cpp as rows.
 #include "common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;

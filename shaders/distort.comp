@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Lens distortion and chromatic-aberration correction (REFERENCE.md section 5): the panel image with both eyes side
+// Lens distortion and chromatic-aberration correction (docs/distortion.md): the panel image with both eyes side
 // by side, each pre-warped (barrel) around its lens centre. Panel pixel p of an eye at normalised radius r from
 // the lens centre samples that eye's rendered image at radius s_c·r·g(r) for channel c (bilinear, black outside
 // the rendered field). The rendered image covers the eye's viewport, or the wider field of a raster pass with

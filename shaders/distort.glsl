@@ -1,4 +1,4 @@
-// Shared by the distort shaders (REFERENCE.md section 5): the warp's numbers from engine/optics/distortion.cpp
+// Shared by the distort shaders (docs/distortion.md): the warp's numbers from engine/optics/distortion.cpp
 // (passes/distort: DistortPush), and g(r) of the model.
 layout(push_constant) uniform Push {
   vec4 k;                 // polynomial k1..k4, or panotools a, b, c, d

@@ -1,4 +1,4 @@
-// Shared by the depth-of-field shaders (REFERENCE.md section 6): inverse distance from the depth slot, and the
+// Shared by the depth-of-field shaders (docs/dof.md): inverse distance from the depth slot, and the
 // circle of confusion in pixels. The numbers come from engine/optics (dof.cpp, depth.cpp) through push constants.
 layout(set = 0, binding = 0) uniform sampler2D depth_tex;  // d32 depth buffer or r32f linear depth (mm)
 // Specialization constants, not push constants: lavapipe evaluates a branch on a push constant even when no lane

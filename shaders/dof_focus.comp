@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// The frame's focus (REFERENCE.md section 6): the given focus distance, or the distance under the gaze pixel,
+// The frame's focus (docs/dof.md): the given focus distance, or the distance under the gaze pixel,
 // smoothed over time so a gaze sliding across an edge does not make the focus flicker. 1/d_f is smoothed (it is
 // finite at infinity): f_n = mix(target, f_{n-1}, smoothing), the history starting at the target on frame 0.
 #include "common.glsl"

@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Gather depth of field, "scatter as gather" (REFERENCE.md section 6): a pixel takes each neighbour q at distance d
+// Gather depth of field, "scatter as gather" (docs/dof.md): a pixel takes each neighbour q at distance d
 // whose own blur disc reaches it (c_q >= d, with a one-pixel soft edge), weighted by 1/(π·c_q²) so a sample spreads
 // its energy over its disc. A neighbour behind the pixel is limited by the pixel's own disc (min(c_q, c_p)), so a
 // sharp foreground never takes in the blurred background behind it, while a blurred foreground spreads over a

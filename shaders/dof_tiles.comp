@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Tile classification for the gather (REFERENCE.md section 6, Jimenez 2014), first half: each invocation walks a
+// Tile classification for the gather (docs/dof.md, Jimenez 2014), first half: each invocation walks a
 // 1x16 column of a 16x16 tile and writes the column's largest circle of confusion (dof_reduce.comp folds the 16
 // columns of a tile). Neighbouring lanes take neighbouring columns, so every load and store of a subgroup is one
 // contiguous row.

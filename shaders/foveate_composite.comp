@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// One layer of the foveation composite (REFERENCE.md section 2), dispatched over that layer's square: the layers
+// One layer of the foveation composite (docs/foveation.md), dispatched over that layer's square: the layers
 // are composited from the outermost (over the whole image) inward, each inner layer blended over what the outer
 // ones wrote, across a band of blend_px inside its edges (edges on the image border are not boundaries). A layer
 // with one texel per display pixel is read exactly, so the fovea passes through unchanged; coarser layers are

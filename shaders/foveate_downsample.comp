@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Box downsample of a foveation layer's region (REFERENCE.md section 2): texel (u, v) of the layer averages the
+// Box downsample of a foveation layer's region (docs/foveation.md): texel (u, v) of the layer averages the
 // source pixels whose centres fall in its footprint, rect.xy + [u, u+1)·k x [v, v+1)·k with k = extent / size
 // (>= 1). Only the layer's region is read, at the layer's resolution: the post-process costs what the plan needs.
 #include "common.glsl"

@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// The outermost foveation layer upsampled over the whole image (REFERENCE.md section 2): the one full-screen part
-// of the composite, so it is register-blocked (PLATFORM.md): each invocation writes BLOCK consecutive pixels of a
+// The outermost foveation layer upsampled over the whole image (docs/foveation.md): the one full-screen part
+// of the composite, so it is register-blocked (docs/platform.md): each invocation writes BLOCK consecutive pixels of a
 // row from a window of WINDOW texels of the two layer rows around it, bilinear, clamp to edge. WINDOW (a
 // specialization constant, ceil(BLOCK·texels per pixel) + 2) keeps every loop's trip count constant; each output
 // picks its two texels from the window with compare-and-select instead of a dynamic array index, which lavapipe

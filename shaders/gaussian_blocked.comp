@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// One direction of the separable Gaussian, register-blocked (PLATFORM.md: shared memory is slow on lavapipe; one
+// One direction of the separable Gaussian, register-blocked (docs/platform.md: shared memory is slow on lavapipe; one
 // invocation computing BLOCK outputs along the blur direction from BLOCK + 2·RADIUS loads is the fast shape).
 // BLOCK is a compile-time constant so the accumulators and a sliding window of BLOCK input texels stay in
 // registers (the inner loops unroll): each tap t costs one image load, one weight load and BLOCK multiply-adds.

@@ -1,4 +1,4 @@
-// The raster pass's per-frame uniforms and the Blinn-Phong model (REFERENCE.md section 8), shared by the vertex
+// The raster pass's per-frame uniforms and the Blinn-Phong model (docs/shading.md), shared by the vertex
 // shader (Gouraud) and the fragment shader (Phong, flat). The layout matches passes/raster/frame_uniforms.hpp.
 #define MAX_OBJECTS 16
 #define MAX_LIGHTS 4

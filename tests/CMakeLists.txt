@@ -5,6 +5,7 @@ set(VRG_TEST_ENV "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;V
 add_executable(vrg_unit_tests
   unit/compiler_test.cpp
   unit/distortion_test.cpp
+  unit/docs_test.cpp
   unit/dof_optics_test.cpp
   unit/error_messages_test.cpp
   unit/fake_passes.cpp

@@ -1,4 +1,4 @@
-# A 13.3" 16:10 2560x1600 laptop screen at 500 mm. Size from the diagonal (REFERENCE.md section 1):
+# A 13.3" 16:10 2560x1600 laptop screen at 500 mm. Size from the diagonal (docs/optics.md):
 # W = 25.4·13.3/sqrt(1 + (10/16)²) = 286.5 mm, H = 179.0 mm, pitch 0.112 mm.
 kind: desktop
 description: 13.3-inch 2560x1600 laptop at 500 mm

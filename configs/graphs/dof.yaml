@@ -1,4 +1,4 @@
-# Depth of field (REFERENCE.md section 6): EE267's teapots for one eye, focused on the teapot at the origin (the
+# Depth of field (docs/dof.md): EE267's teapots for one eye, focused on the teapot at the origin (the
 # viewer is 800 mm away), a 4 mm pupil, every pixel of the disc up to 11 px (EE267).
 vrgraph: 1
 display: monitor_27in_1080p_800mm

@@ -1,4 +1,4 @@
-# The pre-warp of a calibration grid (REFERENCE.md section 5): a grid pattern per eye through the headset's
+# The pre-warp of a calibration grid (docs/distortion.md): a grid pattern per eye through the headset's
 # distortion correction, so the warp and the chromatic split can be seen. Override the headset with
 # --set display... or use another profile: vrgraph run configs/graphs/grid.yaml (default: Rift DK1).
 vrgraph: 1

@@ -1,4 +1,4 @@
-# The headset graph (REFERENCE.md sections 2, 4 and 5): both eyes rendered for the Rift CV1 profile (per-eye frusta
+# The headset graph (docs/foveation.md, stereo.md, distortion.md): both eyes rendered for the Rift CV1 profile (per-eye frusta
 # through the thin-lens magnifier), each widened to the field the lens warp samples at the size that keeps one
 # rendered pixel per panel pixel at the lens centre (`target: distortion`, the render target of `vrgraph optics`),
 # foveated as a post-process around the centre of each eye's image, then the panel, each eye barrel pre-warped

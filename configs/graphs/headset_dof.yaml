@@ -1,4 +1,4 @@
-# The headset graph with depth of field (REFERENCE.md sections 2, 4, 5 and 6): each eye of the Rift CV1 drawn by
+# The headset graph with depth of field (docs/foveation.md, stereo.md, distortion.md, dof.md): each eye of the Rift CV1 drawn by
 # layered foveated rendering on the distortion render target, with its linear view depth composited from the
 # layers like the color; depth of field for a 4 mm pupil focused on what the eye looks at (the image centre); then
 # the panel, barrel pre-warped per channel. configs/graphs/headset.yaml renders every pixel and foveates after;

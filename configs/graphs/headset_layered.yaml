@@ -1,4 +1,4 @@
-# The headset graph with layered foveated rendering (REFERENCE.md sections 2, 4 and 5): each eye of the Rift CV1
+# The headset graph with layered foveated rendering (docs/foveation.md, stereo.md, distortion.md): each eye of the Rift CV1
 # drawn by `foveated_raster`, its layers at their own resolutions through their sub-frusta of the distortion render
 # target (`target: distortion`), composited, then the panel, barrel pre-warped per channel. Compare with
 # configs/graphs/headset.yaml, which renders every pixel and foveates as a post-process.

@@ -1,6 +1,6 @@
-# Oculus Rift CV1 (REFERENCE.md section 5, values from OpenHMD): panotools distortion (a, b, c, d) =
+# Oculus Rift CV1 (docs/distortion.md, values from OpenHMD): panotools distortion (a, b, c, d) =
 # (0.098, 0.324, -0.241, 0.819), chromatic factors (0.9952420, 1.0, 1.0008074).
-# ASSUMED (commonly documented, not in the reference): two 1080x1200 panels, 2160x1200 in all, modelled as one panel
+# ASSUMED (commonly documented, not in docs/distortion.md): two 1080x1200 panels, 2160x1200 in all, modelled as one panel
 # of 122.8 x 68.2 mm; the lenses slide to the wearer's IPD (58-72 mm), so they sit IPD apart.
 # ASSUMED geometry: eye relief 14 mm, lens-to-panel 38 mm, focal length 40 mm.
 kind: headset

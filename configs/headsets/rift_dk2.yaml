@@ -1,6 +1,6 @@
-# Oculus Rift DK2 (REFERENCE.md section 5, values from OpenHMD): panotools distortion (a, b, c, d) =
+# Oculus Rift DK2 (docs/distortion.md, values from OpenHMD): panotools distortion (a, b, c, d) =
 # (0.247, -0.145, 0.103, 0.795), chromatic factors (0.985, 1.0, 1.015).
-# ASSUMED (commonly documented, not in the reference): one 1920x1080 panel of 126 x 71 mm (5.7 inches), lens
+# ASSUMED (commonly documented, not in docs/distortion.md): one 1920x1080 panel of 126 x 71 mm (5.7 inches), lens
 # separation 63.5 mm as on the DK1. ASSUMED geometry, as for rift_dk1: eye relief 12 mm, lens-to-panel 29 mm,
 # focal length 30 mm.
 kind: headset

@@ -8,7 +8,7 @@
 
 namespace vrg {
 
-// Exit statuses of every tool (DESIGN.md, command-line contract).
+// Exit statuses of every tool (docs/design.md, exit status).
 enum class ExitCode : int { ok = 0, runtime_failure = 1, invalid_input = 2 };
 
 struct SourceLoc {

@@ -1,4 +1,4 @@
-// Image formats of the graph (DESIGN.md, graph file). GPU-free: engine/gpu maps them to VkFormat.
+// Image formats of the graph (docs/design.md, the graph file). GPU-free: engine/gpu maps them to VkFormat.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Summary statistics of repeated timings (benchmarks quote medians; DESIGN.md).
+// Summary statistics of repeated timings (benchmarks quote medians; docs/design.md).
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-# Vulkan: instance and device selection, memory and images, debug names (DESIGN.md, repository layout).
+# Vulkan: instance and device selection, memory and images, debug names (docs/design.md, repository layout).
 add_library(vrg_gpu STATIC
   check.cpp
   compute_kernel.cpp

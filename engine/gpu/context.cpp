@@ -177,7 +177,7 @@ void Context::create_device() {
   VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   f13.dynamicRendering = VK_TRUE;
   f13.synchronization2 = VK_TRUE;
-  f13.maintenance4 = VK_TRUE;  // glslang's SPIR-V 1.6 uses LocalSizeId (PLATFORM.md)
+  f13.maintenance4 = VK_TRUE;  // glslang's SPIR-V 1.6 uses LocalSizeId (docs/platform.md)
   VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   f12.pNext = &f13;
   f12.timelineSemaphore = VK_TRUE;

@@ -1,6 +1,6 @@
 // VK_EXT_debug_utils: the validation messenger that makes every validation message visible and countable (a test
 // fails on any error), and the object names and command-buffer labels that make a RenderDoc capture read like the
-// graph (DESIGN.md, engine rules). All of it degrades to no-ops when the extension is absent.
+// graph (docs/design.md, engine rules). All of it degrades to no-ops when the extension is absent.
 #pragma once
 
 #include <vulkan/vulkan.h>

@@ -1,4 +1,4 @@
-// Choice of the physical device for `--device auto|cpu|gpu|INDEX` (DESIGN.md, engine rules). Pure logic over a
+// Choice of the physical device for `--device auto|cpu|gpu|INDEX` (docs/design.md, engine rules). Pure logic over a
 // list of candidates, so every rule and every error message is unit-tested without a Vulkan device; the Context
 // builds the list from the real devices.
 #pragma once

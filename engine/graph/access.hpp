@@ -1,5 +1,5 @@
 // How a step of a pass touches an image or a buffer. The compiler plans every barrier and layout transition from these;
-// pass code never writes a barrier (DESIGN.md, engine rules). GPU-free: engine/gpu maps them to Vulkan.
+// pass code never writes a barrier (docs/design.md, engine rules). GPU-free: engine/gpu maps them to Vulkan.
 #pragma once
 
 #include <string_view>

@@ -30,7 +30,7 @@ VkImageUsageFlags usage_of(const PlannedResource& r) {
 }
 
 // A run of steps recorded into one command buffer. A raster step gets a segment of its own, timed by wall clock,
-// because lavapipe's timestamps end before its deferred rasterization does (PLATFORM.md).
+// because lavapipe's timestamps end before its deferred rasterization does (docs/platform.md).
 struct Segment {
   std::vector<int> steps;
   bool wall_clock = false;
@@ -116,7 +116,7 @@ struct Executor::Impl {
   }
 
   void record_segments() {
-    // On lavapipe compute timestamps read short too, not only raster ones (PLATFORM.md): a 266x266 composite
+    // On lavapipe compute timestamps read short too, not only raster ones (docs/platform.md): a 266x266 composite
     // dispatch reads 0.03 ms by timestamps and 1.2 ms submit-to-fence, and once anything has been drawn even large
     // dispatches after the first of a submission read a fraction of their time. So on a CPU device every step gets
     // a submission of its own, timed by wall clock (about 0.06 ms of submit and wait each); a GPU records compute

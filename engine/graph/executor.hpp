@@ -41,7 +41,7 @@ class Executor {
   // After the last frame: the output's pixels as floats (4 channels, or 1 for r32f and d32).
   io::ImageF read_output(const std::string& name);
 
-  // How a pass is timed: GPU timestamps (compute steps), or fence wall time (raster steps, PLATFORM.md).
+  // How a pass is timed: GPU timestamps (compute steps), or fence wall time (raster steps, docs/platform.md).
   bool timed_by_wall_clock(int pass) const;  // true when any of its steps is
   bool step_timed_by_wall_clock(int step) const;
   uint64_t bytes_of(int resource) const;  // the device's real size of an image

@@ -1,4 +1,4 @@
-// Reads a graph file (schema version 1, DESIGN.md) into a GraphDesc, reporting every structural problem at its
+// Reads a graph file (schema version 1, docs/design.md) into a GraphDesc, reporting every structural problem at its
 // line and column. Meaning (pass types, parameters, formats) is checked by the compiler.
 #pragma once
 

@@ -1,4 +1,4 @@
-// `--set pass.param=value`, `--set display.key=value`, `--set scene.key=value` (DESIGN.md, command-line contract).
+// `--set pass.param=value`, `--set display.key=value`, `--set scene.key=value` (docs/design.md, command-line contract).
 #pragma once
 
 #include <string>

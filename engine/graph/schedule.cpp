@@ -1,4 +1,4 @@
-// Cycles, culling and order (DESIGN.md: passes that feed no output are culled; order is stable).
+// Cycles, culling and order (docs/design.md: passes that feed no output are culled; order is stable).
 #include <algorithm>
 #include <functional>
 #include <queue>

@@ -1,4 +1,4 @@
-// Formats and sizes in execution order, scratch images and steps (DESIGN.md: formats and sizes are inferred where
+// Formats and sizes in execution order, scratch images and steps (docs/design.md: formats and sizes are inferred where
 // not declared; a declared one that contradicts the pass is a mismatch error).
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-// Atomic file replacement (DESIGN.md, command-line contract): a failed run never leaves a partial output file and
+// Atomic file replacement (docs/design.md, command-line contract): a failed run never leaves a partial output file and
 // never replaces a good file with a bad one.
 #pragma once
 

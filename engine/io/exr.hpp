@@ -1,4 +1,4 @@
-// OpenEXR input and output (DESIGN.md, command-line contract): graph inputs are read from EXR, outputs written as
+// OpenEXR input and output (docs/design.md, command-line contract): graph inputs are read from EXR, outputs written as
 // half RGBA or float Z. Every problem with an input file is a vrg::InputError naming the file (exit status 2);
 // OpenEXR's own exceptions never leave this module.
 #pragma once

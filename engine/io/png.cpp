@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-// Header-only stb_image_write (DESIGN.md, dependencies: libstb-dev). STATIC keeps its symbols private to this file,
+// Header-only stb_image_write (docs/design.md, dependencies: libstb-dev). STATIC keeps its symbols private to this file,
 // so another file of the program defining the implementation as well cannot clash with this one.
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_STATIC

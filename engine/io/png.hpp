@@ -1,4 +1,4 @@
-// 8-bit PNG previews (DESIGN.md, command-line contract: `--output NAME=FILE.png`). Lossy by design: for looking at,
+// 8-bit PNG previews (docs/design.md, command-line contract: `--output NAME=FILE.png`). Lossy by design: for looking at,
 // not for comparing; the EXR writer is the exact path.
 #pragma once
 

@@ -1,4 +1,4 @@
-# Pure math, no Vulkan: the single place for every formula (DESIGN.md).
+# Pure math, no Vulkan: the single place for every formula (docs/design.md).
 find_package(glm CONFIG REQUIRED)
 add_library(vrg_optics STATIC
   anaglyph.cpp

@@ -5,7 +5,7 @@
 namespace vrg::optics {
 namespace {
 
-// Luma weights of EE267's gray anaglyph (REFERENCE.md section 7): Y = 0.2989 r + 0.5870 g + 0.1140 b.
+// Luma weights of EE267's gray anaglyph (docs/anaglyph.md): Y = 0.2989 r + 0.5870 g + 0.1140 b.
 constexpr std::array<double, 3> kLuma{0.2989, 0.5870, 0.1140};
 constexpr std::array<double, 3> kZero{0, 0, 0};
 

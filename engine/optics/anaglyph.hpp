@@ -1,4 +1,4 @@
-// Anaglyph merge matrices (REFERENCE.md section 7): out = clamp(M_L·left + M_R·right, 0, 1) in linear RGB, applied
+// Anaglyph merge matrices (docs/anaglyph.md): out = clamp(M_L·left + M_R·right, 0, 1) in linear RGB, applied
 // before any sRGB encoding. Rows are the output R, G, B.
 #pragma once
 

@@ -23,7 +23,7 @@ std::optional<DepthMode> parse_depth_mode(const std::string& name) {
   return std::nullopt;
 }
 
-// REFERENCE.md section 6, Vulkan depth d in [0, 1] (no 2d - 1 step as in WebGL).
+// docs/depth.md, Vulkan depth d in [0, 1] (no 2d - 1 step as in WebGL).
 double depth_from_view(double z, double n, double f, DepthMode mode) {
   switch (mode) {
     case DepthMode::standard: return f * (z - n) / (z * (f - n));  // d = f(z - n)/(z(f - n))

@@ -1,4 +1,4 @@
-// Display geometry and visual angle (REFERENCE.md section 1).
+// Display geometry and visual angle (docs/optics.md).
 #pragma once
 
 #include <cstdint>
@@ -19,11 +19,11 @@ double screen_height_from_width(double width_mm, uint32_t width_px, uint32_t hei
 
 double pixel_pitch_mm(const DisplayProfile& p);                        // width_mm / width_px
 double pixel_visual_angle_deg(double pitch_mm, double distance_mm);    // 2·atan(p/(2d))
-double display_mar_deg(double pitch_mm, double distance_mm);           // 2·VA: one cycle spans two pixels (section 2)
+double display_mar_deg(double pitch_mm, double distance_mm);           // 2·VA: one cycle spans two pixels (docs/foveation.md)
 double eccentricity_deg(double dx_mm, double dy_mm, double distance_mm);  // exact atan(sqrt(x²+y²)/d)
 
 // The on-axis pixel as the eye sees it: desktop, the physical pitch at the viewer distance; headset, the pixel
-// magnified M times on the virtual image at D from the eye (section 4). Feed it to pixel_visual_angle_deg.
+// magnified M times on the virtual image at D from the eye (docs/stereo.md). Feed it to pixel_visual_angle_deg.
 struct PixelView {
   double pitch_mm, distance_mm;
 };

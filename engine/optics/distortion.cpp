@@ -1,4 +1,4 @@
-// Lens distortion and chromatic aberration (REFERENCE.md section 5).
+// Lens distortion and chromatic aberration (docs/distortion.md).
 #include "optics/distortion.hpp"
 
 #include <algorithm>
@@ -13,10 +13,10 @@ namespace vrg::optics {
 
 namespace {
 
-// Section 5, panotools: g(r) = a r³ + b r² + c r + d, so r·g(r) = a r⁴ + b r³ + c r² + d r.
+// Panotools (docs/distortion.md): g(r) = a r³ + b r² + c r + d, so r·g(r) = a r⁴ + b r³ + c r² + d r.
 constexpr size_t kPanotoolsCoefficients = 4;
 
-// Section 4: the lens centre in the left eye's half panel, in mm from its top-left corner (the right eye mirrors
+// docs/stereo.md: the lens centre in the left eye's half panel, in mm from its top-left corner (the right eye mirrors
 // it, so its distances to the edges are the same). A desktop has no half panels: the mono eye on the full screen.
 struct EyeViewport {
   double width_mm, height_mm, center_x_mm, center_y_mm;
@@ -74,14 +74,14 @@ LensWarp lens_warp(const DisplayProfile& p) {
   if (d.model == "none") return w;
   w.k = d.coefficients;
   if (d.model == "polynomial") {
-    // Section 5: r in tan-angle units, panel mm over the lens-to-panel distance.
+    // Polynomial (docs/distortion.md): r in tan-angle units, panel mm over the lens-to-panel distance.
     w.model = DistortionModel::polynomial;
     w.radius_scale_mm = p.lens_to_panel_mm;
   } else if (d.model == "panotools") {
     if (w.k.size() != kPanotoolsCoefficients)
       throw InputError(p.path + ": panotools distortion takes 4 coefficients [a, b, c, d], got " +
                        std::to_string(w.k.size()));
-    // Section 5: OpenHMD normalises r by the largest lens-centre x offset, i.e. the farther side edge of the half
+    // docs/distortion.md: OpenHMD normalises r by the largest lens-centre x offset, i.e. the farther side edge of the half
     // panel: max(s/2, (w' − s)/2).
     w.model = DistortionModel::panotools;
     const EyeViewport v = eye_viewport(p);
@@ -100,14 +100,14 @@ double warp_factor(const LensWarp& w, double r) {
   switch (w.model) {
     case DistortionModel::none: return 1;
     case DistortionModel::polynomial: {
-      // Section 5: g(r) = 1 + k1 r² + k2 r⁴ + ..., by Horner in r².
+      // docs/distortion.md: g(r) = 1 + k1 r² + k2 r⁴ + ..., by Horner in r².
       const double r2 = r * r;
       double g = 0;
       for (size_t i = w.k.size(); i-- > 0;) g = (g + w.k[i]) * r2;
       return 1 + g;
     }
     case DistortionModel::panotools: {
-      // Section 5: g(r) = a r³ + b r² + c r + d, coefficients highest power first.
+      // docs/distortion.md: g(r) = a r³ + b r² + c r + d, coefficients highest power first.
       double g = 0;
       for (double c : w.k) g = g * r + c;
       return g;
@@ -119,7 +119,7 @@ double warp_factor(const LensWarp& w, double r) {
 double warped_radius(const LensWarp& w, double r, int channel) {
   if (channel < 0 || channel > 2)
     throw InputError("warped_radius: channel " + std::to_string(channel) + " is not 0, 1 or 2 (R, G, B)");
-  // Section 5: lateral chromatic aberration, r_c = s_c·r_s with r_s = r·g(r).
+  // docs/distortion.md: lateral chromatic aberration, r_c = s_c·r_s with r_s = r·g(r).
   return w.channel_scale[static_cast<size_t>(channel)] * r * warp_factor(w, r);
 }
 
@@ -133,14 +133,14 @@ double warp_slope(const LensWarp& w, double r) {
   switch (w.model) {
     case DistortionModel::none: return 1;
     case DistortionModel::polynomial: {
-      // d/dr (r + k1 r³ + k2 r⁵ + ...) = 1 + 3 k1 r² + 5 k2 r⁴ + ... (section 5's g).
+      // d/dr (r + k1 r³ + k2 r⁵ + ...) = 1 + 3 k1 r² + 5 k2 r⁴ + ... (the g of docs/distortion.md).
       const double r2 = r * r;
       double s = 0;
       for (size_t i = w.k.size(); i-- > 0;) s = (s + static_cast<double>(2 * i + 3) * w.k[i]) * r2;
       return 1 + s;
     }
     case DistortionModel::panotools: {
-      // d/dr (a r⁴ + b r³ + c r² + d r) = 4a r³ + 3b r² + 2c r + d (section 5's g); k[j] multiplies r^(n−j).
+      // d/dr (a r⁴ + b r³ + c r² + d r) = 4a r³ + 3b r² + 2c r + d (the g of docs/distortion.md); k[j] multiplies r^(n−j).
       const size_t n = w.k.size();
       double s = 0;
       for (size_t j = 0; j < n; ++j) s = s * r + static_cast<double>(n - j) * w.k[j];
@@ -152,7 +152,7 @@ double warp_slope(const LensWarp& w, double r) {
 
 double unwarp_radius(const LensWarp& w, double r_s, double tol) {
   if (!(r_s >= 0)) throw InputError("unwarp_radius: the warped radius " + std::to_string(r_s) + " is negative");
-  // Bracket the root: r·g(r) is 0 at r = 0 and, for a lens that does not fold (section 5), grows past r_s.
+  // Bracket the root: r·g(r) is 0 at r = 0 and, for a lens that does not fold (docs/distortion.md), grows past r_s.
   double lo = 0, hi = std::max(1.0, r_s);
   for (int i = 0; residual(w, hi, r_s) < 0; ++i) {
     if (i == 64)
@@ -178,7 +178,7 @@ double unwarp_radius(const LensWarp& w, double r_s, double tol) {
 }
 
 std::optional<double> fold_radius(const LensWarp& w, double r_max) {
-  // Section 5: coefficients that fold the image (slope <= 0) are an error. Sampling finds the first bad step; a
+  // docs/distortion.md: coefficients that fold the image (slope <= 0) are an error. Sampling finds the first bad step; a
   // fold narrower than r_max/4096 between two samples could hide, which no shipped or plausible lens has.
   constexpr int kSteps = 4096;
   if (!(warp_slope(w, 0) > 0)) return 0.0;
@@ -213,7 +213,7 @@ InverseFit fit_inverse(const LensWarp& w, double r_s_max, int terms) {
   if (!(r_s_max > 0) || terms < 1)
     throw InputError("fit_inverse: needs r_s_max > 0 and at least one term, got r_s_max " + std::to_string(r_s_max) +
                      ", terms " + std::to_string(terms));
-  // Section 5: Cardboard fits r = r_s(1 + q1 r_s² + ...) by least squares. Panotools' inverse starts at slope 1/d
+  // docs/distortion.md: Cardboard fits r = r_s(1 + q1 r_s² + ...) by least squares. Panotools' inverse starts at slope 1/d
   // (d = g(0)) and has every power, so its form is r_s(1/d + q1 r_s + ...); see the header.
   if (w.model == DistortionModel::panotools) {
     fit.q0 = 1 / warp_slope(w, 0);

@@ -1,4 +1,4 @@
-// Lens distortion and lateral chromatic aberration (REFERENCE.md section 5): the barrel pre-warp that cancels the
+// Lens distortion and lateral chromatic aberration (docs/distortion.md): the barrel pre-warp that cancels the
 // lens, its slope, its inverse, the fold check and Cardboard's approximate inverse polynomial. Pure math: the
 // per-pixel UV maps and meshes built from it live elsewhere, so that the shader stays generic.
 #pragma once
@@ -16,7 +16,7 @@ namespace vrg::optics {
 
 enum class DistortionModel { none, polynomial, panotools };
 
-// A lens warp for one color channel: the barrel pre-warp that cancels the lens (section 5). For a panel point at
+// A lens warp for one color channel: the barrel pre-warp that cancels the lens (docs/distortion.md). For a panel point at
 // radius r from the lens centre, the rendered image is sampled at r_s = r·g(r); chromatic aberration samples
 // channel c at r_c = s_c·r_s.
 struct LensWarp {
@@ -30,9 +30,9 @@ struct LensWarp {
 };
 
 // From the profile's distortion spec ("none" gives the identity). radius_scale_mm:
-//   polynomial: lens_to_panel_mm (r = panel mm / lens-to-panel, a tangent of the angle, section 5);
+//   polynomial: lens_to_panel_mm (r = panel mm / lens-to-panel, a tangent of the angle, docs/distortion.md);
 //   panotools:  OpenHMD's warp scale, the larger of the two horizontal distances from the lens centre to the edges
-//               of one eye's half panel: max(s/2, (w' - s)/2) for lens separation s and panel width w' (section 4's
+//               of one eye's half panel: max(s/2, (w' - s)/2) for lens separation s and panel width w' (docs/stereo.md's
 //               lens centre u = 1 - s/w' in the left half; the right eye is its mirror image).
 //   none:       1 (the warp is the identity, so the unit does not matter).
 // Throws vrg::InputError for an unknown model name or a panotools spec without exactly 4 coefficients.
@@ -54,11 +54,11 @@ double warp_slope(const LensWarp& w, double r);
 // [0, 2^n] with r·g(r) >= r_s. Throws vrg::InputError for r_s < 0 or when r·g(r) never reaches r_s.
 double unwarp_radius(const LensWarp& w, double r_s, double tol = 1e-12);
 
-// The fold check (section 5): the warp must be monotonic, d(r g(r))/dr > 0, for every r in [0, r_max]. Returns the
+// The fold check (docs/distortion.md): the warp must be monotonic, d(r g(r))/dr > 0, for every r in [0, r_max]. Returns the
 // smallest radius where the slope is <= 0 (sampled at 4096 steps, then refined by bisection), or nullopt.
 std::optional<double> fold_radius(const LensWarp& w, double r_max);
 
-// Approximate inverse polynomial fitted by least squares (Cardboard's approach, section 5) over [0, r_s_max]
+// Approximate inverse polynomial fitted by least squares (Cardboard's approach, docs/distortion.md) over [0, r_s_max]
 // sampled densely, with the max abs radius error of the fit over that range.
 //   polynomial: r = r_s·(1 + q1 r_s² + q2 r_s⁴ + ...)            (q0 = 1, power_step = 2: Cardboard's form)
 //   panotools:  r = r_s·(1/d + q1 r_s + q2 r_s² + ...)           (q0 = 1/d, power_step = 1)
@@ -76,7 +76,7 @@ InverseFit fit_inverse(const LensWarp& w, double r_s_max, int terms = 4);
 double fitted_inverse_radius(const InverseFit& f, double r_s);
 
 // The largest normalised radius one eye's viewport reaches from its lens centre: the farthest corner of that eye's
-// half panel from the lens centre (section 4's lens_center_uv), in mm, divided by w.radius_scale_mm. This is the
+// half panel from the lens centre (docs/stereo.md's lens_center_uv), in mm, divided by w.radius_scale_mm. This is the
 // r_max to give fold_radius when validating a profile.
 double max_eye_radius(const DisplayProfile& p, const LensWarp& w);
 
@@ -85,7 +85,7 @@ double max_eye_radius(const DisplayProfile& p, const LensWarp& w);
 namespace vrg::optics {
 
 // The per-eye render resolution that keeps one rendered pixel per panel pixel at the lens centre after the warp
-// (REFERENCE.md section 5): near the centre a panel pixel spans s·g(0) sampled units, so a rendered pixel must be
+// (docs/distortion.md): near the centre a panel pixel spans s·g(0) sampled units, so a rendered pixel must be
 // that small; the image must reach every point the eye's viewport samples, the farthest along each axis found on
 // the viewport's border (the warp is monotonic in r). Green channel. Larger than the panel half for barrel warps.
 vrg::Extent render_size_for_distortion(const DisplayProfile& p, const LensWarp& w, Eye eye);

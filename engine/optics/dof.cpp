@@ -5,7 +5,7 @@
 
 namespace vrg::optics {
 namespace {
-// 1/z with every distance that is not a positive finite number read as infinitely far (REFERENCE.md section 6:
+// 1/z with every distance that is not a positive finite number read as infinitely far (docs/dof.md:
 // NaN or Inf in an input depth is treated as far).
 double inverse_distance(double z) { return std::isfinite(z) && z > 0 ? 1.0 / z : 0.0; }
 }  // namespace

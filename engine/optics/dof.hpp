@@ -1,4 +1,4 @@
-// Depth of field (REFERENCE.md section 6): the circle of confusion of a point at distance z for a pupil of diameter A
+// Depth of field (docs/dof.md): the circle of confusion of a point at distance z for a pupil of diameter A
 // focused at d_f, and the distances it is measured in. Linear depth from a depth buffer is view_from_depth
 // (optics/depth.hpp, the closed forms; never an inverse matrix).
 #pragma once
@@ -7,7 +7,7 @@
 
 namespace vrg::optics {
 
-// Diameter on the focal plane of the blur disc of a point at distance z: c = A·|z − d_f|/z mm (EE267, section 6).
+// Diameter on the focal plane of the blur disc of a point at distance z: c = A·|z − d_f|/z mm (EE267, docs/dof.md).
 // z infinite (or non-finite, or <= 0: treated as infinitely far) gives the limit c = A; an infinite d_f gives
 // infinity (the focal plane itself is at infinity: use the angular form below).
 double coc_diameter_mm(double pupil_mm, double focus_mm, double z_mm);

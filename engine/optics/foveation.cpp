@@ -69,7 +69,7 @@ void validate_options(const PlanOptions& o) {
   if (f[0] != 1) fail("the first sampling factor (the fovea) must be 1, got " + number(f[0]));
 }
 
-// Section 2, Guenter: layer i < n ends where the next layer becomes invisible, e(s_{i+1}).
+// Guenter (docs/foveation.md): layer i < n ends where the next layer becomes invisible, e(s_{i+1}).
 std::vector<LayerSpec> guenter_layers(const std::vector<double>& s, const AcuityModel& a, double w_star) {
   std::vector<LayerSpec> out;
   for (size_t i = 0; i < s.size(); ++i) {
@@ -85,10 +85,10 @@ double farthest_corner_deg(const FoveationGeometry& g) {
   const double dy = std::max(std::abs(g.gaze_y_px), std::abs(double(g.display_px.height) - g.gaze_y_px));
   const double r_px = std::hypot(dx, dy);
   if (!g.exact_eccentricity) return r_px * pixel_visual_angle_deg(g.pixel_pitch_mm, g.viewer_distance_mm);
-  return eccentricity_deg(r_px * g.pixel_pitch_mm, 0.0, g.viewer_distance_mm);  // section 1, exact
+  return eccentricity_deg(r_px * g.pixel_pitch_mm, 0.0, g.viewer_distance_mm);  // docs/optics.md, exact
 }
 
-// Section 2, lecture 4: e_i = (i/n)·E; a layer resolves ω at its inner edge; blur = d·tan(ω/2)/p.
+// Lecture 4 (docs/foveation.md): e_i = (i/n)·E; a layer resolves ω at its inner edge; blur = d·tan(ω/2)/p.
 std::vector<LayerSpec> fixed_split_layers(const FoveationGeometry& g, const AcuityModel& a, int n, double w_star) {
   const double big_e = farthest_corner_deg(g);
   std::vector<LayerSpec> out;
@@ -129,11 +129,11 @@ void assemble(const FoveationGeometry& g, const std::vector<LayerSpec>& specs, F
 }  // namespace
 
 double mar_deg(const AcuityModel& a, double eccentricity_deg) {
-  return a.m * eccentricity_deg + a.w0_deg;  // section 2: ω(e) = m·e + ω0
+  return a.m * eccentricity_deg + a.w0_deg;  // docs/foveation.md: ω(e) = m·e + ω0
 }
 
 double layer_eccentricity_deg(const AcuityModel& a, double display_mar_deg, double sampling_factor) {
-  // Section 2: e(s) = (s·ω* − ω0)/m, clamped at 0. A layer finer than the foveal MAR is invisible everywhere (0);
+  // docs/foveation.md: e(s) = (s·ω* − ω0)/m, clamped at 0. A layer finer than the foveal MAR is invisible everywhere (0);
   // with no fall-off (m <= 0) a coarser one is visible everywhere (∞), the m → 0+ limit.
   const double excess = sampling_factor * display_mar_deg - a.w0_deg;
   if (!(excess > 0)) return 0.0;
@@ -142,7 +142,7 @@ double layer_eccentricity_deg(const AcuityModel& a, double display_mar_deg, doub
 }
 
 FoveationGeometry foveation_geometry(const DisplayProfile& p, double gaze_x_px, double gaze_y_px) {
-  const PixelView v = pixel_view(p);  // the magnified pixel for a headset (section 4)
+  const PixelView v = pixel_view(p);  // the magnified pixel for a headset (docs/stereo.md)
   FoveationGeometry g;
   g.display_px = eye_resolution(p);
   g.pixel_pitch_mm = v.pitch_mm;
@@ -157,7 +157,7 @@ double square_half_size_px(const FoveationGeometry& g, double eccentricity_deg) 
   if (!g.exact_eccentricity)  // EE267's small-angle form: e ≈ r_px·VA
     return eccentricity_deg / pixel_visual_angle_deg(g.pixel_pitch_mm, g.viewer_distance_mm);
   if (eccentricity_deg >= 90.0) return infinity;  // beyond the screen plane: every point qualifies
-  // Section 1 inverted: e = atan(r·p/d) for the eye on the normal through the gaze point, so r = d·tan(e)/p.
+  // docs/optics.md, inverted: e = atan(r·p/d) for the eye on the normal through the gaze point, so r = d·tan(e)/p.
   return g.viewer_distance_mm * std::tan(radians(eccentricity_deg)) / g.pixel_pitch_mm;
 }
 
@@ -191,7 +191,7 @@ FoveationPlan plan_foveation(const FoveationGeometry& g, const AcuityModel& a, c
   detail::validate_geometry(g, a);
   validate_options(o);
   FoveationPlan plan;
-  plan.display_mar_deg = display_mar_deg(g.pixel_pitch_mm, g.viewer_distance_mm);  // ω* = 2·VA (section 2)
+  plan.display_mar_deg = display_mar_deg(g.pixel_pitch_mm, g.viewer_distance_mm);  // ω* = 2·VA (docs/foveation.md)
   plan.display_pixels = g.display_px.pixels();
   std::vector<LayerSpec> specs;
   if (o.scheme == LayerScheme::fixed_split) {
@@ -202,7 +202,7 @@ FoveationPlan plan_foveation(const FoveationGeometry& g, const AcuityModel& a, c
     specs = guenter_layers(s, a, plan.display_mar_deg);
   }
   assemble(g, specs, plan);
-  plan.savings = double(plan.display_pixels) / double(plan.rendered_pixels);  // section 2; the outer layer has >= 1
+  plan.savings = double(plan.display_pixels) / double(plan.rendered_pixels);  // docs/foveation.md; the outer layer has >= 1
   return plan;
 }
 

@@ -1,14 +1,14 @@
-// Foveated rendering plans: how many layers, where each ends, and at what resolution each renders (REFERENCE.md
-// sections 1 and 2). Pure math, no Vulkan; the foveation pass renders, upsamples and blends what this plans.
+// Foveated rendering plans: how many layers, where each ends, and at what resolution each renders (docs/optics.md
+// and docs/foveation.md). Pure math, no Vulkan; the foveation pass renders, upsamples and blends what this plans.
 //
 // Rules:
-// - Acuity (section 2): MAR ω(e) = m·e + ω0 (degrees per cycle, e in degrees). The display resolves at best
+// - Acuity (docs/foveation.md): MAR ω(e) = m·e + ω0 (degrees per cycle, e in degrees). The display resolves at best
 //   ω* = display_mar_deg(pitch, distance) = 2·VA. A layer sampled s times more coarsely resolves s·ω*, invisible
 //   beyond e(s) = (s·ω* − ω0)/m, clamped at 0. When s·ω* <= ω0 the layer is invisible everywhere: e = 0 whatever m.
 //   Otherwise m <= 0 (acuity that does not fall off) gives +infinity, the limit m → 0+, without dividing by zero.
-// - Guenter (section 2): factors 1 = s_1 < s_2 < ... < s_n. Layer i < n covers e <= e(s_{i+1}) with a square around
+// - Guenter (docs/foveation.md): factors 1 = s_1 < s_2 < ... < s_n. Layer i < n covers e <= e(s_{i+1}) with a square around
 //   the gaze point; the outermost layer covers the whole display at density 1/s_n. mar_deg = s_i·ω*, no blur.
-// - Lecture 4's fixed split (section 2), n layers: boundaries e_i = (i/n)·E, i = 1..n−1, where E is the eccentricity
+// - Lecture 4's fixed split (docs/foveation.md), n layers: boundaries e_i = (i/n)·E, i = 1..n−1, where E is the eccentricity
 //   of the display corner farthest from the gaze point (our choice for the lecture's "fov/2": it adapts to any gaze
 //   and the outermost boundary always lies inside the display). Layer i spans [e_{i−1}, e_i] (e_0 = 0, e_n = ∞) and
 //   must resolve the MAR at its inner edge: mar_deg = ω_i = ω(e_{i−1}) in degrees (the fovea: ω0). Its factor is
@@ -16,7 +16,7 @@
 //   half a cycle of the finest detail the layer must keep, in display pixels. Layers overlap (each inner square is
 //   also inside the outer layers), so savings may fall below 1 when the factors clamp at 1.
 // - Square half-size for an eccentricity e: exact r_px = d·tan(e)/p (eye on the screen normal through the gaze point,
-//   section 1; e >= 90° gives ∞); small-angle r_px = e/VA (EE267). The square is [gaze − r, gaze + r] in x and y,
+//   docs/optics.md; e >= 90° gives ∞); small-angle r_px = e/VA (EE267). The square is [gaze − r, gaze + r] in x and y,
 //   rounded outward to whole pixels (edges within 1e-9 px of an integer snap to it, so rounding noise adds no pixel),
 //   then clipped to the display. A region less than one pixel across (r < 0.5 px) holds no pixel of detail and is
 //   empty; so is a square clipped away by a gaze off the display. Sizes are never negative.
@@ -83,7 +83,7 @@ struct LayerPlan {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // its square in display pixels after clipping: [x0, x1) x [y0, y1)
   Extent render_px{};                  // ceil((x1-x0)/s), ceil((y1-y0)/s)
   double mar_deg = 0;                  // the MAR this layer must resolve: guenter s_i·ω*, fixed_split ω(e_{i−1})
-  double blur_radius_px = 0;           // fixed_split: d·tan(ω_i/2)/p (lecture 4, section 2); 0 for guenter
+  double blur_radius_px = 0;           // fixed_split: d·tan(ω_i/2)/p (lecture 4, docs/foveation.md); 0 for guenter
   bool empty() const { return x1 <= x0 || y1 <= y0; }
 };
 
@@ -91,7 +91,7 @@ struct FoveationPlan {
   std::vector<LayerPlan> layers;  // inner first, outermost last; only the layers that are needed
   uint64_t display_pixels = 0;
   uint64_t rendered_pixels = 0;  // Σ render_px over the layers
-  double savings = 1;            // display_pixels / rendered_pixels (section 2, "pixel savings")
+  double savings = 1;            // display_pixels / rendered_pixels (docs/foveation.md, "pixel savings")
   double display_mar_deg = 0;    // ω* = 2·VA
 };
 

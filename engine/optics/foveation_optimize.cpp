@@ -1,5 +1,5 @@
-// Guenter's sampling factors chosen to minimise the rendered pixel count (REFERENCE.md section 2: "the sampling
-// factors may be chosen to minimise the total pixel cost").
+// Guenter's sampling factors chosen to minimise the rendered pixel count (docs/foveation.md: "the
+// factors may be chosen to minimise the total pixel count").
 //
 // The cost is a chain: layer i renders the square bounded by e(s_{i+1}) at 1/s_i, so its pixels depend only on
 // (s_i, s_{i+1}); the outer layer's depend only on s_n. A backward dynamic programme over a fixed grid therefore finds
@@ -39,7 +39,7 @@ std::vector<double> optimal_sampling_factors(const FoveationGeometry& g, const A
     throw InputError("foveation: layers must be 1 to 4, got " + std::to_string(layers));
   if (layers == 1) return {1.0};
 
-  const double w_star = display_mar_deg(g.pixel_pitch_mm, g.viewer_distance_mm);  // section 2: ω* = 2·VA
+  const double w_star = display_mar_deg(g.pixel_pitch_mm, g.viewer_distance_mm);  // docs/foveation.md: ω* = 2·VA
   const int count = grid_steps + 1;
   const size_t n_grid = size_t(count);
   std::vector<Boundary> bound(n_grid);

@@ -15,7 +15,7 @@ Magnifier thin_lens_magnifier(double focal_length_mm, double lens_to_panel_mm, d
     throw InputError("lens_to_panel_mm (" + short_number(dp) + ") must be a positive length");
   if (!(std::isfinite(eye_relief_mm) && eye_relief_mm >= 0))
     throw InputError("eye_relief_mm (" + short_number(eye_relief_mm) + ") must not be negative");
-  // REFERENCE.md section 4: d' -> f sends d and M to infinity, and d' > f forms a real (inverted) image instead of a
+  // docs/stereo.md: d' -> f sends d and M to infinity, and d' > f forms a real (inverted) image instead of a
   // magnified virtual one. Tested on f - d' itself, the divisor, so no d' that rounds to f slips through.
   const double gap = f - dp;
   if (!(gap > 0))
@@ -23,7 +23,7 @@ Magnifier thin_lens_magnifier(double focal_length_mm, double lens_to_panel_mm, d
                      short_number(f, 12) + "): " +
                      (gap == 0 ? "the virtual image would be at infinity"
                                : "the lens would form a real image, not a magnified virtual one"));
-  // Section 4, Gaussian thin lens 1/d + 1/d' = 1/f with a virtual image: d = f·d'/(f - d'), M = f/(f - d').
+  // docs/stereo.md, Gaussian thin lens 1/d + 1/d' = 1/f with a virtual image: d = f·d'/(f - d'), M = f/(f - d').
   const double d = f * dp / gap, m = f / gap;
   if (!std::isfinite(d) || !std::isfinite(m))
     throw InputError("lens_to_panel_mm (" + short_number(dp) + ") is too close to focal_length_mm (" +

@@ -1,4 +1,4 @@
-// HMD image formation: the thin-lens magnifier (REFERENCE.md section 4).
+// HMD image formation: the thin-lens magnifier (docs/stereo.md).
 #pragma once
 
 namespace vrg::optics {

@@ -1,5 +1,5 @@
 // Display and headset profiles (configs/displays/*.yaml, configs/headsets/*.yaml): the physical facts every optics
-// formula starts from. Loading collects every problem at FILE:LINE:COL naming the field (DESIGN.md, errors).
+// formula starts from. Loading collects every problem at FILE:LINE:COL naming the field (docs/design.md, the graph file).
 #pragma once
 
 #include <array>
@@ -16,7 +16,7 @@ namespace vrg::optics {
 
 enum class DisplayKind { desktop, headset };
 
-// Lens distortion as written in a headset profile (REFERENCE.md section 5); evaluated by a later module.
+// Lens distortion as written in a headset profile (docs/distortion.md); evaluated by a later module.
 struct DistortionSpec {
   std::string model = "none";             // polynomial | panotools | none
   std::vector<double> coefficients;       // polynomial: k1, k2, ...; panotools: a, b, c, d

@@ -1,5 +1,5 @@
 // `--set display.KEY=VALUE`: written into the profile's YAML before validation, so overrides and files share one
-// set of checks (DESIGN.md, command-line contract).
+// set of checks (docs/design.md, command-line contract).
 #include "core/spelling.hpp"
 #include "core/text.hpp"
 #include "optics/profile_detail.hpp"

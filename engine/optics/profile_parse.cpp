@@ -179,7 +179,7 @@ void read_distortion(const YAML::Node& n, const std::string& file, const Overrid
   check_keys(n, detail::distortion_keys(), file, "'distortion'", diag);
   Fields f(n, file, where, "distortion.", diag);
   const std::vector<std::string> models{"polynomial", "panotools", "none"};
-  if (!f.has("model")) return f.missing("model", "polynomial, panotools or none (REFERENCE.md section 5)");
+  if (!f.has("model")) return f.missing("model", "polynomial, panotools or none (docs/distortion.md)");
   auto model = f.at<std::string>(f.loc("model"), [&](Diagnostics& d) {
     return as_string(f.node("model"), file, "distortion.model", d);
   });
@@ -188,7 +188,7 @@ void read_distortion(const YAML::Node& n, const std::string& file, const Overrid
     return f.error(f.loc("model"), "unknown distortion model '" + *model + "'" + did_you_mean(*model, models) +
                                        "; models: polynomial, panotools, none");
   out.model = *model;
-  // Panotools is g(r) = a·r³ + b·r² + c·r + d: exactly four; the polynomial takes k1, k2, ... (section 5).
+  // Panotools is g(r) = a·r³ + b·r² + c·r + d: exactly four; the polynomial takes k1, k2, ... (docs/distortion.md).
   const size_t count = *model == "panotools" ? 4 : 0;
   if (f.has("coefficients")) {
     auto any = [](double, const SourceLoc&) { return true; };
@@ -209,7 +209,7 @@ void read_headset(Fields& f, DisplayProfile& p, const std::string& file, const O
     p.width_mm = (*s)[0];
     p.height_mm = (*s)[1];
   }
-  auto focal = f.length("focal_length_mm", "the lens focal length f, mm (REFERENCE.md section 4)");
+  auto focal = f.length("focal_length_mm", "the lens focal length f, mm (docs/stereo.md)");
   auto gap = f.length("lens_to_panel_mm", "the lens-to-panel distance d', mm (less than the focal length)");
   auto relief = f.length("eye_relief_mm", "the eye-to-lens distance e_r, mm", true);
   p.focal_length_mm = focal.value_or(0);
@@ -221,7 +221,7 @@ void read_headset(Fields& f, DisplayProfile& p, const std::string& file, const O
       for (const Diagnostic& d : e.diagnostics().all()) f.error(f.loc("lens_to_panel_mm"), d.message);
     }
   p.lens_separation_mm = f.has("lens_separation_mm") ? f.length("lens_separation_mm", nullptr, true).value_or(0)
-                                                     : p.ipd_mm;  // lenses IPD apart unless stated (section 4)
+                                                     : p.ipd_mm;  // lenses IPD apart unless stated (docs/stereo.md)
   p.lens_diameter_mm = f.length("lens_diameter_mm").value_or(0);
   if (f.has("distortion")) read_distortion(f.node("distortion"), file, where, f, p.distortion, diag);
 }
@@ -241,7 +241,7 @@ void check_widths(Fields& f, const DisplayProfile& p) {
 
 }  // namespace
 
-// Coefficients that fold the image are an error (REFERENCE.md section 5): the warp must be monotonic over every
+// Coefficients that fold the image are an error (docs/distortion.md): the warp must be monotonic over every
 // radius the eye sees, d(r·g(r))/dr > 0 out to the farthest corner of its viewport.
 void check_fold(Fields& f, const DisplayProfile& p) {
   if (p.kind != DisplayKind::headset || p.distortion.model == "none") return;

@@ -9,7 +9,7 @@ namespace vrg::optics {
 namespace {
 
 // Clip depth is z_c = A·z_view + B over w = -z_view = z; with z_view = -z that is d = -A + B/z. Matching the closed
-// forms of REFERENCE.md section 6 term by term gives A and B per mode.
+// forms of docs/depth.md term by term gives A and B per mode.
 struct DepthRow {
   double a, b;
 };
@@ -35,7 +35,7 @@ glm::dmat4 vulkan_projection(const Frustum& fr, double far_mm, DepthMode mode) {
     throw InputError("the frustum is empty: left < right and bottom < top are required");
   const double w = fr.right - fr.left, h = fr.top - fr.bottom;
   const DepthRow dr = depth_row(n, f, mode);
-  // REFERENCE.md section 3: the off-axis perspective matrix from l, r, b, t, n, built for Vulkan directly: the y row
+  // docs/stereo.md: the off-axis perspective matrix from l, r, b, t, n, built for Vulkan directly: the y row
   // is negated (Vulkan's NDC y points down) and the depth row maps to [0, 1]. GLM is column-major: m[col][row].
   glm::dmat4 m(0.0);
   m[0][0] = 2 * n / w;

@@ -1,4 +1,4 @@
-// Vulkan projection matrices built directly (REFERENCE.md sections 3 and 6).
+// Vulkan projection matrices built directly (docs/stereo.md, docs/depth.md).
 #pragma once
 
 #include <glm/glm.hpp>

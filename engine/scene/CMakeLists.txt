@@ -1,4 +1,4 @@
-# The demo scene: teapot tessellation, presets and the `scene:` reader (REFERENCE.md §8).
+# The demo scene: teapot tessellation, presets and the `scene:` reader (docs/shading.md).
 find_package(glm CONFIG REQUIRED)
 
 # The patch data is embedded as a raw string literal so the binary needs no data files at run time. file(READ)

@@ -1,4 +1,4 @@
-// Bicubic Bezier patches: evaluation, analytic partial derivatives and the surface normal (REFERENCE.md §8: the
+// Bicubic Bezier patches: evaluation, analytic partial derivatives and the surface normal (docs/shading.md: the
 // Utah teapot is 32 such patches). Double precision, so the tessellation's error is the float storage only.
 #pragma once
 

@@ -1,4 +1,4 @@
-// An indexed triangle mesh in millimetres, as the scene renderer uploads it (REFERENCE.md §8).
+// An indexed triangle mesh in millimetres, as the scene renderer uploads it (docs/shading.md).
 #pragma once
 
 #include <cstddef>

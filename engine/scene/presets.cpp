@@ -1,4 +1,4 @@
-// Built-in scenes (REFERENCE.md §8).
+// Built-in scenes (docs/shading.md).
 #include <functional>
 #include <utility>
 
@@ -8,7 +8,7 @@
 namespace vrg::scene {
 namespace {
 
-// EE267's teapot material (REFERENCE.md §8): ambient 0.3, diffuse 1, specular 1, shininess 120. The ambient and
+// EE267's teapot material (docs/shading.md): ambient 0.3, diffuse 1, specular 1, shininess 120. The ambient and
 // diffuse coefficients scale a base color (white specular): with a white light, a white teapot would reach 1.3
 // where it faces the light and clip to flat white in an 8-bit preview; base colors of at most 0.7 keep the lit
 // side below 1 and tell the four teapots apart.
@@ -23,7 +23,7 @@ Object teapot_at(const glm::dvec3& position_mm, const glm::dvec3& base_color) {
   return o;
 }
 
-// EE267's demo scene, numbers from REFERENCE.md §8.
+// EE267's demo scene, numbers from docs/shading.md.
 Scene ee267() {
   Scene s;
   s.preset = "ee267";

@@ -1,4 +1,4 @@
-// The graph's `scene:` mapping (REFERENCE.md §8 for what a preset holds). Table-driven: one entry per key, so a
+// The graph's `scene:` mapping (docs/shading.md for what a preset holds). Table-driven: one entry per key, so a
 // key is either known everywhere or nowhere, and every problem is reported before giving up.
 #include <algorithm>
 #include <functional>

@@ -1,4 +1,4 @@
-// The scene the renderer draws: teapots, point lights, a camera and the shading model (REFERENCE.md §8). Units mm.
+// The scene the renderer draws: teapots, point lights, a camera and the shading model (docs/shading.md). Units mm.
 #pragma once
 
 #include <optional>
@@ -13,7 +13,7 @@
 namespace vrg::scene {
 
 // Phong: normals interpolated, Blinn-Phong per fragment; Gouraud: per vertex, colors interpolated; flat: one
-// normal per triangle (REFERENCE.md §8).
+// normal per triangle (docs/shading.md).
 enum class Shading { phong, gouraud, flat };
 
 // Blinn-Phong coefficients per color channel: I = k_e + k_a·I_a + Σ att·(k_d·max(0, N·L) + k_s·max(0, N·H)^s)·I_l.
@@ -44,7 +44,7 @@ struct Object {
   Material material;
 };
 
-// The head's pose before stereo offsets (REFERENCE.md §3 adds ±IPD/2); the field of view comes from the display.
+// The head's pose before stereo offsets (docs/stereo.md adds ±IPD/2); the field of view comes from the display.
 struct Camera {
   glm::dvec3 eye, target, up{0, 1, 0};
   double near_mm, far_mm;
@@ -67,7 +67,7 @@ struct Scene {
   double backdrop_z_mm = -300;  // where `backdrop: true` puts the backdrop (behind the preset's objects)
 };
 
-// ee267: EE267's demo scene with the numbers of REFERENCE.md §8. single: one teapot filling a 16:9 view of 30°
+// ee267: EE267's demo scene with the numbers of docs/shading.md. single: one teapot filling a 16:9 view of 30°
 // vertical field (see presets.cpp for the numbers).
 Scene make_preset(const std::string& name);  // throws vrg::InputError for an unknown name
 std::vector<std::string> preset_names();

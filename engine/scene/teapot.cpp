@@ -1,4 +1,4 @@
-// Tessellation of the teapot patches (REFERENCE.md §8).
+// Tessellation of the teapot patches (docs/shading.md).
 #include "scene/teapot.hpp"
 
 #include <stdexcept>

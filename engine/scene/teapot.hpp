@@ -1,4 +1,4 @@
-// The Utah teapot (Newell, 1975): 32 bicubic Bezier patches, tessellated with exact normals (REFERENCE.md §8).
+// The Utah teapot (Newell, 1975): 32 bicubic Bezier patches, tessellated with exact normals (docs/shading.md).
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// `anaglyph`: merges a left and a right eye image into one red-cyan image (REFERENCE.md section 7), in linear RGB,
+// `anaglyph`: merges a left and a right eye image into one red-cyan image (docs/anaglyph.md), in linear RGB,
 // clamped to [0, 1]. The matrices are engine/optics's; this pass only moves them into push constants.
 #include <memory>
 #include <optional>

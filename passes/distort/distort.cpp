@@ -1,4 +1,4 @@
-// `distort`: the headset panel image (REFERENCE.md section 5). Both eyes side by side, each pre-warped with the
+// `distort`: the headset panel image (docs/distortion.md). Both eyes side by side, each pre-warped with the
 // barrel distortion that cancels its lens, per color channel for lateral chromatic aberration, black outside the
 // rendered field. The model and its coefficients come from the display profile (`--set display.distortion.*`
 // overrides them); the formulas are engine/optics/distortion's. Three evaluations: `analytic` (the model per pixel

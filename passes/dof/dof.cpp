@@ -1,4 +1,4 @@
-// `dof`: gather depth of field (REFERENCE.md section 6). Tile classification first: one full-resolution pass reads
+// `dof`: gather depth of field (docs/dof.md). Tile classification first: one full-resolution pass reads
 // depth, writes each pixel's distance and the largest circle of confusion per tile column, and copies the sharp
 // color through; a reduction gives the largest per 16x16 tile, and a 3x3 dilation of it lists the tiles whose
 // neighbourhood blurs. The gather is dispatched indirectly over that list only, one workgroup per tile, so a scene

@@ -1,4 +1,4 @@
-// `foveate`: foveation as a post-process (EE267 style, REFERENCE.md section 2). The layers of the same plan as
+// `foveate`: foveation as a post-process (EE267 style, docs/foveation.md). The layers of the same plan as
 // foveated_raster are made from the finished image instead of rendered: for each peripheral layer, its square of
 // the source is box-downsampled to the layer's resolution and blurred there; then the layers are composited like
 // foveated_raster's, outermost first, and the fovea is copied from the source exactly. Work follows need: each

@@ -1,4 +1,4 @@
-// `foveated_raster`: real per-layer downsampled rendering (Guenter et al. 2012, REFERENCE.md section 2). Each layer
+// `foveated_raster`: real per-layer downsampled rendering (Guenter et al. 2012, docs/foveation.md). Each layer
 // of the foveation plan is drawn as its own raster step, at its own resolution, through the off-axis sub-frustum of
 // its square, drawing only the objects inside that sub-frustum; one compute step then composites the layers into a
 // full-resolution image (upsample, blend across each boundary). The fovea (factor 1) sees exactly the rays of a

@@ -1,5 +1,5 @@
-// The camera of one eye for a raster pass: the scene's viewer, the display profile's frustum (REFERENCE.md
-// sections 3 and 4), and the Vulkan projection of the chosen depth mapping. Shared by the pass and its tests.
+// The camera of one eye for a raster pass: the scene's viewer, the display profile's frustum (docs/stereo.md,
+// desktop and headset), and the Vulkan projection of the chosen depth mapping. Shared by the pass and its tests.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -32,7 +32,7 @@ bool sphere_in_frustum(const EyeCamera& cam, const glm::dvec3& centre, double ra
 
 // The camera of a sub-rectangle [x0, x1) x [y0, y1) of a `display`-sized image seen through `full`: the same eye,
 // an off-axis sub-frustum, so each pixel of a render of the rectangle at its own size has the ray of that display
-// pixel (a foveation layer, REFERENCE.md section 2).
+// pixel (a foveation layer, docs/foveation.md).
 // The rectangle may reach outside the display (a render target that widens the field for lens distortion).
 EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, double x0, double y0, double x1, double y1);
 

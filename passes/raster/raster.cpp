@@ -1,5 +1,5 @@
 // `raster`: draws the scene (the lit Utah teapots) for one eye with the display profile's off-axis camera.
-// Blinn-Phong with phong, gouraud or flat shading (REFERENCE.md section 8); reversed-Z by default. Outputs color
+// Blinn-Phong with phong, gouraud or flat shading (docs/shading.md); reversed-Z by default. Outputs color
 // (rgba16f), depth (d32) and, when connected, view_depth (r32f linear axial view depth in mm). Objects whose
 // bounding sphere lies outside the eye's frustum are not drawn. Per-frame uniforms live in a uniform buffer
 // (push constants stop at 128 B on lavapipe) and carry the deterministic spin of each object.

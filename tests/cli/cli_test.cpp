@@ -1,4 +1,4 @@
-// vrgraph end to end: exit statuses, messages, outputs on disk (DESIGN.md, command-line contract).
+// vrgraph end to end: exit statuses, messages, outputs on disk (docs/design.md, command-line contract).
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
@@ -204,7 +204,7 @@ TEST_CASE("optics prints what a headset profile implies and reports bad profiles
   const Result r = vrgraph("optics rift_cv1 --json");
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
-  // Thin lens (REFERENCE.md section 4): f = 40, d' = 38: M = f/(f - d') = 20, d = f·d'/(f - d') = 760 mm.
+  // Thin lens (docs/stereo.md): f = 40, d' = 38: M = f/(f - d') = 20, d = f·d'/(f - d') = 760 mm.
   CHECK(j.dump().find("760") != std::string::npos);
   CHECK(j["eye_resolution"][0] == 1080);
   CHECK(j["eyes"]["left"]["center_uv"][1].get<double>() == 0.5);

@@ -1,4 +1,4 @@
-// The anaglyph pass against REFERENCE.md section 7, with the matrices written out again here from the reference
+// The anaglyph pass against docs/anaglyph.md, with the matrices written out again here from that page's
 // text (so a typo in engine/optics would fail), on random linear inputs.
 #include <catch2/catch.hpp>
 

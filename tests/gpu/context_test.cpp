@@ -44,7 +44,7 @@ std::string input_error_message(const std::vector<DeviceCandidate>& devices, std
   return {};
 }
 
-// Tests pin lavapipe (PLATFORM.md); the environment may already say so.
+// Tests pin lavapipe (docs/platform.md); the environment may already say so.
 ContextOptions lavapipe_options() {
   const char* icd = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json";
   if (std::filesystem::exists(icd)) setenv("VK_ICD_FILENAMES", icd, 0);
@@ -341,7 +341,7 @@ TEST_CASE("validation without the validation layer is a runtime failure that say
 }
 
 TEST_CASE("a Vulkan driver without devices is a runtime failure that says what to install", "[gpu][context]") {
-  // Mesa's Intel ICD loads everywhere but has no device on a machine without Intel graphics (PLATFORM.md).
+  // Mesa's Intel ICD loads everywhere but has no device on a machine without Intel graphics (docs/platform.md).
   const char* intel = "/usr/share/vulkan/icd.d/intel_icd.x86_64.json";
   if (!std::filesystem::exists(intel)) return;
   ContextOptions options = lavapipe_options();

@@ -1,4 +1,4 @@
-// The dof pass against REFERENCE.md section 6 and a CPU disc blur, on lavapipe with validation.
+// The dof pass against docs/dof.md and a CPU disc blur, on lavapipe with validation.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // The raster pass against a CPU rasterization of the same tessellated mesh (tests/support/cpu_raster.hpp) and a
-// CPU evaluation of the Blinn-Phong formula (REFERENCE.md section 8), on lavapipe with validation.
+// CPU evaluation of the Blinn-Phong formula (docs/shading.md), on lavapipe with validation.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -45,7 +45,7 @@ Reference reference(const std::string& preset, optics::Eye eye, size_t object) {
   return r;
 }
 
-// Blinn-Phong straight from REFERENCE.md section 8, two-sided like the shader.
+// Blinn-Phong straight from docs/shading.md, two-sided like the shader.
 glm::dvec3 blinn_phong(const scene::Scene& s, const scene::Material& m, const glm::dvec3& eye, const glm::dvec3& p,
                        glm::dvec3 n) {
   const glm::dvec3 v = glm::normalize(eye - p);

@@ -1,6 +1,6 @@
 // A CPU reference rasterizer for tests, independent of the GPU code: Vulkan's conventions written out once in
 // double precision, so a rendered image can be compared pixel by pixel with what the rules say it should be.
-//   Clip space (REFERENCE.md §3): x right, y down, depth z/w in [0, 1]. Viewport: x_fb = (x_ndc + 1)·width/2,
+//   Clip space (docs/stereo.md): x right, y down, depth z/w in [0, 1]. Viewport: x_fb = (x_ndc + 1)·width/2,
 //   y_fb = (y_ndc + 1)·height/2, so NDC (−1, −1) is the top-left corner; pixel (x, y) samples (x + 0.5, y + 0.5).
 //   Coverage: the top-left rule of the Vulkan specification (a sample exactly on an edge belongs to the triangle
 //   only if that edge is a top edge, horizontal with the triangle below it, or a left edge), so two triangles

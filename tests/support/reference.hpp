@@ -1,4 +1,4 @@
-// CPU reference implementations for tests, in double precision, straight from the formulas (DESIGN.md, quality bar).
+// CPU reference implementations for tests, in double precision, straight from the formulas (docs/design.md, quality bar).
 #pragma once
 
 #include <algorithm>

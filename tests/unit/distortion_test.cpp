@@ -1,4 +1,4 @@
-// Lens distortion (REFERENCE.md section 5): the warp, its slope, inverse, fold check and fitted inverse against
+// Lens distortion (docs/distortion.md): the warp, its slope, inverse, fold check and fitted inverse against
 // hand-computed values of the published Cardboard v1 and Rift DK1 coefficients and the shipped headset profiles.
 #include <catch2/catch.hpp>
 
@@ -47,12 +47,12 @@ TEST_CASE("Rift DK1 panotools g(r) matches hand values") {
   CHECK(warp_factor(kDk1, 0) == Approx(0.599).epsilon(1e-15));  // d
   // a/8 + b/4 + c/2 + d = 0.125375 - 0.25125 + 0.2015 + 0.599
   CHECK(warp_factor(kDk1, 0.5) == Approx(0.674625).epsilon(1e-14));
-  CHECK(warp_factor(kDk1, 1) == Approx(1.0).epsilon(1e-14));  // a + b + c + d = 1 (section 5)
+  CHECK(warp_factor(kDk1, 1) == Approx(1.0).epsilon(1e-14));  // a + b + c + d = 1 (docs/distortion.md)
 }
 
 TEST_CASE("chromatic aberration scales each channel's radius") {
   const LensWarp dk1 = lens_warp(profile("rift_dk1"));
-  // Section 5: DK1 (s_R, s_G, s_B) = (0.985, 1.0, 1.015); at r = 1, r·g(r) = 1.
+  // docs/distortion.md: DK1 (s_R, s_G, s_B) = (0.985, 1.0, 1.015); at r = 1, r·g(r) = 1.
   CHECK(warped_radius(dk1, 1, 0) == Approx(0.985).epsilon(1e-14));
   CHECK(warped_radius(dk1, 1, 1) == Approx(1.0).epsilon(1e-14));
   CHECK(warped_radius(dk1, 1, 2) == Approx(1.015).epsilon(1e-14));
@@ -172,7 +172,7 @@ TEST_CASE("fitted inverse polynomial approximates the exact inverse") {
   // 6 terms 0.0009 = 0.04 mm, under a pixel and under 1e-3 of the range. The DK1 inverse has a branch point where
   // d(r g)/dr = 0 at r = -0.29, i.e. r_s = -0.11, just outside [0, r_s_max], so polynomials converge slowly: over
   // the corner range 4 terms leave 0.033 (1.4 mm, 12 px) and 8 terms still 0.011; to r = 1, 6 terms leave 4.5e-4.
-  // A pixel-exact inverse takes unwarp_radius or a mesh (section 5), not this fit.
+  // A pixel-exact inverse takes unwarp_radius or a mesh (docs/distortion.md), not this fit.
   const std::vector<Case> cases{{"cardboard_v1", 4, true, 0.0075},
                                 {"cardboard_v1", 6, true, 1.0e-3},
                                 {"rift_dk1", 4, true, 0.04},

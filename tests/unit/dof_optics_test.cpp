@@ -1,4 +1,4 @@
-// Depth-of-field optics against REFERENCE.md section 6 and hand-computed values.
+// Depth-of-field optics against docs/dof.md, docs/depth.md and hand-computed values.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -43,7 +43,7 @@ TEST_CASE("linear depth from each mapping at near 1 mm and far 1e9 mm matches th
     CHECK(view_from_depth(depth_from_view(z, n, f, DepthMode::reversed), n, f, DepthMode::reversed) == Approx(z).epsilon(1e-12));
     CHECK(view_from_depth(depth_from_view(z, n, f, DepthMode::reversed_infinite), n, f, DepthMode::reversed_infinite) ==
           Approx(z).epsilon(1e-12));
-    // Reversed-Z through float32 stays near 1e-7 relative (REFERENCE.md section 6).
+    // Reversed-Z through float32 stays near 1e-7 relative (docs/depth.md).
     const float d = float(depth_from_view(z, n, f, DepthMode::reversed));
     CHECK(std::fabs(view_from_depth(d, n, f, DepthMode::reversed) - z) / z < 1e-6);
   }

@@ -1,4 +1,4 @@
-// Foveation plans (REFERENCE.md sections 1 and 2): acuity model, layer bounds, squares and render sizes against closed
+// Foveation plans (docs/foveation.md): acuity model, layer bounds, squares and render sizes against closed
 // forms and numbers computed by hand (square edges were checked to lie far from pixel boundaries).
 #include <catch2/catch.hpp>
 
@@ -17,7 +17,7 @@ using namespace vrg::optics;
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-constexpr double guenter_pitch = 510.0 / 1920.0;  // section 2: 1920x1080 panel 51 cm wide, seen from 59 cm
+constexpr double guenter_pitch = 510.0 / 1920.0;  // docs/foveation.md: 1920x1080 panel 51 cm wide, seen from 59 cm
 constexpr double guenter_distance = 590.0;
 
 FoveationGeometry guenter_desktop(double gx = 960, double gy = 540) {
@@ -297,7 +297,7 @@ TEST_CASE("foveation geometry uses the seen pixel of a desktop or a headset eye"
   CHECK(g.pixel_pitch_mm == Approx(510.0 / 1920).epsilon(1e-15));
   CHECK(g.viewer_distance_mm == 590.0);
   CHECK((g.gaze_x_px == 100.0 && g.gaze_y_px == 200.0 && g.exact_eccentricity));
-  // View-Master (section 4): M = 40/(40 − 39) = 40, image 40·39/1 = 1560 mm + 18 mm eye relief; 960 px per eye.
+  // View-Master (docs/stereo.md): M = 40/(40 − 39) = 40, image 40·39/1 = 1560 mm + 18 mm eye relief; 960 px per eye.
   DisplayProfile h = d;
   h.kind = DisplayKind::headset;
   h.width_mm = 132.5;

@@ -1,4 +1,4 @@
-// engine/io: EXR and PNG files, and atomic output (DESIGN.md, command-line contract).
+// engine/io: EXR and PNG files, and atomic output (docs/design.md, command-line contract).
 #include <catch2/catch.hpp>
 
 #include <sys/stat.h>

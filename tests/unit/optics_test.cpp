@@ -1,5 +1,5 @@
 // Display geometry, thin-lens HMD, stereo frusta and views, Vulkan projection and depth mappings, each against the
-// closed forms and hand-computed numbers of REFERENCE.md sections 1, 3, 4 and 6.
+// closed forms and hand-computed numbers of docs/optics.md, docs/stereo.md and docs/depth.md.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -33,7 +33,7 @@ DisplayProfile hand_desktop() {
   return p;
 }
 
-// EE267's View-Master (section 4): f 40, d' 39, e_r 18, panel 132.5 x 74.5 mm, IPD 64, lenses IPD apart.
+// EE267's View-Master (docs/stereo.md): f 40, d' 39, e_r 18, panel 132.5 x 74.5 mm, IPD 64, lenses IPD apart.
 DisplayProfile viewmaster() {
   DisplayProfile p;
   p.kind = DisplayKind::headset;
@@ -80,7 +80,7 @@ TEST_CASE("a 27 inch 16:9 diagonal gives a 597.7 mm wide screen") {
   CHECK(screen_height_from_width(510, 1920, 1080) == Approx(286.875).epsilon(1e-15));
 }
 
-TEST_CASE("desktop off-axis frusta of both eyes match the section 3 closed form") {
+TEST_CASE("desktop off-axis frusta of both eyes match their closed form") {
   const DisplayProfile p = hand_desktop();
   // n = 100: l = -100(600 - 64)/1200, r = 100(600 + 64)/1200, t = 100·340/1200.
   check_frustum(eye_frustum(p, Eye::left, 100), -44.666666666666667, 55.333333333333333, -28.333333333333333,
@@ -96,7 +96,7 @@ TEST_CASE("desktop off-axis frusta of both eyes match the section 3 closed form"
   CHECK(c.y == 0.5);
 }
 
-TEST_CASE("headset frusta of both eyes match the section 4 closed form for the View-Master") {
+TEST_CASE("headset frusta of both eyes match the thin-lens closed form for the View-Master") {
   const DisplayProfile p = viewmaster();
   // d = 40·39/1 = 1560, M = 40, D = 1578; n = 100: t = 100·40·37.25/1578, r = 100·40·32/1578,
   // l = -100·40·34.25/1578.

@@ -1,4 +1,4 @@
-// Display and headset profiles: every shipped profile loads with the sizes of REFERENCE.md sections 1, 2, 4 and 5,
+// Display and headset profiles: every shipped profile loads with the sizes their sources give (docs/optics.md),
 // and every profile error is reported at its FILE:LINE:COL (or its --set) naming the field.
 #include <catch2/catch.hpp>
 
@@ -85,7 +85,7 @@ TEST_CASE("headset profiles carry the published panel lens and distortion values
   CHECK(pixel_pitch_mm(dk1) == Approx(0.117).epsilon(1e-14));  // 149.76/1280
   CHECK(eye_resolution(dk1) == Extent{640, 800});
   CHECK(dk1.lens_separation_mm == 63.5);
-  CHECK(dk1.lens_to_panel_mm + dk1.eye_relief_mm == 41);  // eye-to-panel (section 5)
+  CHECK(dk1.lens_to_panel_mm + dk1.eye_relief_mm == 41);  // eye-to-panel (docs/distortion.md)
   CHECK(dk1.distortion.coefficients == std::vector<double>{1.003, -1.005, 0.403, 0.599});
   CHECK(dk1.distortion.aberration == std::array<double, 3>{0.985, 1.0, 1.015});
   const DisplayProfile cv1 = shipped("rift_cv1");

@@ -1,5 +1,5 @@
-// The demo scene (REFERENCE.md §8): teapot data and tessellation checked against an independent evaluation,
-// presets against the reference numbers, the scene reader's messages, transforms, and the CPU rasterizer.
+// The demo scene (docs/shading.md): teapot data and tessellation checked against an independent evaluation,
+// presets against the numbers of docs/shading.md, the scene reader's messages, transforms, and the CPU rasterizer.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -216,7 +216,7 @@ TEST_CASE("the bounding box is the scaled extent of the teapot surface") {
   CHECK(m.bounds_max.z == Approx(20.0).margin(1e-4));
 }
 
-TEST_CASE("the ee267 preset has the REFERENCE section 8 numbers") {
+TEST_CASE("the ee267 preset has the EE267 numbers of docs/shading.md") {
   const Scene s = make_preset("ee267");
   const std::vector<glm::dvec3> where{{-70, 10, 0}, {0, -30, 100}, {70, -10, -130}, {0, 60, -200}};
   REQUIRE(s.objects.size() == 4);

@@ -93,7 +93,7 @@ int cmd_optics(const std::string& profile, const std::vector<std::string>& sets,
   const EyeFacts left = eye_facts(*p, Eye::left), right = eye_facts(*p, Eye::right);
   std::optional<Magnifier> mag;
   if (hmd) mag = thin_lens_magnifier(p->focal_length_mm, p->lens_to_panel_mm, p->eye_relief_mm);
-  // One rendered pixel per panel pixel at the lens centre after the distortion pre-warp (REFERENCE.md section 5).
+  // One rendered pixel per panel pixel at the lens centre after the distortion pre-warp (docs/distortion.md).
   std::optional<Extent> render_left, render_right;
   std::optional<FieldOfView> target_left, target_right;  // the field of a raster pass with target: distortion
   if (hmd && p->distortion.model != "none") {

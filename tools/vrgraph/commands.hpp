@@ -1,4 +1,4 @@
-// The vrgraph subcommands (DESIGN.md, command-line contract). Each returns the exit status.
+// The vrgraph subcommands (docs/design.md, command-line contract). Each returns the exit status.
 #pragma once
 
 #include <string>
