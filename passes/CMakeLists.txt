@@ -15,6 +15,7 @@ add_library(vrg_passes STATIC
   gaussian/separable_blur.cpp
   pattern/pattern.cpp
   raster/camera.cpp
+  raster/mesh_library.cpp
   raster/raster.cpp
   raster/scene_renderer.cpp
 )

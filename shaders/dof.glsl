@@ -13,7 +13,7 @@ layout(push_constant) uniform DofPush {
   float inv_focus;     // 1/d_f (0: focus at infinity); used when focus_px.x < 0
   float px_per_radian; // 0.5·screen/pitch: the CoC radius in pixels is A·|1/z − 1/d_f| times this
   float max_radius_px;
-  ivec2 focus_px;      // >= 0: focus on the depth under this pixel (the gaze point)
+  ivec2 unused;        // (the focus pixel is per frame: dof_focus.comp's Frame block)
   int taps;            // 0: every pixel of the disc; N: a golden-angle spiral of N taps
 } pc;
 
@@ -42,11 +42,12 @@ float inverse_distance_at(ivec2 p, ivec2 size) {
   return inverse_depth(texelFetch(depth_tex, p, 0).r) * scale;
 }
 
-// 1/d_f for this frame: the focus_mm given, or the distance under the gaze pixel (full-resolution coordinates).
-float target_inverse_focus() {
-  if (pc.focus_px.x < 0) return pc.inv_focus;
+// 1/d_f for this frame: the focus_mm given (focus_px.x < 0), or the distance under the gaze pixel focus_px
+// (full-resolution coordinates).
+float target_inverse_focus(ivec2 focus_px) {
+  if (focus_px.x < 0) return pc.inv_focus;
   const ivec2 size = textureSize(depth_tex, 0);
-  return inverse_distance_at(clamp(pc.focus_px, ivec2(0), size - 1), size);
+  return inverse_distance_at(clamp(focus_px, ivec2(0), size - 1), size);
 }
 
 #ifdef FOCUS_BINDING

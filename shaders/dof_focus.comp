@@ -7,10 +7,11 @@
 #include "dof.glsl"
 layout(local_size_x = 1) in;
 layout(set = 0, binding = 1, r32f) uniform image2D focus_history;
-layout(set = 0, binding = 2, std140) uniform Frame { int index; float smoothing; } frame;
+// Per frame (a slot of a uniform ring): the focus pixel follows the frame's gaze.
+layout(set = 0, binding = 2, std140) uniform Frame { int index; float smoothing; ivec2 focus_px; } frame;
 
 void main() {
-  const float target = target_inverse_focus();
+  const float target = target_inverse_focus(frame.focus_px);
   const float previous = imageLoad(focus_history, ivec2(0)).r;
   const float f = frame.index == 0 || isnan(previous) ? target : mix(target, previous, frame.smoothing);
   imageStore(focus_history, ivec2(0), vec4(f));

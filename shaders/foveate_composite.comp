@@ -18,13 +18,14 @@ layout(push_constant) uniform Push {
   ivec2 origin;    // exact != 0: where the square starts in `layer` (a full-size source image)
   float blend_px;  // 0 for the outermost layer: it is written, not blended
   int exact;       // read `layer` one texel per pixel at origin + (p - rect.xy) (the post-process fovea)
+  ivec2 size;      // the layer's render size this frame: the image is allocated for any gaze and may be larger
 } pc;
 
 void main() {
   const ivec2 display = imageSize(dst);
   const ivec2 p = pc.rect.xy + ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(p, pc.rect.zw))) return;
-  const ivec2 size = imageSize(layer);
+  const ivec2 size = pc.size;
   const ivec2 extent = pc.rect.zw - pc.rect.xy;
   vec4 c;
   if (pc.exact != 0) {

@@ -1,4 +1,5 @@
 add_library(vrg_core STATIC
+  csv.cpp
   diagnostics.cpp
   format.cpp
   spelling.cpp

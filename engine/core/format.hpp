@@ -9,11 +9,17 @@
 
 namespace vrg {
 
-enum class Format : uint8_t { rgba8, rgba16f, rgba32f, r32f, d32 };
+// The first five are the graph's (what a graph file may name). The 8-bit BGRA and sRGB ones exist for images the
+// caller owns (a swapchain image, docs/live.md): a graph output can be imported as one of them, and the compiler
+// inserts the conversion into it.
+enum class Format : uint8_t { rgba8, rgba16f, rgba32f, r32f, d32, bgra8, bgra8_srgb, rgba8_srgb };
 
 std::string_view format_name(Format f);
-std::optional<Format> parse_format(std::string_view name);
-std::vector<std::string> format_names();
+std::optional<Format> parse_format(std::string_view name);  // a graph format
+std::vector<std::string> format_names();                    // the graph formats
+std::optional<Format> parse_import_format(std::string_view name);  // any format, the import-only ones included
+bool format_is_graph(Format f);
+bool format_is_srgb(Format f);  // stored sRGB-encoded; the hardware encodes on write
 
 int format_bytes_per_pixel(Format f);
 int format_channels(Format f);

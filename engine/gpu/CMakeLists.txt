@@ -10,5 +10,6 @@ add_library(vrg_gpu STATIC
   graphics_pipeline.cpp
   pipeline_layout.cpp
   resources.cpp
+  uniform_ring.cpp
 )
 target_link_libraries(vrg_gpu PUBLIC vrg_core vrg_shaders Vulkan::Vulkan)

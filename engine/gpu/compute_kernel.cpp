@@ -22,6 +22,7 @@ ComputeKernel::ComputeKernel(Context& ctx, std::string_view shader, std::vector<
   ci.stage.pSpecializationInfo = specialization.info();
   ci.layout = set_.pipeline_layout();
   VK_CHECK(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &ci, nullptr, &pipeline_));
+  ctx.count_pipeline();
   ctx.name(pipeline_, VK_OBJECT_TYPE_PIPELINE, label);
 }
 
@@ -29,17 +30,18 @@ ComputeKernel::~ComputeKernel() {
   vkDestroyPipeline(ctx_.device(), pipeline_, nullptr);
 }
 
-void ComputeKernel::dispatch(VkCommandBuffer cmd, uint32_t groups_x, uint32_t groups_y, const void* push) const {
+void ComputeKernel::dispatch(VkCommandBuffer cmd, uint32_t groups_x, uint32_t groups_y, const void* push,
+                             int slot) const {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
-  set_.bind(cmd, VK_PIPELINE_BIND_POINT_COMPUTE);
+  set_.bind(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, slot);
   set_.push(cmd, push);
   vkCmdDispatch(cmd, groups_x, groups_y, 1);
 }
 
 void ComputeKernel::dispatch_indirect(VkCommandBuffer cmd, const Buffer& args, VkDeviceSize offset,
-                                      const void* push) const {
+                                      const void* push, int slot) const {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
-  set_.bind(cmd, VK_PIPELINE_BIND_POINT_COMPUTE);
+  set_.bind(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, slot);
   set_.push(cmd, push);
   vkCmdDispatchIndirect(cmd, args.handle(), offset);
 }

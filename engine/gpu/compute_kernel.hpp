@@ -27,10 +27,14 @@ class ComputeKernel {
   }
   void bind_uniform_buffer(uint32_t binding, const Buffer& buffer) { set_.write_uniform_buffer(binding, buffer); }
   void bind_storage_buffer(uint32_t binding, const Buffer& buffer) { set_.write_storage_buffer(binding, buffer); }
+  void bind_uniform_ring(uint32_t binding, const UniformRing& ring) { set_.write_uniform_ring(binding, ring); }
 
-  void dispatch(VkCommandBuffer cmd, uint32_t groups_x, uint32_t groups_y, const void* push = nullptr) const;
+  // `slot`: the frame slot whose region each bound uniform ring is read from.
+  void dispatch(VkCommandBuffer cmd, uint32_t groups_x, uint32_t groups_y, const void* push = nullptr,
+                int slot = 0) const;
   // The group counts come from `args` at `offset` (a VkDispatchIndirectCommand written on the device).
-  void dispatch_indirect(VkCommandBuffer cmd, const Buffer& args, VkDeviceSize offset, const void* push = nullptr) const;
+  void dispatch_indirect(VkCommandBuffer cmd, const Buffer& args, VkDeviceSize offset, const void* push = nullptr,
+                         int slot = 0) const;
 
  private:
   Context& ctx_;

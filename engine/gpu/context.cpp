@@ -53,9 +53,10 @@ bool has_layer(const char* name) {
 Context::Context(const ContextOptions& options) {
   // The destructor does not run for a throwing constructor, so release whatever was created before rethrowing.
   try {
-    create_instance(options.validation || env_forces_validation());
-    choose_physical_device(options.device);
-    create_device();
+    create_instance(options.validation || env_forces_validation(), options.instance_extensions);
+    if (options.make_surface) surface_ = options.make_surface(instance_);
+    choose_physical_device(options.device, options.device_extensions);
+    create_device(options.device_extensions);
   } catch (...) {
     destroy();
     throw;
@@ -64,7 +65,7 @@ Context::Context(const ContextOptions& options) {
 
 Context::~Context() { destroy(); }
 
-void Context::create_instance(bool validation) {
+void Context::create_instance(bool validation, const std::vector<std::string>& required) {
   uint32_t loader_version = VK_API_VERSION_1_0;
   VK_CHECK(vkEnumerateInstanceVersion(&loader_version));
   if (loader_version < VK_API_VERSION_1_3)
@@ -83,6 +84,11 @@ void Context::create_instance(bool validation) {
   }
 
   std::vector<const char*> extensions;
+  for (const std::string& e : required) {
+    if (!contains(available, e))
+      throw vrg::RuntimeFailure("the Vulkan instance has no " + e + " (needed for a window; is a display there?)");
+    extensions.push_back(e.c_str());
+  }
   const bool debug_utils = contains(available, VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   if (debug_utils) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   if (validation && !debug_utils)
@@ -134,7 +140,7 @@ void Context::create_instance(bool validation) {
     VK_CHECK(debug_.create_messenger(instance_, &messenger_info, nullptr, &messenger_));
 }
 
-void Context::choose_physical_device(const std::string& spec) {
+void Context::choose_physical_device(const std::string& spec, const std::vector<std::string>& device_extensions) {
   std::vector<VkPhysicalDevice> devices;
   VkResult r = VK_INCOMPLETE;
   while (r == VK_INCOMPLETE) {  // the count can change between the two calls (hot-plug)
@@ -156,7 +162,7 @@ void Context::choose_physical_device(const std::string& spec) {
   std::vector<DeviceProbe> probes;
   std::vector<DeviceCandidate> candidates;
   for (VkPhysicalDevice d : devices) {
-    probes.push_back(probe_device(d));
+    probes.push_back(probe_device(d, {device_extensions, surface_}));
     candidates.push_back(probes.back().candidate);
   }
   size_t chosen = select_device(candidates, spec);
@@ -173,7 +179,7 @@ void Context::choose_physical_device(const std::string& spec) {
   timestamp_valid_bits_ = p.timestamp_valid_bits;
 }
 
-void Context::create_device() {
+void Context::create_device(const std::vector<std::string>& device_extensions) {
   VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   f13.dynamicRendering = VK_TRUE;
   f13.synchronization2 = VK_TRUE;
@@ -196,6 +202,7 @@ void Context::create_device() {
   // The spec requires enabling VK_KHR_portability_subset wherever a device advertises it.
   std::vector<const char*> extensions;
   if (portability_subset_) extensions.push_back("VK_KHR_portability_subset");
+  for (const std::string& e : device_extensions) extensions.push_back(e.c_str());
 
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   info.pNext = &f2;
@@ -226,12 +233,14 @@ void Context::destroy() noexcept {
     if (pool_) vkDestroyCommandPool(device_, pool_, nullptr);
     vkDestroyDevice(device_, nullptr);
   }
+  if (surface_) vkDestroySurfaceKHR(instance_, surface_, nullptr);
   if (messenger_) debug_.destroy_messenger(instance_, messenger_, nullptr);
   if (instance_) vkDestroyInstance(instance_, nullptr);
   fence_ = VK_NULL_HANDLE;
   pool_ = VK_NULL_HANDLE;
   device_ = VK_NULL_HANDLE;
   messenger_ = VK_NULL_HANDLE;
+  surface_ = VK_NULL_HANDLE;
   instance_ = VK_NULL_HANDLE;
 }
 
@@ -269,6 +278,7 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
   alloc.commandBufferCount = 1;
   VkCommandBuffer cmd = VK_NULL_HANDLE;
   VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &cmd));
+  count_command_buffers(1);
   // Freed on every path, including a throwing `record`, except while the GPU may still be executing it.
   struct Release {
     VkDevice device;

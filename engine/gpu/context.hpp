@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "gpu/debug.hpp"
 
@@ -20,6 +21,22 @@ namespace vrg::gpu {
 struct ContextOptions {
   std::string device = "auto";  // --device: auto | cpu | gpu | INDEX (gpu/device_select.hpp)
   bool validation = false;      // also forced on when the environment has VRGRAPH_VALIDATION=1 (every test run)
+  std::vector<std::string> instance_extensions;  // required, for example those GLFW needs for a window surface
+  std::vector<std::string> device_extensions;    // required of the device, for example VK_KHR_swapchain
+  // Called once the instance exists, before a device is chosen: a surface the chosen queue must be able to present
+  // to (a device whose queue cannot is rejected, and the error says so). The Context owns it from then on and
+  // destroys it before the instance.
+  std::function<VkSurfaceKHR(VkInstance)> make_surface;
+};
+
+// How many Vulkan objects of the kinds that cost at run time were created (memory allocations, pipelines,
+// descriptor sets, command buffers): a live frame loop must create none after its first frame.
+struct CreationCounts {
+  uint64_t memory_allocations = 0;
+  uint64_t pipelines = 0;
+  uint64_t descriptor_sets = 0;
+  uint64_t command_buffers = 0;
+  bool operator==(const CreationCounts&) const = default;
 };
 
 class Context {
@@ -51,6 +68,17 @@ class Context {
   // The largest single VkDeviceMemory the device allows (maintenance3).
   VkDeviceSize max_allocation_size() const { return max_allocation_size_; }
 
+  // The surface of ContextOptions::make_surface (null without one); the queue can present to it.
+  VkSurfaceKHR surface() const { return surface_; }
+
+  // Counted by the engine's own creation paths (gpu/resources, gpu/pipeline_layout, the executor).
+  const CreationCounts& creation_counts() const { return counts_; }
+  void count_memory_allocation() const { ++counts_.memory_allocations; }
+  void count_pipeline() const { ++counts_.pipelines; }
+  void count_descriptor_set() const { ++counts_.descriptor_sets; }
+  void count_command_buffers(uint32_t n) const { counts_.command_buffers += n; }
+  VkDeviceSize min_uniform_offset_alignment() const { return properties_.limits.minUniformBufferOffsetAlignment; }
+
   bool validation_enabled() const { return validation_; }
   int validation_errors() const { return counters_->errors.load(); }
   int validation_warnings() const { return counters_->warnings.load(); }
@@ -76,9 +104,9 @@ class Context {
   void submit_and_wait(const std::function<void(VkCommandBuffer)>& record);
 
  private:
-  void create_instance(bool validation);
-  void choose_physical_device(const std::string& spec);
-  void create_device();
+  void create_instance(bool validation, const std::vector<std::string>& extensions);
+  void choose_physical_device(const std::string& spec, const std::vector<std::string>& device_extensions);
+  void create_device(const std::vector<std::string>& device_extensions);
   void destroy() noexcept;
 
   // Heap-allocated so the pointer given to the messenger never changes.
@@ -101,6 +129,8 @@ class Context {
   uint32_t timestamp_valid_bits_ = 0;
   VkCommandPool pool_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
+  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+  mutable CreationCounts counts_;
 };
 
 }  // namespace vrg::gpu

@@ -10,14 +10,16 @@ namespace {
 
 // The first family that can do graphics and compute; transfer is implied by either (Vulkan spec, queues), and one
 // such family lets the whole graph run on one queue without ownership transfers.
-bool find_queue_family(VkPhysicalDevice device, DeviceProbe& probe) {
+bool find_queue_family(VkPhysicalDevice device, VkSurfaceKHR surface, DeviceProbe& probe) {
   uint32_t count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
   std::vector<VkQueueFamilyProperties> families(count);
   vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
   const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
   for (uint32_t i = 0; i < count; ++i) {
-    if ((families[i].queueFlags & need) == need && families[i].queueCount > 0) {
+    VkBool32 present = VK_TRUE;
+    if (surface) VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(device, i, surface, &present));
+    if ((families[i].queueFlags & need) == need && families[i].queueCount > 0 && present) {
       probe.queue_family = i;
       probe.timestamp_valid_bits = families[i].timestampValidBits;
       return true;
@@ -38,7 +40,7 @@ bool has_extension(VkPhysicalDevice device, const char* name) {
 
 }  // namespace
 
-DeviceProbe probe_device(VkPhysicalDevice device) {
+DeviceProbe probe_device(VkPhysicalDevice device, const DeviceRequirements& required) {
   DeviceProbe probe;
   VkPhysicalDeviceProperties props{};
   vkGetPhysicalDeviceProperties(device, &props);
@@ -86,8 +88,16 @@ DeviceProbe probe_device(VkPhysicalDevice device) {
     c.why_unsuitable = "missing feature " + missing;
     return probe;
   }
-  if (!find_queue_family(device, probe)) {
-    c.why_unsuitable = "no queue family with graphics, compute and transfer";
+  std::string missing_extensions;
+  for (const std::string& e : required.extensions)
+    if (!has_extension(device, e.c_str())) missing_extensions += (missing_extensions.empty() ? "" : ", ") + e;
+  if (!missing_extensions.empty()) {
+    c.why_unsuitable = "missing extension " + missing_extensions;
+    return probe;
+  }
+  if (!find_queue_family(device, required.surface, probe)) {
+    c.why_unsuitable = required.surface ? "no queue family with graphics and compute that can present to the window"
+                                        : "no queue family with graphics, compute and transfer";
     return probe;
   }
   c.suitable = true;

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "gpu/device_select.hpp"
 
@@ -23,6 +24,13 @@ struct DeviceProbe {
   VkDeviceSize max_allocation_size = 0;
 };
 
-DeviceProbe probe_device(VkPhysicalDevice device);
+// What a caller needs beyond the engine's own requirements: device extensions (VK_KHR_swapchain), and a surface
+// the queue family must be able to present to. A device that lacks any of it is unsuitable, and why says which.
+struct DeviceRequirements {
+  std::vector<std::string> extensions;
+  VkSurfaceKHR surface = VK_NULL_HANDLE;
+};
+
+DeviceProbe probe_device(VkPhysicalDevice device, const DeviceRequirements& required = {});
 
 }  // namespace vrg::gpu

@@ -71,14 +71,15 @@ GraphicsPipeline::GraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& des
   gi.pDynamicState = &dy;
   gi.layout = set_.pipeline_layout();
   VK_CHECK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &gi, nullptr, &pipeline_));
+  ctx.count_pipeline();
   ctx.name(pipeline_, VK_OBJECT_TYPE_PIPELINE, label);
 }
 
 GraphicsPipeline::~GraphicsPipeline() { vkDestroyPipeline(ctx_.device(), pipeline_, nullptr); }
 
-void GraphicsPipeline::bind(VkCommandBuffer cmd, uint32_t width, uint32_t height) const {
+void GraphicsPipeline::bind(VkCommandBuffer cmd, uint32_t width, uint32_t height, int slot) const {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-  set_.bind(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS);
+  set_.bind(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, slot);
   const VkViewport viewport{0, 0, float(width), float(height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, {width, height}};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -86,7 +87,8 @@ void GraphicsPipeline::bind(VkCommandBuffer cmd, uint32_t width, uint32_t height
 }
 
 void GraphicsPipeline::begin(VkCommandBuffer cmd, uint32_t width, uint32_t height, uint32_t color_count,
-                             const VkRenderingAttachmentInfo* colors, const VkRenderingAttachmentInfo* depth) const {
+                             const VkRenderingAttachmentInfo* colors, const VkRenderingAttachmentInfo* depth,
+                             int slot) const {
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, {width, height}};
   ri.layerCount = 1;
@@ -94,7 +96,7 @@ void GraphicsPipeline::begin(VkCommandBuffer cmd, uint32_t width, uint32_t heigh
   ri.pColorAttachments = colors;
   ri.pDepthAttachment = depth;
   vkCmdBeginRendering(cmd, &ri);
-  bind(cmd, width, height);
+  bind(cmd, width, height, slot);
 }
 
 void GraphicsPipeline::bind_mesh(VkCommandBuffer cmd, const Buffer& vertices, const Buffer& indices) {

@@ -37,14 +37,16 @@ class GraphicsPipeline {
   GraphicsPipeline& operator=(const GraphicsPipeline&) = delete;
 
   void bind_uniform_buffer(uint32_t binding, const Buffer& buffer) { set_.write_uniform_buffer(binding, buffer); }
+  void bind_uniform_ring(uint32_t binding, const UniformRing& ring) { set_.write_uniform_ring(binding, ring); }
   void bind_sampled_image(uint32_t binding, const Image& image, VkSampler sampler) {
     set_.write_sampled_image(binding, image, sampler);
   }
-  // Binds the pipeline and its descriptor set, and sets a full-image viewport and scissor.
-  void bind(VkCommandBuffer cmd, uint32_t width, uint32_t height) const;
+  // Binds the pipeline and its descriptor set (uniform rings at frame slot `slot`), and sets a viewport and
+  // scissor over [0, width) x [0, height).
+  void bind(VkCommandBuffer cmd, uint32_t width, uint32_t height, int slot = 0) const;
   // Begins dynamic rendering over [0, width) x [0, height) into the attachments, then binds as bind() does.
   void begin(VkCommandBuffer cmd, uint32_t width, uint32_t height, uint32_t color_count,
-             const VkRenderingAttachmentInfo* colors, const VkRenderingAttachmentInfo* depth) const;
+             const VkRenderingAttachmentInfo* colors, const VkRenderingAttachmentInfo* depth, int slot = 0) const;
   // Binds an indexed mesh at vertex binding 0 (uint32 indices).
   static void bind_mesh(VkCommandBuffer cmd, const Buffer& vertices, const Buffer& indices);
   void push(VkCommandBuffer cmd, const void* data) const { set_.push(cmd, data); }

@@ -1,10 +1,12 @@
 #include "gpu/pipeline_layout.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include "gpu/check.hpp"
 #include "gpu/context.hpp"
 #include "gpu/resources.hpp"
+#include "gpu/uniform_ring.hpp"
 #include "shaders/spirv.hpp"
 
 namespace vrg::gpu {
@@ -65,6 +67,7 @@ DescriptorBinding::DescriptorBinding(Context& ctx, const std::vector<VkDescripto
   ai.descriptorSetCount = 1;
   ai.pSetLayouts = &set_layout_;
   VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set_));
+  ctx.count_descriptor_set();
   ctx.name(set_, VK_OBJECT_TYPE_DESCRIPTOR_SET, label);
 }
 
@@ -108,8 +111,26 @@ void DescriptorBinding::write_buffer(uint32_t binding, const Buffer& buffer, VkD
   vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
 }
 
-void DescriptorBinding::bind(VkCommandBuffer cmd, VkPipelineBindPoint point) const {
-  vkCmdBindDescriptorSets(cmd, point, layout_, 0, 1, &set_, 0, nullptr);
+void DescriptorBinding::write_uniform_ring(uint32_t binding, const UniformRing& ring) {
+  VkDescriptorBufferInfo info{ring.buffer().handle(), 0, ring.region_bytes()};
+  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  w.dstSet = set_;
+  w.dstBinding = binding;
+  w.descriptorCount = 1;
+  w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+  w.pBufferInfo = &info;
+  vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
+  std::erase_if(rings_, [binding](const auto& r) { return r.first == binding; });
+  rings_.emplace_back(binding, &ring);
+  std::sort(rings_.begin(), rings_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+}
+
+void DescriptorBinding::bind(VkCommandBuffer cmd, VkPipelineBindPoint point, int slot) const {
+  // Dynamic offsets go in binding order (Vulkan spec, vkCmdBindDescriptorSets).
+  uint32_t offsets[8];
+  uint32_t n = 0;
+  for (const auto& [binding, ring] : rings_) offsets[n++] = ring->offset(slot % ring->slots());
+  vkCmdBindDescriptorSets(cmd, point, layout_, 0, 1, &set_, n, offsets);
 }
 
 void DescriptorBinding::push(VkCommandBuffer cmd, const void* data) const {

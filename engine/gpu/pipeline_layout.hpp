@@ -15,6 +15,7 @@ namespace vrg::gpu {
 class Context;
 class Buffer;
 class Image;
+class UniformRing;
 
 struct SpecConstant {
   uint32_t id;
@@ -67,7 +68,10 @@ class DescriptorBinding {
     write_buffer(binding, buffer, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
   }
   void write_buffer(uint32_t binding, const Buffer& buffer, VkDescriptorType type);
-  void bind(VkCommandBuffer cmd, VkPipelineBindPoint point) const;
+  // A binding declared VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC: one slot's region of `ring` per bind.
+  void write_uniform_ring(uint32_t binding, const UniformRing& ring);
+  // Binds the set; every uniform ring reads its region of frame slot `slot`.
+  void bind(VkCommandBuffer cmd, VkPipelineBindPoint point, int slot = 0) const;
   void push(VkCommandBuffer cmd, const void* data) const;  // all push_constant_bytes of `data`
 
  private:
@@ -78,6 +82,7 @@ class DescriptorBinding {
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
+  std::vector<std::pair<uint32_t, const UniformRing*>> rings_;  // by binding number
 };
 
 }  // namespace vrg::gpu

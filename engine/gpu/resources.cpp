@@ -23,6 +23,7 @@ VkDeviceMemory allocate(const Context& ctx, VkDeviceSize size, uint32_t type, co
   info.memoryTypeIndex = type;
   VkDeviceMemory memory = VK_NULL_HANDLE;
   VK_CHECK(vkAllocateMemory(ctx.device(), &info, nullptr, &memory));
+  ctx.count_memory_allocation();
   ctx.name(memory, VK_OBJECT_TYPE_DEVICE_MEMORY, name);
   return memory;
 }
@@ -179,7 +180,8 @@ Image::Image(Image&& o) noexcept
       view_(std::exchange(o.view_, VK_NULL_HANDLE)),
       own_memory_(std::exchange(o.own_memory_, VK_NULL_HANDLE)),
       requirements_(o.requirements_),
-      bound_(std::exchange(o.bound_, false)) {}
+      bound_(std::exchange(o.bound_, false)),
+      owns_image_(o.owns_image_) {}
 
 Image& Image::operator=(Image&& o) noexcept {
   if (this != &o) {
@@ -194,14 +196,30 @@ Image& Image::operator=(Image&& o) noexcept {
     own_memory_ = std::exchange(o.own_memory_, VK_NULL_HANDLE);
     requirements_ = o.requirements_;
     bound_ = std::exchange(o.bound_, false);
+    owns_image_ = o.owns_image_;
   }
   return *this;
+}
+
+Image Image::wrap(Context& ctx, VkImage image, vrg::Format format, vrg::Extent extent, VkImageUsageFlags usage,
+                  std::string_view name) {
+  Image img;
+  img.ctx_ = &ctx;
+  img.name_ = name;
+  img.format_ = format;
+  img.extent_ = extent;
+  img.usage_ = usage;
+  img.image_ = image;
+  img.owns_image_ = false;
+  img.bound_ = true;
+  if (usage & kViewUsages) img.create_view();
+  return img;
 }
 
 void Image::release() noexcept {
   if (!ctx_) return;
   if (view_) vkDestroyImageView(ctx_->device(), view_, nullptr);
-  if (image_) vkDestroyImage(ctx_->device(), image_, nullptr);
+  if (image_ && owns_image_) vkDestroyImage(ctx_->device(), image_, nullptr);
   if (own_memory_) vkFreeMemory(ctx_->device(), own_memory_, nullptr);
   view_ = VK_NULL_HANDLE;
   image_ = VK_NULL_HANDLE;
@@ -225,7 +243,10 @@ void Image::bind(VkDeviceMemory memory, VkDeviceSize offset) {
   if (bound_) throw vrg::RuntimeFailure("image '" + name_ + "' is already bound to memory");
   VK_CHECK(vkBindImageMemory(ctx_->device(), image_, memory, offset));
   bound_ = true;
-  if (!(usage_ & kViewUsages)) return;
+  if (usage_ & kViewUsages) create_view();
+}
+
+void Image::create_view() {
   VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   info.image = image_;
   info.viewType = VK_IMAGE_VIEW_TYPE_2D;

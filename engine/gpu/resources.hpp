@@ -52,6 +52,10 @@ class Buffer {
 class Image {
  public:
   Image(Context& ctx, vrg::Format format, vrg::Extent extent, VkImageUsageFlags usage, std::string_view name);
+  // An image the caller owns (a swapchain image): this object makes and owns only its view, and never destroys the
+  // image or binds memory to it.
+  static Image wrap(Context& ctx, VkImage image, vrg::Format format, vrg::Extent extent, VkImageUsageFlags usage,
+                    std::string_view name);
   ~Image();
   Image(Image&& other) noexcept;
   Image& operator=(Image&& other) noexcept;
@@ -90,6 +94,9 @@ class Image {
   VkDeviceMemory own_memory_ = VK_NULL_HANDLE;
   VkMemoryRequirements requirements_{};
   bool bound_ = false;
+  bool owns_image_ = true;
+  Image() = default;
+  void create_view();
 };
 
 // One device-local VkDeviceMemory that several aliased images share. `type_bits` is the intersection of the

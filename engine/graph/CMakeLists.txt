@@ -20,6 +20,7 @@ target_compile_definitions(vrg_graph PRIVATE VRGRAPH_CONFIG_DIR="${VRGRAPH_CONFI
 
 add_library(vrg_executor STATIC
   executor.cpp
+  frame_loop.cpp
   vk_barriers.cpp
 )
 target_link_libraries(vrg_executor PUBLIC vrg_graph vrg_gpu vrg_io)

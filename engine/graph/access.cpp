@@ -55,6 +55,7 @@ std::string_view layout_name(Layout l) {
     case Layout::depth_attachment: return "DEPTH_ATTACHMENT";
     case Layout::transfer_src: return "TRANSFER_SRC";
     case Layout::transfer_dst: return "TRANSFER_DST";
+    case Layout::present_src: return "PRESENT_SRC";
   }
   return "?";
 }

@@ -24,7 +24,10 @@ enum class Use : unsigned char {
 // Whether a use is of a buffer rather than an image.
 bool use_is_buffer(Use u);
 
-enum class Layout : unsigned char { undefined, general, shader_read_only, color_attachment, depth_attachment, transfer_src, transfer_dst };
+enum class Layout : unsigned char {
+  undefined, general, shader_read_only, color_attachment, depth_attachment, transfer_src, transfer_dst,
+  present_src  // an imported swapchain image handed back for presentation
+};
 
 // Pipeline stages and accesses as bit sets (a reader set can span stages).
 enum StageBits : unsigned { stage_none = 0, stage_compute = 1, stage_fragment = 2, stage_color_output = 4,

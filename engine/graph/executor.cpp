@@ -1,14 +1,12 @@
+// The executor's resources: images and memory blocks as planned, imported images, kernels, frame slots, input
+// upload and output readback. The frame loop itself is frame_loop.cpp.
 #include "graph/executor.hpp"
 
 #include <algorithm>
-#include <chrono>
-#include <optional>
 #include <stdexcept>
 
 #include "gpu/check.hpp"
-#include "gpu/context.hpp"
-#include "gpu/resources.hpp"
-#include "graph/pass_kernel.hpp"
+#include "graph/executor_impl.hpp"
 #include "graph/pass_schema.hpp"
 #include "graph/vk_barriers.hpp"
 #include "io/pixels.hpp"
@@ -29,165 +27,169 @@ VkImageUsageFlags usage_of(const PlannedResource& r) {
   return u;
 }
 
-// A run of steps recorded into one command buffer. A raster step gets a segment of its own, timed by wall clock,
-// because lavapipe's timestamps end before its deferred rasterization does (docs/platform.md).
-struct Segment {
-  std::vector<int> steps;
-  bool wall_clock = false;
-  VkCommandBuffer cmd = VK_NULL_HANDLE;
-};
+VkImageUsageFlags vk_import_usage(unsigned usage) {
+  VkImageUsageFlags u = 0;
+  if (usage & import_storage) u |= VK_IMAGE_USAGE_STORAGE_BIT;
+  if (usage & import_color_attachment) u |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  if (usage & import_sampled) u |= VK_IMAGE_USAGE_SAMPLED_BIT;
+  if (usage & import_transfer_src) u |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  if (usage & import_transfer_dst) u |= VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  return u;
+}
+
+// The regions of a whole-image copy between an image and a tightly packed buffer.
+VkBufferImageCopy whole_image(const gpu::Image& img) {
+  VkBufferImageCopy region{};
+  region.imageSubresource = {img.aspect(), 0, 0, 1};
+  region.imageExtent = {img.extent().width, img.extent().height, 1};
+  return region;
+}
 
 }  // namespace
 
-struct Executor::Impl {
-  gpu::Context& ctx;
-  const Plan& plan;
-  std::vector<std::optional<gpu::Image>> images;
-  std::vector<gpu::Image*> image_ptrs;
-  std::vector<std::optional<gpu::Buffer>> buffers;
-  std::vector<gpu::Buffer*> buffer_ptrs;
-  std::vector<gpu::MemoryBlock> blocks;
-  std::vector<std::unique_ptr<PassKernel>> kernels;
-  std::vector<Segment> segments;
-  std::vector<bool> step_wall_clock;  // by step: timed by fence wall time (its own segment), else by timestamps
-  VkQueryPool queries = VK_NULL_HANDLE;
-  VkFence fence = VK_NULL_HANDLE;
-  bool read_back = false;
-  long long frame = 0;
-  std::map<std::string, io::ImageF> outputs;
+Executor::Impl::Impl(gpu::Context& c, const Plan& p, ExecutorOptions o)
+    : ctx(c), plan(p), options(std::move(o)), in_flight_limit(std::max(1, options.frames_in_flight)) {
+  options.frames_in_flight = in_flight_limit;
+}
 
-  ExecutorOptions options;
-
-  Impl(gpu::Context& c, const Plan& p, ExecutorOptions o) : ctx(c), plan(p), options(o) {}
-
-  ~Impl() {
-    const VkDevice dev = ctx.device();
-    vkDeviceWaitIdle(dev);
-    for (Segment& s : segments)
-      if (s.cmd) vkFreeCommandBuffers(dev, ctx.command_pool(), 1, &s.cmd);
-    if (queries) vkDestroyQueryPool(dev, queries, nullptr);
-    if (fence) vkDestroyFence(dev, fence, nullptr);
-    kernels.clear();
-    images.clear();
-    buffers.clear();
-    blocks.clear();
+Executor::Impl::~Impl() {
+  const VkDevice dev = ctx.device();
+  vkDeviceWaitIdle(dev);
+  for (Slot& s : slots) {
+    if (!s.cmds.empty()) vkFreeCommandBuffers(dev, ctx.command_pool(), uint32_t(s.cmds.size()), s.cmds.data());
+    if (s.fence) vkDestroyFence(dev, s.fence, nullptr);
   }
+  slots.clear();
+  if (queries) vkDestroyQueryPool(dev, queries, nullptr);
+  kernels.clear();
+  import_images.clear();
+  images.clear();
+  buffers.clear();
+  blocks.clear();
+}
 
-  void allocate() {
-    images.resize(plan.resources.size());
-    image_ptrs.assign(plan.resources.size(), nullptr);
-    buffers.resize(plan.resources.size());
-    buffer_ptrs.assign(plan.resources.size(), nullptr);
-    for (size_t i = 0; i < plan.resources.size(); ++i) {
-      const PlannedResource& r = plan.resources[i];
-      if (r.buffer) {
-        VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-        if (r.uses(Use::indirect_read)) usage |= VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
-        buffers[i].emplace(ctx, r.bytes, usage, r.name, gpu::BufferMemory::device_local);
-        buffer_ptrs[i] = &*buffers[i];
-        continue;
-      }
-      if (r.first_step < 0 && !r.external()) continue;
-      images[i].emplace(ctx, r.format, r.size, usage_of(r), r.name);
-      image_ptrs[i] = &*images[i];
-      if (r.external()) images[i]->allocate_own_memory();
+void Executor::Impl::allocate() {
+  images.resize(plan.resources.size());
+  image_ptrs.assign(plan.resources.size(), nullptr);
+  buffers.resize(plan.resources.size());
+  buffer_ptrs.assign(plan.resources.size(), nullptr);
+  for (size_t i = 0; i < plan.resources.size(); ++i) {
+    const PlannedResource& r = plan.resources[i];
+    if (r.buffer) {
+      VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+      if (r.uses(Use::indirect_read)) usage |= VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
+      buffers[i].emplace(ctx, r.bytes, usage, r.name, gpu::BufferMemory::device_local);
+      buffer_ptrs[i] = &*buffers[i];
+      continue;
     }
-    for (size_t k = 0; k < plan.blocks.size(); ++k) {
-      VkDeviceSize size = 0;
-      uint32_t bits = ~0u;
-      for (int r : plan.blocks[k].resources) {
-        const VkMemoryRequirements req = images[size_t(r)]->requirements();
-        size = std::max(size, req.size);
-        bits &= req.memoryTypeBits;
-      }
-      if (bits == 0) throw RuntimeFailure("transient images of memory block " + std::to_string(k) +
-                                          " have no memory type in common");
-      blocks.emplace_back(ctx, size, bits, "transient block " + std::to_string(k));
-      for (int r : plan.blocks[k].resources) images[size_t(r)]->bind(blocks.back().handle(), 0);
+    if (r.kind == ResourceKind::imported) continue;  // the caller's images (wrap_import)
+    if (r.first_step < 0 && !r.external()) continue;
+    images[i].emplace(ctx, r.format, r.size, usage_of(r), r.name);
+    image_ptrs[i] = &*images[i];
+    if (r.external()) images[i]->allocate_own_memory();
+  }
+  for (size_t k = 0; k < plan.blocks.size(); ++k) {
+    VkDeviceSize size = 0;
+    uint32_t bits = ~0u;
+    for (int r : plan.blocks[k].resources) {
+      const VkMemoryRequirements req = images[size_t(r)]->requirements();
+      size = std::max(size, req.size);
+      bits &= req.memoryTypeBits;
+    }
+    if (bits == 0) throw RuntimeFailure("transient images of memory block " + std::to_string(k) +
+                                        " have no memory type in common");
+    blocks.emplace_back(ctx, size, bits, "transient block " + std::to_string(k));
+    for (int r : plan.blocks[k].resources) images[size_t(r)]->bind(blocks.back().handle(), 0);
+  }
+  import_images.resize(plan.imports.size());
+  for (size_t i = 0; i < plan.imports.size(); ++i) {
+    const PlannedImport& imp = plan.imports[i];
+    auto it = options.imports.find(imp.output);
+    if (it != options.imports.end()) {
+      wrap_import(i, it->second);
+    } else if (imp.converted_by < 0) {
+      throw std::logic_error("output '" + imp.output + "' is written directly into the caller's image: give it in "
+                             "ExecutorOptions::imports");
     }
   }
+}
 
-  void build_kernels() {
-    for (const PlannedPass& p : plan.passes) {
-      if (!p.pass_type->make_kernel) throw std::logic_error("pass type '" + p.type + "' has no GPU kernel");
-      kernels.push_back(p.pass_type->make_kernel());
-      kernels.back()->prepare(KernelContext{ctx, plan, p, image_ptrs, buffer_ptrs});
-    }
+void Executor::Impl::wrap_import(size_t i, const ImportedImages& given) {
+  const PlannedImport& imp = plan.imports[i];
+  if (given.images.empty()) throw std::logic_error("no images given for imported output '" + imp.output + "'");
+  const PlannedResource& r = plan.resources[size_t(imp.resource)];
+  if (imp.converted_by < 0 && (given.images.size() != 1 || !(given.size == r.size)))
+    throw std::logic_error("output '" + imp.output + "' is written directly: it takes one image of " +
+                           extent_string(r.size));
+  import_images[i].clear();
+  for (size_t k = 0; k < given.images.size(); ++k)
+    import_images[i].push_back(gpu::Image::wrap(ctx, given.images[k], imp.desc.format, given.size,
+                                                 vk_import_usage(imp.desc.usage),
+                                                 imp.output + " (imported " + std::to_string(k) + ")"));
+  image_ptrs[size_t(imp.resource)] = &import_images[i][0];
+}
+
+void Executor::Impl::build_kernels() {
+  contexts.reserve(plan.passes.size());
+  for (const PlannedPass& p : plan.passes)
+    contexts.push_back(KernelContext{ctx, plan, p, image_ptrs, buffer_ptrs, options.frames_in_flight});
+  for (size_t i = 0; i < plan.passes.size(); ++i) {
+    const PlannedPass& p = plan.passes[i];
+    if (!p.pass_type->make_kernel) throw std::logic_error("pass type '" + p.type + "' has no GPU kernel");
+    kernels.push_back(p.pass_type->make_kernel());
+    kernels.back()->prepare(contexts[i]);
   }
+}
 
-  void record_segments() {
-    // On lavapipe compute timestamps read short too, not only raster ones (docs/platform.md): a 266x266 composite
-    // dispatch reads 0.03 ms by timestamps and 1.2 ms submit-to-fence, and once anything has been drawn even large
-    // dispatches after the first of a submission read a fraction of their time. So on a CPU device every step gets
-    // a submission of its own, timed by wall clock (about 0.06 ms of submit and wait each); a GPU records compute
-    // steps back to back and times them with timestamps.
-    const bool wall_clock_everything = options.wall_clock_all || ctx.is_cpu();
-    step_wall_clock.assign(plan.steps.size(), false);
-    for (int i = 0; i < int(plan.steps.size()); ++i) {
-      const bool raster = plan.steps[size_t(i)].raster || wall_clock_everything;
-      if (raster || segments.empty() || segments.back().wall_clock) segments.push_back({{}, raster});
-      segments.back().steps.push_back(i);
-      step_wall_clock[size_t(i)] = raster;
-    }
+void Executor::Impl::create_slots() {
+  const bool per_step_wall_clock = options.step_timing == StepTiming::wall_clock ||
+                                   (options.step_timing == StepTiming::automatic && ctx.is_cpu());
+  timestamps = !per_step_wall_clock && options.step_timing == StepTiming::automatic && ctx.timestamp_valid_bits() > 0;
+  step_wall_clock.assign(plan.steps.size(), per_step_wall_clock);
+  if (per_step_wall_clock)
+    for (int i = 0; i < int(plan.steps.size()); ++i) segments.push_back({i});
+  if (!per_step_wall_clock || plan.steps.empty()) {
+    segments.assign(1, {});
+    for (int i = 0; i < int(plan.steps.size()); ++i) segments[0].push_back(i);
+  }
+  const int n = options.frames_in_flight;
+  if (timestamps) {
     VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    qi.queryCount = uint32_t(std::max<size_t>(1, 2 * plan.steps.size()));
+    qi.queryCount = uint32_t(std::max<size_t>(1, 2 * plan.steps.size() * size_t(n)));
     VK_CHECK(vkCreateQueryPool(ctx.device(), &qi, nullptr, &queries));
     ctx.name(queries, VK_OBJECT_TYPE_QUERY_POOL, "step timestamps");
-    VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VK_CHECK(vkCreateFence(ctx.device(), &fi, nullptr, &fence));
-    ctx.name(fence, VK_OBJECT_TYPE_FENCE, "frame fence");
-    for (Segment& s : segments) record(s);
   }
-
-  void record(Segment& s) {
+  slots.resize(size_t(n));
+  for (int k = 0; k < n; ++k) {
+    Slot& s = slots[size_t(k)];
+    VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VK_CHECK(vkCreateFence(ctx.device(), &fi, nullptr, &s.fence));
+    ctx.name(s.fence, VK_OBJECT_TYPE_FENCE, "frame slot " + std::to_string(k));
+    s.cmds.resize(segments.size());
     VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     ai.commandPool = ctx.command_pool();
     ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    ai.commandBufferCount = 1;
-    VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &ai, &s.cmd));
-    const PlannedStep& first = plan.steps[size_t(s.steps[0])];
-    ctx.name(s.cmd, VK_OBJECT_TYPE_COMMAND_BUFFER, "frame from '" + plan.passes[size_t(first.pass)].name + "'");
-    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    VK_CHECK(vkBeginCommandBuffer(s.cmd, &bi));
-    const bool timestamps = ctx.timestamp_valid_bits() > 0 && !s.wall_clock;
-    for (int i : s.steps) {
-      const PlannedStep& step = plan.steps[size_t(i)];
-      const PlannedPass& p = plan.passes[size_t(step.pass)];
-      record_barriers(s.cmd, step.barriers, image_ptrs, buffer_ptrs);
-      if (timestamps) {
-        vkCmdResetQueryPool(s.cmd, queries, uint32_t(2 * i), 2);
-        vkCmdWriteTimestamp2(s.cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, queries, uint32_t(2 * i));
+    ai.commandBufferCount = uint32_t(s.cmds.size());
+    VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &ai, s.cmds.data()));
+    ctx.count_command_buffers(ai.commandBufferCount);
+    for (size_t g = 0; g < s.cmds.size(); ++g)
+      ctx.name(s.cmds[g], VK_OBJECT_TYPE_COMMAND_BUFFER, "slot " + std::to_string(k) + " segment " + std::to_string(g));
+    s.import_index.assign(plan.imports.size(), 0);
+    if (plan.readback_every_frame)
+      for (const std::string& o : plan.outputs) {
+        const PlannedResource& r = plan.resources[size_t(plan.find_resource(o))];
+        s.staging.emplace_back(ctx, r.bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               "readback of '" + o + "', slot " + std::to_string(k));
       }
-      // A labelled region per step, named like the graph, so a capture reads like it.
-      ctx.begin_label(s.cmd, (p.step_count > 1 ? p.name + "/" + step.name : p.name) + " (" + p.type + ")");
-      kernels[size_t(step.pass)]->record(KernelContext{ctx, plan, p, image_ptrs, buffer_ptrs}, s.cmd, i - p.first_step);
-      ctx.end_label(s.cmd);
-      if (timestamps) vkCmdWriteTimestamp2(s.cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, queries, uint32_t(2 * i + 1));
-    }
-    VK_CHECK(vkEndCommandBuffer(s.cmd));
   }
-
-  double submit_and_wait(VkCommandBuffer cmd) {
-    VkCommandBufferSubmitInfo ci{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    ci.commandBuffer = cmd;
-    VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    si.commandBufferInfoCount = 1;
-    si.pCommandBufferInfos = &ci;
-    const auto t0 = std::chrono::steady_clock::now();
-    VK_CHECK(vkQueueSubmit2(ctx.queue(), 1, &si, fence));
-    VK_CHECK(vkWaitForFences(ctx.device(), 1, &fence, VK_TRUE, 300'000'000'000ull));
-    const auto t1 = std::chrono::steady_clock::now();
-    VK_CHECK(vkResetFences(ctx.device(), 1, &fence));
-    return std::chrono::duration<double, std::milli>(t1 - t0).count();
-  }
-};
+}
 
 Executor::Executor(gpu::Context& ctx, const Plan& plan, ExecutorOptions options)
-    : impl_(std::make_unique<Impl>(ctx, plan, options)) {
+    : impl_(std::make_unique<Impl>(ctx, plan, std::move(options))) {
   impl_->allocate();
   impl_->build_kernels();
-  impl_->record_segments();
+  impl_->create_slots();
 }
 
 Executor::~Executor() = default;
@@ -213,51 +215,35 @@ void Executor::upload_inputs(const std::map<std::string, io::ImageF>& inputs) {
     record_barriers(cmd, m.plan.upload_barriers, m.image_ptrs, m.buffer_ptrs);
     for (size_t i = 0; i < uploaded.size(); ++i) {
       const gpu::Image& img = *m.image_ptrs[size_t(uploaded[i])];
-      VkBufferImageCopy region{};
-      region.imageSubresource = {img.aspect(), 0, 0, 1};
-      region.imageExtent = {img.extent().width, img.extent().height, 1};
+      const VkBufferImageCopy region = whole_image(img);
       vkCmdCopyBufferToImage(cmd, staging[i].handle(), img.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     }
     record_barriers(cmd, m.plan.setup_barriers, m.image_ptrs, m.buffer_ptrs);
   });
 }
 
-FrameTiming Executor::run_frame() {
+void Executor::bind_import(const std::string& output, const ImportedImages& images) {
   Impl& m = *impl_;
-  if (m.read_back) throw std::logic_error("run_frame after read_output");
-  FrameTiming t;
-  t.pass_ms.assign(m.plan.passes.size(), 0.0);
-  for (size_t i = 0; i < m.plan.passes.size(); ++i)
-    m.kernels[i]->update(KernelContext{m.ctx, m.plan, m.plan.passes[i], m.image_ptrs, m.buffer_ptrs}, m.frame);
-  ++m.frame;
-  t.step_ms.assign(m.plan.steps.size(), 0.0);
-  for (Segment& s : m.segments) {
-    const double wall = m.submit_and_wait(s.cmd);
-    t.frame_ms += wall;
-    if (s.wall_clock) t.step_ms[size_t(s.steps[0])] = wall;
+  for (size_t i = 0; i < m.plan.imports.size(); ++i) {
+    if (m.plan.imports[i].output != output) continue;
+    if (m.plan.imports[i].converted_by < 0)
+      throw std::logic_error("output '" + output + "' is written directly; its image is fixed at construction");
+    m.drain(0);
+    m.wrap_import(i, images);
+    for (Slot& s : m.slots) s.recorded = false;
+    return;
   }
-  if (m.ctx.timestamp_valid_bits() > 0 && !m.plan.steps.empty()) {
-    const uint64_t mask = m.ctx.timestamp_valid_bits() >= 64 ? ~0ull : (1ull << m.ctx.timestamp_valid_bits()) - 1;
-    for (const Segment& s : m.segments) {
-      if (s.wall_clock) continue;
-      // A segment's steps are consecutive: one read of their begin and end stamps.
-      const int first = s.steps.front();
-      std::vector<uint64_t> stamps(2 * s.steps.size());
-      VK_CHECK(vkGetQueryPoolResults(m.ctx.device(), m.queries, uint32_t(2 * first), uint32_t(stamps.size()),
-                                     stamps.size() * sizeof(uint64_t), stamps.data(), sizeof(uint64_t),
-                                     VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-      for (int i : s.steps) {
-        const size_t k = size_t(2 * (i - first));
-        t.step_ms[size_t(i)] = double((stamps[k + 1] - stamps[k]) & mask) * m.ctx.timestamp_period_ns() * 1e-6;
-      }
-    }
-  }
-  for (size_t i = 0; i < m.plan.steps.size(); ++i) t.pass_ms[size_t(m.plan.steps[i].pass)] += t.step_ms[i];
-  return t;
+  throw std::logic_error("'" + output + "' is not an imported output of the plan");
 }
 
 io::ImageF Executor::read_output(const std::string& name) {
   Impl& m = *impl_;
+  m.drain(0);
+  if (m.plan.readback_every_frame) {
+    auto it = m.last_outputs.find(name);
+    if (it == m.last_outputs.end()) throw std::logic_error("'" + name + "' is not a graph output read back, or no frame ran");
+    return it->second;
+  }
   if (!m.read_back) {
     m.read_back = true;
     std::vector<gpu::Buffer> staging;
@@ -265,6 +251,7 @@ io::ImageF Executor::read_output(const std::string& name) {
     for (const std::string& o : m.plan.outputs) {
       const int r = m.plan.find_resource(o);
       const PlannedResource& res = m.plan.resources[size_t(r)];
+      if (res.kind == ResourceKind::imported) continue;  // the caller reads its own image
       staging.emplace_back(m.ctx, res.bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, "readback of '" + o + "'");
       outs.push_back(r);
     }
@@ -272,22 +259,22 @@ io::ImageF Executor::read_output(const std::string& name) {
       record_barriers(cmd, m.plan.readback_barriers, m.image_ptrs, m.buffer_ptrs);
       for (size_t i = 0; i < outs.size(); ++i) {
         const gpu::Image& img = *m.image_ptrs[size_t(outs[i])];
-        VkBufferImageCopy region{};
-        region.imageSubresource = {img.aspect(), 0, 0, 1};
-        region.imageExtent = {img.extent().width, img.extent().height, 1};
+        const VkBufferImageCopy region = whole_image(img);
         vkCmdCopyImageToBuffer(cmd, img.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging[i].handle(), 1, &region);
       }
     });
     for (size_t i = 0; i < outs.size(); ++i) {
       const PlannedResource& res = m.plan.resources[size_t(outs[i])];
       const auto* p = static_cast<const uint8_t*>(staging[i].mapped());
-      m.outputs[res.name] = io::unpack_pixels(std::vector<uint8_t>(p, p + res.bytes), res.format, res.size);
+      m.last_outputs[res.name] = io::unpack_pixels(std::vector<uint8_t>(p, p + res.bytes), res.format, res.size);
     }
   }
-  auto it = m.outputs.find(name);
-  if (it == m.outputs.end()) throw std::logic_error("'" + name + "' is not a graph output");
+  auto it = m.last_outputs.find(name);
+  if (it == m.last_outputs.end()) throw std::logic_error("'" + name + "' is not a graph output read back");
   return it->second;
 }
+
+bool Executor::steps_timed() const { return impl_->options.step_timing != StepTiming::none; }
 
 bool Executor::timed_by_wall_clock(int pass) const {
   const PlannedPass& p = impl_->plan.passes[size_t(pass)];
@@ -303,5 +290,17 @@ uint64_t Executor::bytes_of(int resource) const {
   const auto& img = impl_->images[size_t(resource)];
   return img ? img->requirements().size : 0;
 }
+
+std::vector<std::pair<std::string, double>> Executor::pass_counters(int pass) const {
+  return impl_->kernels[size_t(pass)]->counters();
+}
+
+void Executor::set_frames_in_flight(int n) {
+  if (n < 1 || n > impl_->options.frames_in_flight)
+    throw std::logic_error("frames in flight must be 1 to " + std::to_string(impl_->options.frames_in_flight));
+  impl_->in_flight_limit = n;
+}
+
+int Executor::frames_in_flight() const { return impl_->in_flight_limit; }
 
 }  // namespace vrg::graph

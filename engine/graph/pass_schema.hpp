@@ -13,6 +13,7 @@
 #include "core/format.hpp"
 #include "graph/access.hpp"
 #include "graph/params.hpp"
+#include "graph/step_functions.hpp"
 
 namespace vrg::optics {
 struct DisplayProfile;
@@ -75,9 +76,9 @@ struct StepSpec {
   std::string name;
   std::vector<StepUse> uses;
   bool raster = false;  // draws (timed by fence wall clock on lavapipe); otherwise compute (timestamps)
+  StepRecordFn record;  // required: records the step (graph/step_functions.hpp)
+  StepUpdateFn update;  // optional: the step's own per-frame hook, after the pass's
 };
-
-class PassKernel;
 
 struct PassSchema {
   std::string type;
@@ -89,7 +90,9 @@ struct PassSchema {
 
   std::function<OutputShape(const ShapeQuery&, const std::string& slot)> output_shape;
   std::function<std::vector<ScratchSpec>(const ShapeQuery&)> scratch;  // optional
-  std::function<std::vector<StepSpec>(const ShapeQuery&)> steps;       // optional: one step using every slot
+  std::function<std::vector<StepSpec>(const ShapeQuery&)> steps;       // optional: one step using every slot,
+  StepRecordFn record;                                                  // ... recorded by this
+  bool internal = false;  // inserted by the compiler only (the conversion into an imported image), never in a file
   // Cross-parameter checks; each returned string is an error at the pass.
   std::function<std::vector<std::string>(const ShapeQuery&)> check;  // optional
 

@@ -11,8 +11,19 @@ std::string_view resource_kind_name(ResourceKind k) {
     case ResourceKind::output: return "output";
     case ResourceKind::scratch: return "scratch";
     case ResourceKind::history: return "history";
+    case ResourceKind::imported: return "imported";
   }
   return "?";
+}
+
+std::string import_usage_string(unsigned usage) {
+  std::vector<std::string> names;
+  if (usage & import_storage) names.push_back("storage");
+  if (usage & import_color_attachment) names.push_back("color-attachment");
+  if (usage & import_sampled) names.push_back("sampled");
+  if (usage & import_transfer_src) names.push_back("transfer-src");
+  if (usage & import_transfer_dst) names.push_back("transfer-dst");
+  return names.empty() ? "none" : join(names, "|");
 }
 
 std::string barrier_string(const Barrier& b, const std::vector<PlannedResource>& resources) {

@@ -12,6 +12,7 @@
 #include "core/format.hpp"
 #include "graph/access.hpp"
 #include "graph/params.hpp"
+#include "graph/step_functions.hpp"
 
 namespace vrg::optics {
 struct DisplayProfile;
@@ -24,7 +25,8 @@ namespace vrg::graph {
 
 struct PassType;
 
-enum class ResourceKind { input, transient, output, scratch, history };
+// imported: a graph output written into an image the caller owns and hands in each frame (a swapchain image).
+enum class ResourceKind { input, transient, output, scratch, history, imported };
 std::string_view resource_kind_name(ResourceKind k);
 
 struct PlannedResource {
@@ -42,9 +44,11 @@ struct PlannedResource {
   bool buffer = false;          // a storage buffer of `bytes` (format and size unused), not an image
   unsigned use_mask = 0;        // bit (1 << Use) for each way it is used
   bool uses(Use u) const { return use_mask & (1u << unsigned(u)); }
-  // Own memory, never aliased: inputs, outputs, histories (kept across frames) and buffers.
+  // Own memory, never aliased: inputs, outputs, histories (kept across frames) and buffers. Imported images have
+  // the caller's memory.
   bool external() const {
-    return buffer || kind == ResourceKind::input || kind == ResourceKind::output || kind == ResourceKind::history;
+    return buffer || kind == ResourceKind::input || kind == ResourceKind::output || kind == ResourceKind::history ||
+           kind == ResourceKind::imported;
   }
 };
 
@@ -66,6 +70,8 @@ struct PlannedStep {
   bool raster = false;
   std::vector<StepResourceUse> uses;
   std::vector<Barrier> barriers;  // recorded before the step
+  StepRecordFn record;            // from the pass's schema
+  StepUpdateFn update;            // optional per-frame hook
 };
 
 struct PlannedPass {
@@ -76,6 +82,7 @@ struct PlannedPass {
   SourceLoc loc;
   std::map<std::string, int> inputs, outputs, scratch;  // slot or scratch name -> resource index
   int first_step = 0, step_count = 0;
+  std::string inserted_because;  // a pass the compiler inserted (the conversion into an imported image): why
 };
 
 struct CulledPass {
@@ -83,6 +90,35 @@ struct CulledPass {
   std::string type;
   SourceLoc loc;
   std::string reason;
+};
+
+// Usage an imported image was created with (what the last pass may do to it directly).
+enum ImportUsageBits : unsigned {
+  import_storage = 1,
+  import_color_attachment = 2,
+  import_sampled = 4,
+  import_transfer_src = 8,
+  import_transfer_dst = 16,
+};
+std::string import_usage_string(unsigned usage);
+
+// A graph output bound to images the caller owns (docs/live.md, "Imported images").
+struct ImportDesc {
+  Format format = Format::rgba16f;
+  unsigned usage = import_color_attachment | import_transfer_dst;
+  Layout arrive = Layout::undefined;  // each frame's image arrives in this layout (undefined: content discarded)
+  Layout leave = Layout::general;     // and is left in this one (present_src for a swapchain image)
+  // A different image each frame (a swapchain's): the pass descriptors are written once, so such an output is
+  // always written by the inserted conversion step, which renders into the frame's image.
+  bool rotating = false;
+};
+
+struct PlannedImport {
+  std::string output;
+  int resource = -1;       // the imported image
+  ImportDesc desc;
+  int converted_by = -1;   // the inserted conversion pass, or -1 when the producing pass writes it directly
+  std::string reason;      // why a conversion was needed
 };
 
 struct MemoryBlock {
@@ -105,6 +141,13 @@ struct Plan {
   std::vector<Barrier> upload_barriers;    // before inputs are uploaded (to the copy destination layout)
   std::vector<Barrier> setup_barriers;     // after inputs are uploaded, before the first frame
   std::vector<Barrier> readback_barriers;  // after the last frame, before outputs are read back
+  // Imported images: at the end of each frame, into the layout the caller wants them in.
+  std::vector<PlannedImport> imports;
+  std::vector<Barrier> frame_end_barriers;
+  // Outputs read back at the end of every frame (`vrgraph run --every-frame`): these barriers precede the copies,
+  // and each frame's first use of an output then waits for that copy.
+  bool readback_every_frame = false;
+  std::vector<Barrier> frame_readback_barriers;
   std::vector<std::string> outputs;        // graph outputs, as listed
   std::vector<std::string> notes;          // assumptions the plan rests on (for example an assumed input size)
 
@@ -118,6 +161,8 @@ struct CompileOptions {
   std::shared_ptr<const optics::DisplayProfile> display_profile;
   std::shared_ptr<const scene::Scene> scene;
   Extent assumed_input_size{1920, 1080};      // for inputs whose size is not known yet (check without --input)
+  std::map<std::string, ImportDesc> imports;   // graph outputs written into the caller's images
+  bool readback_every_frame = false;           // outputs copied out at the end of every frame
 };
 
 }  // namespace vrg::graph

@@ -160,7 +160,7 @@ void add_steps(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pass_in
   if (schema.steps) {
     steps = schema.steps(q);
   } else {
-    StepSpec one{"main", {}, schema.kind == PassKind::raster};
+    StepSpec one{"main", {}, schema.kind == PassKind::raster, schema.record, nullptr};
     for (const SlotSpec& s : schema.inputs)
       if (pp.inputs.count(s.name)) one.uses.push_back({s.name, s.use});
     for (const SlotSpec& s : schema.outputs)
@@ -170,10 +170,15 @@ void add_steps(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pass_in
   pp.first_step = int(b.plan.steps.size());
   pp.step_count = int(steps.size());
   for (const StepSpec& s : steps) {
+    // A programming error of the pass type, not of the graph: every declared step records itself.
+    if (!s.record)
+      throw std::logic_error("pass type '" + p.desc->type + "', step '" + s.name + "' has no record function");
     PlannedStep ps;
     ps.pass = pass_index;
     ps.name = s.name;
     ps.raster = s.raster;
+    ps.record = s.record;
+    ps.update = s.update;
     for (const StepUse& u : s.uses) {
       int r = -1;
       for (const auto* m : {&pp.inputs, &pp.outputs, &pp.scratch})

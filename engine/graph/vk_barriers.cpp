@@ -13,6 +13,7 @@ VkImageLayout vk_layout(Layout l) {
     case Layout::depth_attachment: return VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     case Layout::transfer_src: return VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
     case Layout::transfer_dst: return VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    case Layout::present_src: return VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
   }
   return VK_IMAGE_LAYOUT_UNDEFINED;
 }

@@ -8,6 +8,14 @@
 #include <Imath/half.h>
 
 namespace vrg::io {
+namespace {
+// The RGBA index whose value byte i of a 4-byte format holds: B and R trade places in the BGRA formats.
+size_t bgra_source(Format format, size_t i) {
+  if (format != Format::bgra8 && format != Format::bgra8_srgb) return i;
+  const size_t c = i % 4;
+  return c == 0 ? i + 2 : c == 2 ? i - 2 : i;
+}
+}  // namespace
 
 std::vector<uint8_t> pack_pixels(const ImageF& img, Format format) {
   const int channels = format_channels(format);
@@ -16,8 +24,13 @@ std::vector<uint8_t> pack_pixels(const ImageF& img, Format format) {
   std::vector<uint8_t> out(n * (format_bytes_per_pixel(format) / channels));
   switch (format) {
     case Format::rgba8:
+    case Format::rgba8_srgb:
+    case Format::bgra8:
+    case Format::bgra8_srgb:
+      // The stored 8-bit values as given (no sRGB coding here); BGRA swaps red and blue.
       for (size_t i = 0; i < n; ++i) {
-        const float v = std::isnan(img.data[i]) ? 0.0f : std::clamp(img.data[i], 0.0f, 1.0f);
+        const size_t src = bgra_source(format, i);
+        const float v = std::isnan(img.data[src]) ? 0.0f : std::clamp(img.data[src], 0.0f, 1.0f);
         out[i] = uint8_t(std::lround(v * 255.0f));
       }
       break;
@@ -40,7 +53,10 @@ ImageF unpack_pixels(const std::vector<uint8_t>& bytes, Format format, Extent si
   const size_t n = img.data.size();
   switch (format) {
     case Format::rgba8:
-      for (size_t i = 0; i < n; ++i) img.data[i] = float(bytes[i]) / 255.0f;
+    case Format::rgba8_srgb:
+    case Format::bgra8:
+    case Format::bgra8_srgb:
+      for (size_t i = 0; i < n; ++i) img.data[bgra_source(format, i)] = float(bytes[i]) / 255.0f;
       break;
     case Format::rgba16f:
       for (size_t i = 0; i < n; ++i) {

@@ -7,8 +7,10 @@ add_library(vrg_optics STATIC
   display.cpp
   distortion.cpp
   foveation.cpp
+  foveation_gaze.cpp
   foveation_optimize.cpp
   gaussian.cpp
+  head_pose.cpp
   hmd.cpp
   profile_load.cpp
   profile_overrides.cpp

@@ -97,6 +97,15 @@ struct FoveationPlan {
 
 FoveationPlan plan_foveation(const FoveationGeometry& g, const AcuityModel& a, const PlanOptions& o);
 
+// A live gaze (docs/live.md): the plan `rest` with the gaze moved to (g.gaze_x_px, g.gaze_y_px). The same layers
+// (factors, bounds, count): each inner square is recomputed around the new gaze by the rules above (rounded
+// outward, clipped), so at the rest gaze it is `rest` exactly; an inner layer whose square leaves the display is
+// empty (render_px 0, skipped). The outermost layer keeps covering the display. Sizes, savings recomputed.
+FoveationPlan move_gaze(const FoveationPlan& rest, const FoveationGeometry& g);
+// The largest render size layer `l` takes at any gaze, for allocating it once: its square unclipped is at most
+// ceil(2r) + 1 pixels across after rounding outward (r = square_half_size_px), capped by the display.
+Extent max_render_px(const FoveationGeometry& g, const LayerPlan& l);
+
 // Guenter factors 1 = s_1 < s_2 < ... < s_n (n = layers, 1..4) that minimise rendered_pixels: the exact minimum over
 // the grid s ∈ {1, 1.01, ..., 16}, ties going to the smaller factors; deterministic. See foveation_optimize.cpp.
 std::vector<double> optimal_sampling_factors(const FoveationGeometry& g, const AcuityModel& a, int layers);

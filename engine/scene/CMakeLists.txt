@@ -13,6 +13,7 @@ configure_file(teapot_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/teapot_data.cpp @O
 
 add_library(vrg_scene STATIC
   bezier.cpp
+  motion.cpp
   presets.cpp
   read_scene.cpp
   scene_math.cpp
@@ -20,4 +21,4 @@ add_library(vrg_scene STATIC
   teapot_parse.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/teapot_data.cpp
 )
-target_link_libraries(vrg_scene PUBLIC vrg_core glm::glm)
+target_link_libraries(vrg_scene PUBLIC vrg_core vrg_optics glm::glm)

@@ -34,8 +34,8 @@ class AnaglyphKernel final : public PassKernel {
     kernel_->bind_storage_image(2, k.image("dst"));
     size_ = k.resource("dst").size;
   }
-  void record(const KernelContext&, VkCommandBuffer cmd, int) override {
-    kernel_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+  void record(const StepRecording& r) const {
+    kernel_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
   }
 
  private:
@@ -61,6 +61,7 @@ PassType anaglyph_pass() {
                "gray (EE267), color, half_color, or dubois (least-squares red-cyan)", optics::anaglyph_method_names()}};
   s.output_shape = [](const ShapeQuery& q, const std::string&) { return like_input(q, "left"); };
   s.check = [](const ShapeQuery& q) { return same_format(q, "left", "right"); };
+  s.record = records<AnaglyphKernel>([](AnaglyphKernel& k, const StepRecording& r) { k.record(r); });
   return {s, [] { return std::make_unique<AnaglyphKernel>(); }};
 }
 

@@ -25,8 +25,8 @@ class ConvertKernel final : public PassKernel {
     kernel_->bind_storage_image(1, k.image("dst"));
     size_ = k.resource("dst").size;
   }
-  void record(const KernelContext&, VkCommandBuffer cmd, int) override {
-    kernel_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+  void record(const StepRecording& r) const {
+    kernel_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
   }
 
  private:
@@ -51,6 +51,7 @@ PassType convert_pass() {
     o.format = Format::rgba8;
     return o;
   };
+  s.record = records<ConvertKernel>([](ConvertKernel& k, const StepRecording& r) { k.record(r); });
   return {s, [] { return std::make_unique<ConvertKernel>(); }};
 }
 

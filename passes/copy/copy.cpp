@@ -23,9 +23,7 @@ class CopyKernel final : public PassKernel {
     kernel_->bind_storage_image(1, k.image("dst"));
     size_ = k.resource("dst").size;
   }
-  void record(const KernelContext&, VkCommandBuffer cmd, int) override {
-    kernel_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8));
-  }
+  void record(const StepRecording& r) const { kernel_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8)); }
 
  private:
   Extent size_{};
@@ -41,6 +39,7 @@ PassType copy_pass() {
   s.inputs = {{"src", Use::storage_read, color_formats(), "the image to copy"}};
   s.outputs = {{"dst", Use::storage_write, color_formats(), "the copy (format of src unless declared)"}};
   s.output_shape = [](const ShapeQuery& q, const std::string&) { return like_input(q, "src"); };
+  s.record = records<CopyKernel>([](CopyKernel& k, const StepRecording& r) { k.record(r); });
   return {s, [] { return std::make_unique<CopyKernel>(); }};
 }
 

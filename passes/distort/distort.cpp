@@ -14,6 +14,7 @@
 #include "gpu/context.hpp"
 #include "gpu/graphics_pipeline.hpp"
 #include "gpu/resources.hpp"
+#include "gpu/uniform_ring.hpp"
 #include "graph/pass_kernel.hpp"
 #include "optics/display.hpp"
 #include "optics/distortion.hpp"
@@ -103,29 +104,27 @@ class DistortKernel final : public PassKernel {
     if (lut_) {
       kernel_->bind_storage_image(3, k.image("lut"));
       lut_push_ = {u, n};
-      frame_.emplace(k.gpu, 16, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, k.name("frame"));
-      build_.emplace(k.gpu, "distort_lut", std::vector<VkDescriptorType>{storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+      frame_.emplace(k.gpu, 16, k.slots, k.name("frame"));
+      build_.emplace(k.gpu, "distort_lut", std::vector<VkDescriptorType>{storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC},
                      uint32_t(sizeof lut_push_), std::vector<gpu::SpecConstant>{}, k.name("lut"));
       build_->bind_storage_image(0, k.image("lut"));
-      build_->bind_uniform_buffer(1, *frame_);
+      build_->bind_uniform_ring(1, *frame_);
     }
   }
-  void update(const KernelContext&, long long frame) override {
+  void update(FrameUpdate& u) override {
     if (!frame_) return;
-    const int32_t index = int32_t(std::min<long long>(frame, 1 << 30));
-    std::memcpy(frame_->mapped(), &index, sizeof index);
+    const int32_t index = int32_t(std::min<long long>(u.inputs.frame, 1 << 30));
+    frame_->write(u.slot, index);
   }
 
-  void record(const KernelContext& k, VkCommandBuffer cmd, int step) override {
-    if (mesh_) {
-      record_mesh(k, cmd);
-      return;
-    }
-    if (lut_ && step == 0) {
-      build_->dispatch(cmd, groups(uint32_t(2 * lut_push_.n), 8), groups(uint32_t(lut_push_.n), 8), &lut_push_);
-      return;
-    }
-    kernel_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+  // Step "lut": the sample map, on the first frame only (shaders/distort_lut.comp; kept in a history image).
+  void record_lut(const StepRecording& r) const {
+    build_->dispatch(r.cmd, groups(uint32_t(2 * lut_push_.n), 8), groups(uint32_t(lut_push_.n), 8), &lut_push_, r.slot);
+  }
+  // Step "warp": the panel image.
+  void record_warp(const StepRecording& r) const {
+    if (mesh_) return record_mesh(r.k, r.cmd);
+    kernel_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
   }
 
  private:
@@ -206,7 +205,8 @@ class DistortKernel final : public PassKernel {
   bool lut_ = false;
   std::optional<gpu::Sampler> sampler_;  // before the pipeline whose descriptors name it
   std::optional<gpu::ComputeKernel> kernel_, build_;
-  std::optional<gpu::Buffer> frame_, vertices_, indices_;
+  std::optional<gpu::UniformRing> frame_;
+  std::optional<gpu::Buffer> vertices_, indices_;
   std::optional<gpu::GraphicsPipeline> pipeline_;
   bool mesh_ = false;
   uint32_t index_count_ = 0;
@@ -239,14 +239,18 @@ PassType distort_pass() {
   };
   s.steps = [](const ShapeQuery& q) {
     std::vector<StepSpec> steps;
+    const StepRecordFn warp_fn = records<DistortKernel>([](DistortKernel& k, const StepRecording& r) { k.record_warp(r); });
     if (q.params.choice("method") == "mesh") {
-      StepSpec draw{"warp", {{"left", Use::sampled_read}, {"right", Use::sampled_read}, {"dst", Use::color_attachment}}};
-      draw.raster = true;
+      StepSpec draw{"warp", {{"left", Use::sampled_read}, {"right", Use::sampled_read}, {"dst", Use::color_attachment}},
+                    true, warp_fn};
       return std::vector<StepSpec>{draw};
     }
     const bool lut = q.params.choice("method") == "lut";
-    if (lut) steps.push_back({"lut", {{"lut", Use::storage_read_write}}});
-    StepSpec warp{"warp", {{"left", Use::storage_read}, {"right", Use::storage_read}, {"dst", Use::storage_write}}};
+    if (lut)
+      steps.push_back({"lut", {{"lut", Use::storage_read_write}}, false,
+                       records<DistortKernel>([](DistortKernel& k, const StepRecording& r) { k.record_lut(r); })});
+    StepSpec warp{"warp", {{"left", Use::storage_read}, {"right", Use::storage_read}, {"dst", Use::storage_write}},
+                  false, warp_fn};
     if (lut) warp.uses.push_back({"lut", Use::storage_read});
     steps.push_back(warp);
     return steps;

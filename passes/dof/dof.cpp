@@ -19,6 +19,7 @@
 #include "gpu/compute_kernel.hpp"
 #include "gpu/context.hpp"
 #include "gpu/resources.hpp"
+#include "gpu/uniform_ring.hpp"
 #include "graph/pass_kernel.hpp"
 #include "optics/depth.hpp"
 #include "optics/display.hpp"
@@ -40,10 +41,16 @@ struct DofPush {  // shaders/dof.glsl
   float tan_frustum[4];
   float inv_scale, inv_offset;
   float pupil_mm, inv_focus, px_per_radian, max_radius_px;
-  int32_t focus_px[2];
+  int32_t unused[2];  // the focus pixel is per frame (FrameBlock)
   int32_t taps;
 };
 static_assert(sizeof(DofPush) == 52);
+
+struct FrameBlock {  // shaders/dof_focus.comp's Frame, one per frame slot
+  int32_t index;
+  float smoothing;
+  int32_t focus_px[2];  // >= 0: focus on the depth under this pixel (the gaze point); -1: focus_mm
+};
 
 Extent tiles_of(Extent e) { return {groups(e.width, kTile), groups(e.height, kTile)}; }
 // The largest circle of confusion per 1x16 tile column (shaders/dof_tiles.comp).
@@ -72,14 +79,15 @@ class DofKernel final : public PassKernel {
     u.max_radius_px = float(p.integer("max_radius_px"));
     u.taps = p.choice("samples") == "disc" ? 0 : int32_t(p.integer("taps"));
     half_ = p.flag("half_res");
-    if (p.has("focus_mm")) {
-      u.focus_px[0] = u.focus_px[1] = -1;
+    fixed_focus_ = p.has("focus_mm");
+    if (fixed_focus_) {
       u.inv_focus = std::isfinite(p.number("focus_mm")) ? float(1.0 / p.number("focus_mm")) : 0.0f;
-    } else {  // focus on the depth under the gaze point
+      rest_gaze_px_ = {-1, -1};
+    } else {  // focus on the depth under the gaze point: the parameter's, or the frame's gaze (update)
       const Vec2 g = p.has("gaze") ? p.vec2("gaze") : Vec2{size.width / 2.0, size.height / 2.0};
-      u.focus_px[0] = int32_t(std::floor(g[0]));
-      u.focus_px[1] = int32_t(std::floor(g[1]));
+      rest_gaze_px_ = {g[0], g[1]};
     }
+    eye_index_ = p.choice("eye") == "right" ? 1 : 0;
     // The frustum for Euclidean distances: the display profile's, for the eye (its angles do not depend on near).
     const optics::DisplayProfile& display = *k.plan.display_profile;
     const optics::Eye eye = parse_eye(p.choice("eye"));
@@ -91,13 +99,14 @@ class DofKernel final : public PassKernel {
 
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     // The frame's focus, smoothed over frames in a 1x1 history (shaders/dof_focus.comp); every later step reads it.
-    frame_.emplace(k.gpu, 16, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, k.name("frame"));
+    frame_.emplace(k.gpu, sizeof(FrameBlock), k.slots, k.name("frame"));
     smoothing_ = float(p.number("focus_smoothing"));
-    focus_.emplace(k.gpu, "dof_focus", std::vector<VkDescriptorType>{sampled, storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+    focus_.emplace(k.gpu, "dof_focus",
+                   std::vector<VkDescriptorType>{sampled, storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC},
                    uint32_t(sizeof u), depth_spec, k.name("focus"));
     focus_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
     focus_->bind_storage_image(1, k.image("focus"));
-    focus_->bind_uniform_buffer(2, *frame_);
+    focus_->bind_uniform_ring(2, *frame_);
     const Format color_format = k.resource("color").format;
     const VkDescriptorType list = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     // At full resolution the tiles step copies the sharp color through (the gather overwrites the tiles that blur);
@@ -173,31 +182,37 @@ class DofKernel final : public PassKernel {
     size_ = size;
   }
 
-  void update(const KernelContext&, long long frame) override {
-    const struct {
-      int32_t index;
-      float smoothing;
-    } f{int32_t(std::min<long long>(frame, 1 << 30)), smoothing_};
-    std::memcpy(frame_->mapped(), &f, sizeof f);
+  // The focus follows the frame's gaze (a normalised point of the eye's image) unless focus_mm fixes it.
+  void update(FrameUpdate& f) override {
+    glm::dvec2 g = rest_gaze_px_;
+    if (const auto& gaze = f.inputs.gaze[size_t(eye_index_)]; gaze && !fixed_focus_)
+      g = {gaze->x * size_.width, gaze->y * size_.height};
+    FrameBlock b{int32_t(std::min<long long>(f.inputs.frame, 1 << 30)), smoothing_, {-1, -1}};
+    if (!fixed_focus_) b.focus_px[0] = int32_t(std::floor(g.x)), b.focus_px[1] = int32_t(std::floor(g.y));
+    frame_->write(f.slot, b);
   }
 
-  void record(const KernelContext&, VkCommandBuffer cmd, int step) override {
-    if (step == 0) {
-      focus_->dispatch(cmd, 1, 1, &push_);
-      return;
-    }
-    --step;  // the steps below are numbered from tiles on
-    const Extent t = tiles_of(size_), c = columns_of(size_);
-    if (step == 0) tiles_->dispatch(cmd, groups(c.width, 8), groups(c.height, 8), &push_);
-    if (step == 1) reduce_->dispatch(cmd, groups(t.width, 8), groups(t.height, 8));
-    if (step == 2) dilate_->dispatch(cmd, groups(t.width, 8), groups(t.height, 8));
-    if (!half_) {
-      if (step == 3) gather_->dispatch_indirect(cmd, *tile_list_, 0, &push_);
-      return;
-    }
-    if (step == 3) downsample_->dispatch(cmd, groups(half_size_.width, 8), groups(half_size_.height, 8));
-    if (step == 4) gather_->dispatch_indirect(cmd, *tile_list_, 0, &half_push_);
-    if (step == 5) upsample_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+  void focus(const StepRecording& r) const { focus_->dispatch(r.cmd, 1, 1, &push_, r.slot); }
+  void tiles(const StepRecording& r) const {
+    const Extent c = columns_of(size_);
+    tiles_->dispatch(r.cmd, groups(c.width, 8), groups(c.height, 8), &push_);
+  }
+  void reduce(const StepRecording& r) const {
+    const Extent t = tiles_of(size_);
+    reduce_->dispatch(r.cmd, groups(t.width, 8), groups(t.height, 8));
+  }
+  void dilate(const StepRecording& r) const {
+    const Extent t = tiles_of(size_);
+    dilate_->dispatch(r.cmd, groups(t.width, 8), groups(t.height, 8));
+  }
+  void gather(const StepRecording& r) const {
+    gather_->dispatch_indirect(r.cmd, *tile_list_, 0, half_ ? &half_push_ : &push_);
+  }
+  void half(const StepRecording& r) const {
+    downsample_->dispatch(r.cmd, groups(half_size_.width, 8), groups(half_size_.height, 8));
+  }
+  void upsample(const StepRecording& r) const {
+    upsample_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
   }
 
  private:
@@ -206,9 +221,13 @@ class DofKernel final : public PassKernel {
   bool half_ = false;
   std::optional<gpu::Sampler> sampler_;  // before the kernels whose descriptors name it
   std::optional<gpu::ComputeKernel> focus_, tiles_, reduce_, dilate_, gather_, downsample_, upsample_;
-  std::optional<gpu::Buffer> spiral_, frame_;
+  std::optional<gpu::Buffer> spiral_;
+  std::optional<gpu::UniformRing> frame_;
   const gpu::Buffer* tile_list_ = nullptr;  // the graph's (scratch buffer "tile_list")
   float smoothing_ = 0;
+  bool fixed_focus_ = false;
+  glm::dvec2 rest_gaze_px_{0, 0};  // the `gaze` parameter, or the image centre
+  int eye_index_ = 0;              // which gaze of the frame inputs: left (or mono) 0, right 1
 };
 
 }  // namespace
@@ -275,32 +294,43 @@ PassType dof_pass() {
     return out;
   };
   s.steps = [](const ShapeQuery& q) {
+    // Each step records itself with the kernel member of its name.
+    using Member = void (DofKernel::*)(const StepRecording&) const;
+    auto step = [](std::string name, std::vector<StepUse> uses, Member m) {
+      return StepSpec{std::move(name), std::move(uses), false,
+                      records<DofKernel>([m](DofKernel& k, const StepRecording& r) { (k.*m)(r); })};
+    };
     const bool half = q.params.flag("half_res");
-    StepSpec tiles{"tiles", {{"depth", Use::sampled_read}, {"focus", Use::storage_read}, {"columns", Use::storage_write},
-                             {"inv_distances", Use::storage_write}}};
-    if (!half) tiles.uses.insert(tiles.uses.end(), {{"color", Use::storage_read}, {"dst", Use::storage_write}});
+    std::vector<StepUse> tiles{{"depth", Use::sampled_read}, {"focus", Use::storage_read}, {"columns", Use::storage_write},
+                               {"inv_distances", Use::storage_write}};
+    if (!half) tiles.insert(tiles.end(), {{"color", Use::storage_read}, {"dst", Use::storage_write}});
     std::vector<StepSpec> steps{
-        {"focus", {{"depth", Use::sampled_read}, {"focus", Use::storage_read_write}}},
-        tiles,
-        {"reduce", {{"columns", Use::storage_read}, {"tiles", Use::storage_write}, {"tile_list", Use::buffer_write}}},
-        {"dilate", {{"tiles", Use::storage_read}, {"near_tiles", Use::storage_write},
-                    {"tile_list", Use::buffer_read_write}}}};
+        step("focus", {{"depth", Use::sampled_read}, {"focus", Use::storage_read_write}}, &DofKernel::focus),
+        step("tiles", tiles, &DofKernel::tiles),
+        step("reduce", {{"columns", Use::storage_read}, {"tiles", Use::storage_write}, {"tile_list", Use::buffer_write}},
+             &DofKernel::reduce),
+        step("dilate", {{"tiles", Use::storage_read}, {"near_tiles", Use::storage_write},
+                        {"tile_list", Use::buffer_read_write}}, &DofKernel::dilate)};
     if (!half) {
-      steps.push_back({"gather",
-                       {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"near_tiles", Use::storage_read},
-                        {"inv_distances", Use::storage_read}, {"focus", Use::storage_read}, {"tile_list", Use::indirect_read},
-                        {"dst", Use::storage_write}}});
+      steps.push_back(step("gather",
+                           {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"near_tiles", Use::storage_read},
+                            {"inv_distances", Use::storage_read}, {"focus", Use::storage_read},
+                            {"tile_list", Use::indirect_read}, {"dst", Use::storage_write}},
+                           &DofKernel::gather));
       return steps;
     }
-    steps.push_back({"half", {{"color", Use::storage_read}, {"inv_distances", Use::storage_read},
-                              {"half_color", Use::storage_write}, {"half_inv_distances", Use::storage_write}}});
-    steps.push_back({"gather", {{"depth", Use::sampled_read}, {"half_color", Use::storage_read},
-                                {"near_tiles", Use::storage_read}, {"half_inv_distances", Use::storage_read},
-                                {"focus", Use::storage_read}, {"tile_list", Use::indirect_read},
-                                {"half_dof", Use::storage_write}}});
-    steps.push_back({"upsample", {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"half_dof", Use::storage_read},
-                                  {"inv_distances", Use::storage_read}, {"focus", Use::storage_read},
-                                  {"dst", Use::storage_write}}});
+    steps.push_back(step("half", {{"color", Use::storage_read}, {"inv_distances", Use::storage_read},
+                                  {"half_color", Use::storage_write}, {"half_inv_distances", Use::storage_write}},
+                         &DofKernel::half));
+    steps.push_back(step("gather", {{"depth", Use::sampled_read}, {"half_color", Use::storage_read},
+                                    {"near_tiles", Use::storage_read}, {"half_inv_distances", Use::storage_read},
+                                    {"focus", Use::storage_read}, {"tile_list", Use::indirect_read},
+                                    {"half_dof", Use::storage_write}},
+                         &DofKernel::gather));
+    steps.push_back(step("upsample", {{"depth", Use::sampled_read}, {"color", Use::storage_read},
+                                      {"half_dof", Use::storage_read}, {"inv_distances", Use::storage_read},
+                                      {"focus", Use::storage_read}, {"dst", Use::storage_write}},
+                         &DofKernel::upsample));
     return steps;
   };
   return {s, [] { return std::make_unique<DofKernel>(); }};

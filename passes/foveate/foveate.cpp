@@ -70,17 +70,16 @@ class FoveateKernel final : public PassKernel {
                        [](size_t i) { return i == 0; });
   }
 
-  void record(const KernelContext&, VkCommandBuffer cmd, int step) override {
-    const size_t per_layer = 3, blur_steps = per_layer * layers_.size();
-    if (size_t(step) < blur_steps) {
-      const Layer& L = layers_[size_t(step) / per_layer];
-      const int kind = step % int(per_layer);
-      if (kind == 0) L.downsample->dispatch(cmd, groups(L.size.width, 8), groups(L.size.height, 8), L.rect.data());
-      if (kind > 0) L.blur->record(cmd, kind - 1, L.size);
-      return;
-    }
-    composite_->record(cmd, size_t(step) - blur_steps);
+  // Peripheral layer i (1-based: layer0 is the fovea, the source itself).
+  void downsample(const StepRecording& r, size_t i) const {
+    const Layer& L = layers_[i - 1];
+    L.downsample->dispatch(r.cmd, groups(L.size.width, 8), groups(L.size.height, 8), L.rect.data());
   }
+  void blur(const StepRecording& r, size_t i, int axis) const {
+    const Layer& L = layers_[i - 1];
+    L.blur->record(r.cmd, axis, L.size);
+  }
+  void composite(const StepRecording& r, size_t c) const { composite_->record(r.cmd, c, r.slot); }
 
  private:
   struct Layer {
@@ -125,12 +124,17 @@ PassType foveate_pass() {
     std::vector<StepSpec> steps;
     const auto plan = plan_if_valid(q, q.inputs.at("src").size);
     const size_t n = plan ? plan->layers.size() : 0;
+    using K = FoveateKernel;
     for (size_t i = 1; i < n; ++i) {
-      steps.push_back({"downsample " + layer_name(i), {{"src", Use::storage_read}, {layer_name(i), Use::storage_write}}});
-      steps.push_back({"blur x " + layer_name(i), {{layer_name(i), Use::storage_read}, {temp_name(i), Use::storage_write}}});
-      steps.push_back({"blur y " + layer_name(i), {{temp_name(i), Use::storage_read}, {layer_name(i), Use::storage_write}}});
+      steps.push_back({"downsample " + layer_name(i), {{"src", Use::storage_read}, {layer_name(i), Use::storage_write}},
+                       false, records<K>([i](K& k, const StepRecording& r) { k.downsample(r, i); })});
+      steps.push_back({"blur x " + layer_name(i), {{layer_name(i), Use::storage_read}, {temp_name(i), Use::storage_write}},
+                       false, records<K>([i](K& k, const StepRecording& r) { k.blur(r, i, 0); })});
+      steps.push_back({"blur y " + layer_name(i), {{temp_name(i), Use::storage_read}, {layer_name(i), Use::storage_write}},
+                       false, records<K>([i](K& k, const StepRecording& r) { k.blur(r, i, 1); })});
     }
-    add_composite_steps(steps, n, [](size_t i) { return i == 0 ? std::string("src") : layer_name(i); });
+    add_composite_steps(steps, n, [](size_t i) { return i == 0 ? std::string("src") : layer_name(i); },
+                        [](size_t c) { return records<K>([c](K& k, const StepRecording& r) { k.composite(r, c); }); });
     return steps;
   };
   return {s, [] { return std::make_unique<FoveateKernel>(); }};

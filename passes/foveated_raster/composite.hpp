@@ -23,12 +23,18 @@ class LayerComposite {
   LayerComposite(const graph::KernelContext& k, const optics::FoveationPlan& plan, double blend_px,
                  const std::function<std::string(size_t)>& image, const std::function<bool(size_t)>& full_size,
                  const std::string& target = "dst");
+  // The plan of the frame in slot `slot` (the same layers as at construction, their squares moved with the
+  // gaze); true when what the slot records changed.
+  bool set_plan(int slot, const optics::FoveationPlan& plan);
   // Composite step c: 0 is the outermost layer, then inward.
-  void record(VkCommandBuffer cmd, size_t c) const;
+  void record(VkCommandBuffer cmd, size_t c, int slot) const;
 
  private:
+  std::vector<CompositePush> pushes_for(const optics::FoveationPlan& plan) const;
   std::vector<std::unique_ptr<gpu::ComputeKernel>> kernels_;
-  std::vector<CompositePush> pushes_;
+  graph::PerSlot<std::vector<CompositePush>> pushes_;
+  std::vector<bool> exact_;  // by composite step
+  float blend_px_ = 0;
   std::optional<gpu::ComputeKernel> upsample_;
   Extent size_{};
 };

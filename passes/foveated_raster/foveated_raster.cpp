@@ -25,40 +25,80 @@ std::string color_name(size_t i) { return "layer" + std::to_string(i); }
 std::string depth_name(size_t i) { return "layer" + std::to_string(i) + "_depth"; }
 std::string view_name(size_t i) { return "layer" + std::to_string(i) + "_view"; }
 
+// Per frame: the head pose moves every layer's camera, the gaze moves the inner layers' squares (their sizes are
+// allocated for any gaze, so nothing is reallocated) and their sub-frusta; culling and tessellation follow each
+// layer's view.
 class FoveatedRasterKernel final : public PassKernel {
  public:
   void prepare(const KernelContext& k) override {
-    const Extent display = k.resource("dst").size;
-    plan_ = foveated_layers(k.pass.params, *k.plan.display_profile, display);
+    display_ = k.resource("dst").size;
+    plan_ = foveated_layers(k.pass.params, *k.plan.display_profile, display_);
+    geometry_ = foveated_geometry(k.pass.params, *k.plan.display_profile, display_);
+    eye_index_ = k.pass.params.choice("eye") == "right" ? 1 : 0;
     const scene::Scene s = pass_scene(k.pass, k.plan);
-    const EyeCamera full = pass_camera(k.pass, k.plan, s);
+    full_ = pass_camera(k.pass, k.plan, s);
     view_depth_ = k.connected("view_depth");
-    for (size_t i = 0; i < plan_.layers.size(); ++i) {
-      const optics::LayerPlan& l = plan_.layers[i];
-      renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, s, sub_camera(full, display, l.x0, l.y0, l.x1, l.y1),
-                                                              l.render_px, view_depth_, k.name(color_name(i))));
-    }
+    std::vector<std::pair<EyeCamera, Extent>> views;
+    for (const optics::LayerPlan& l : plan_.layers) views.push_back({layer_camera(full_, l), l.render_px});
+    const auto meshes = scene_meshes(k.gpu, s, views, k.name("layers"));
+    for (size_t i = 0; i < plan_.layers.size(); ++i)
+      renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, s, meshes, full_.depth, k.slots, view_depth_,
+                                                              k.name(color_name(i))));
     const double blend = k.pass.params.number("blend_px");
     composite_.emplace(k, plan_, blend, color_name, [](size_t) { return false; });
     if (view_depth_) depth_composite_.emplace(k, plan_, blend, view_name, [](size_t) { return false; }, "view_depth");
   }
 
-  void update(const KernelContext&, long long frame) override {
-    for (auto& r : renderers_) r->update(frame);
+  void update(FrameUpdate& u) override {
+    optics::FoveationPlan plan = plan_;
+    if (const auto& gaze = u.inputs.gaze[size_t(eye_index_)]) {
+      optics::FoveationGeometry g = geometry_;
+      g.gaze_x_px = gaze->x * display_.width, g.gaze_y_px = gaze->y * display_.height;
+      plan = optics::move_gaze(plan_, g);
+    }
+    const EyeCamera full = u.inputs.head ? with_head_pose(full_, *u.inputs.head) : full_;
+    for (size_t i = 0; i < renderers_.size(); ++i)
+      u.rerecord |= renderers_[i]->update(u.slot, u.inputs.frame, layer_camera(full, plan.layers[i]),
+                                          plan.layers[i].render_px);
+    u.rerecord |= composite_->set_plan(u.slot, plan);
+    if (depth_composite_) u.rerecord |= depth_composite_->set_plan(u.slot, plan);
+    last_slot_ = u.slot;
+    last_plan_ = plan;
   }
 
-  void record(const KernelContext& k, VkCommandBuffer cmd, int step) override {
-    const size_t n = renderers_.size(), i = size_t(step);
-    if (i < n)
-      renderers_[i]->record(cmd, k.image(color_name(i)), k.image(depth_name(i)), view_depth_ ? &k.image(view_name(i)) : nullptr);
-    else if (i < 2 * n)
-      composite_->record(cmd, i - n);
-    else
-      depth_composite_->record(cmd, i - 2 * n);
+  void draw(const StepRecording& r, size_t i) const {
+    renderers_[i]->record(r.cmd, r.slot, r.k.image(color_name(i)), r.k.image(depth_name(i)),
+                          view_depth_ ? &r.k.image(view_name(i)) : nullptr);
+  }
+  void composite(const StepRecording& r, size_t c) const { composite_->record(r.cmd, c, r.slot); }
+  void depth_composite(const StepRecording& r, size_t c) const { depth_composite_->record(r.cmd, c, r.slot); }
+
+  std::vector<std::pair<std::string, double>> counters() const override {
+    std::vector<std::pair<std::string, double>> out;
+    for (size_t i = 0; i < renderers_.size(); ++i) {
+      const optics::LayerPlan& l = last_plan_.layers.empty() ? plan_.layers[i] : last_plan_.layers[i];
+      out.push_back({color_name(i) + " objects drawn", double(renderers_[i]->drawn_objects(last_slot_))});
+      out.push_back({color_name(i) + " x0", l.x0});
+      out.push_back({color_name(i) + " y0", l.y0});
+      out.push_back({color_name(i) + " x1", l.x1});
+      out.push_back({color_name(i) + " y1", l.y1});
+    }
+    return out;
   }
 
  private:
-  optics::FoveationPlan plan_;
+  // The camera of a layer's square; an empty square keeps the full camera (it draws nothing).
+  EyeCamera layer_camera(const EyeCamera& full, const optics::LayerPlan& l) const {
+    if (l.empty()) return full;
+    return sub_camera(full, display_, l.x0, l.y0, l.x1, l.y1);
+  }
+
+  Extent display_{};
+  optics::FoveationPlan plan_, last_plan_;  // at the rest gaze; of the last frame
+  optics::FoveationGeometry geometry_;
+  EyeCamera full_;
+  int eye_index_ = 0;
+  int last_slot_ = 0;
   std::vector<std::unique_ptr<SceneRenderer>> renderers_;
   std::optional<LayerComposite> composite_, depth_composite_;
   bool view_depth_ = false;
@@ -93,9 +133,10 @@ PassType foveated_raster_pass() {
     std::vector<ScratchSpec> out;
     if (const auto plan = plan_if_valid(q, display_of(q)))
       for (size_t i = 0; i < plan->layers.size(); ++i) {
-        out.push_back({color_name(i), {Format::rgba16f, plan->layers[i].render_px}});
-        out.push_back({depth_name(i), {Format::d32, plan->layers[i].render_px}});
-        if (q.connects("view_depth")) out.push_back({view_name(i), {Format::r32f, plan->layers[i].render_px}});
+        const Extent size = layer_allocation(foveated_geometry(q.params, *q.profile, display_of(q)), *plan, i);
+        out.push_back({color_name(i), {Format::rgba16f, size}});
+        out.push_back({depth_name(i), {Format::d32, size}});
+        if (q.connects("view_depth")) out.push_back({view_name(i), {Format::r32f, size}});
       }
     return out;
   };
@@ -103,13 +144,20 @@ PassType foveated_raster_pass() {
     std::vector<StepSpec> steps;
     const auto plan = plan_if_valid(q, display_of(q));
     const size_t n = plan ? plan->layers.size() : 0;
+    using K = FoveatedRasterKernel;
     for (size_t i = 0; i < n; ++i) {
-      StepSpec draw{color_name(i), {{color_name(i), Use::color_attachment}, {depth_name(i), Use::depth_attachment}}, true};
+      StepSpec draw{color_name(i), {{color_name(i), Use::color_attachment}, {depth_name(i), Use::depth_attachment}}, true,
+                    records<K>([i](K& k, const StepRecording& r) { k.draw(r, i); })};
       if (q.connects("view_depth")) draw.uses.push_back({view_name(i), Use::color_attachment});
       steps.push_back(draw);
     }
-    add_composite_steps(steps, n, color_name);
-    if (q.connects("view_depth")) add_composite_steps(steps, n, view_name, "view_depth", "depth composite");
+    add_composite_steps(steps, n, color_name, [](size_t c) {
+      return records<K>([c](K& k, const StepRecording& r) { k.composite(r, c); });
+    });
+    if (q.connects("view_depth"))
+      add_composite_steps(steps, n, view_name, [](size_t c) {
+        return records<K>([c](K& k, const StepRecording& r) { k.depth_composite(r, c); });
+      }, "view_depth", "depth composite");
     return steps;
   };
   return {s, [] { return std::make_unique<FoveatedRasterKernel>(); }};

@@ -26,11 +26,21 @@ std::vector<ParamSpec> foveation_params() {
   };
 }
 
-optics::FoveationPlan foveated_layers(const ParamSet& p, const optics::DisplayProfile& profile, Extent display) {
+optics::FoveationGeometry foveated_geometry(const ParamSet& p, const optics::DisplayProfile& profile, Extent display) {
   const double gx = p.has("gaze") ? p.vec2("gaze")[0] : display.width / 2.0;
   const double gy = p.has("gaze") ? p.vec2("gaze")[1] : display.height / 2.0;
   optics::FoveationGeometry g = optics::foveation_geometry(profile, gx, gy);
   g.display_px = display;
+  return g;
+}
+
+Extent layer_allocation(const optics::FoveationGeometry& g, const optics::FoveationPlan& plan, size_t i) {
+  if (i + 1 == plan.layers.size()) return plan.layers[i].render_px;
+  return optics::max_render_px(g, plan.layers[i]);
+}
+
+optics::FoveationPlan foveated_layers(const ParamSet& p, const optics::DisplayProfile& profile, Extent display) {
+  const optics::FoveationGeometry g = foveated_geometry(p, profile, display);
   const optics::AcuityModel a{p.number("m"), p.number("w0")};
   optics::PlanOptions o;
   o.layers = int(p.integer("layers"));
@@ -67,11 +77,14 @@ std::vector<std::string> plan_errors(const ShapeQuery& q, Extent display, const 
 }
 
 void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std::function<std::string(size_t)>& image,
-                         const std::string& target, const std::string& label) {
+                         const std::function<StepRecordFn(size_t)>& record, const std::string& target,
+                         const std::string& label) {
   for (size_t c = 0; c < layers; ++c) {
     const size_t i = layers - 1 - c;
     steps.push_back({label + " layer" + std::to_string(i),
-                     {{image(i), Use::storage_read}, {target, c == 0 ? Use::storage_write : Use::storage_read_write}}});
+                     {{image(i), Use::storage_read}, {target, c == 0 ? Use::storage_write : Use::storage_read_write}},
+                     false,
+                     record(c)});
   }
 }
 

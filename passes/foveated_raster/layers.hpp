@@ -18,6 +18,12 @@ namespace vrg::passes {
 
 optics::FoveationPlan foveated_layers(const graph::ParamSet& params, const optics::DisplayProfile& profile,
                                       Extent display);
+// The geometry that plan was made for (its gaze: the `gaze` parameter or the image centre).
+optics::FoveationGeometry foveated_geometry(const graph::ParamSet& params, const optics::DisplayProfile& profile,
+                                            Extent display);
+// The size layer i's image is allocated at: what the layer can take at any gaze (optics::max_render_px), the
+// outermost layer's own size.
+Extent layer_allocation(const optics::FoveationGeometry& g, const optics::FoveationPlan& plan, size_t i);
 
 // Push constants of shaders/foveate_composite.comp, shared by both foveation passes.
 struct CompositePush {
@@ -25,6 +31,8 @@ struct CompositePush {
   int32_t origin[2];  // exact: where the square starts in the layer image
   float blend_px;     // 0: write (the outermost layer), else blend over what is there
   int32_t exact;      // read one texel per pixel from a full-size image
+  int32_t size[2];    // the layer's render size this frame (its image may be larger: allocated for any gaze)
+  bool operator==(const CompositePush&) const = default;
 };
 
 // The plan a foveation pass would use for an image of `display` size, for its schema functions: nothing without a
@@ -34,8 +42,10 @@ std::vector<std::string> plan_errors(const graph::ShapeQuery& q, Extent display,
 
 // Composite steps, outermost layer first (written over the whole image), then each inner layer blended over it.
 // `image(i)` names the image layer i is read from.
+// `record(c)` gives composite step c's record function.
 void add_composite_steps(std::vector<graph::StepSpec>& steps, size_t layers,
-                         const std::function<std::string(size_t)>& image, const std::string& target = "dst",
+                         const std::function<std::string(size_t)>& image,
+                         const std::function<graph::StepRecordFn(size_t)>& record, const std::string& target = "dst",
                          const std::string& label = "composite");
 
 // Parameter entries shared by the foveation passes: m, w0, gaze, layers, s2..s4, scheme.

@@ -31,7 +31,7 @@ class GaussianKernel final : public PassKernel {
     size_ = k.resource("dst").size;
   }
 
-  void record(const KernelContext&, VkCommandBuffer cmd, int step) override { blur_->record(cmd, step, size_); }
+  void record(const StepRecording& r, int axis) const { blur_->record(r.cmd, axis, size_); }
 
  private:
   Extent size_{};
@@ -57,8 +57,11 @@ PassType gaussian_pass() {
     return std::vector<ScratchSpec>{{"tmp", {float_format(src.format), src.size}}};
   };
   s.steps = [](const ShapeQuery&) {
-    return std::vector<StepSpec>{{"horizontal", {{"src", Use::storage_read}, {"tmp", Use::storage_write}}},
-                                 {"vertical", {{"tmp", Use::storage_read}, {"dst", Use::storage_write}}}};
+    auto axis = [](int a) {
+      return records<GaussianKernel>([a](GaussianKernel& k, const StepRecording& r) { k.record(r, a); });
+    };
+    return std::vector<StepSpec>{{"horizontal", {{"src", Use::storage_read}, {"tmp", Use::storage_write}}, false, axis(0)},
+                                 {"vertical", {{"tmp", Use::storage_read}, {"dst", Use::storage_write}}, false, axis(1)}};
   };
   return {s, [] { return std::make_unique<GaussianKernel>(); }};
 }

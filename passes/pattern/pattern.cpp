@@ -29,8 +29,8 @@ class PatternKernel final : public PassKernel {
     kernel_->bind_storage_image(0, k.image("dst"));
     size_ = k.resource("dst").size;
   }
-  void record(const KernelContext&, VkCommandBuffer cmd, int) override {
-    kernel_->dispatch(cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+  void record(const StepRecording& r) const {
+    kernel_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
   }
 
  private:
@@ -62,6 +62,7 @@ PassType pattern_pass() {
     const Vec2 size = q.params.vec2("size");
     return OutputShape{Format::rgba16f, false, Extent{uint32_t(size[0]), uint32_t(size[1])}, false};
   };
+  s.record = records<PatternKernel>([](PatternKernel& k, const StepRecording& r) { k.record(r); });
   return {s, [] { return std::make_unique<PatternKernel>(); }};
 }
 

@@ -14,11 +14,21 @@ EyeCamera eye_camera(const scene::Scene& s, const optics::DisplayProfile& displa
   EyeCamera c;
   const glm::dmat4 head = optics::look_at(s.camera.eye, s.camera.target, s.camera.up);
   c.view = optics::eye_view(head, eye, display.ipd_mm);
+  c.rest_head_view = head;
+  c.eye = eye;
+  c.ipd_mm = display.ipd_mm;
   c.near_mm = s.camera.near_mm;
   c.far_mm = s.camera.far_mm;
   c.depth = depth;
   c.frustum = optics::eye_frustum(display, eye, c.near_mm);
   c.projection = optics::vulkan_projection(c.frustum, c.far_mm, depth);
+  c.eye_world = glm::dvec3(glm::inverse(c.view)[3]);
+  return c;
+}
+
+EyeCamera with_head_pose(const EyeCamera& rest, const optics::HeadPose& pose) {
+  EyeCamera c = rest;
+  c.view = optics::eye_view(optics::head_view(rest.rest_head_view, pose), rest.eye, rest.ipd_mm);
   c.eye_world = glm::dvec3(glm::inverse(c.view)[3]);
   return c;
 }

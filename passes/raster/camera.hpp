@@ -8,6 +8,7 @@
 #include "graph/pass_schema.hpp"
 #include "graph/plan.hpp"
 
+#include "optics/head_pose.hpp"
 #include "optics/profile.hpp"
 #include "optics/projection.hpp"
 #include "optics/stereo.hpp"
@@ -22,10 +23,18 @@ struct EyeCamera {
   glm::dvec3 eye_world;
   double near_mm, far_mm;
   optics::DepthMode depth;
+  // What the view is made of, so a frame can move the head: the scene viewer's rest view, the eye and its offset.
+  glm::dmat4 rest_head_view{1.0};
+  optics::Eye eye = optics::Eye::mono;
+  double ipd_mm = 0;
 };
 
 EyeCamera eye_camera(const scene::Scene& s, const optics::DisplayProfile& display, optics::Eye eye,
                      optics::DepthMode depth);
+
+// The same eye with the head moved by `pose` (docs/live.md): the eye offset composed with the posed head view.
+// Frustum and projection are the eye's own and do not change.
+EyeCamera with_head_pose(const EyeCamera& rest, const optics::HeadPose& pose);
 
 // Whether a sphere (world centre, radius) can touch the eye's view frustum; objects that cannot are not drawn.
 bool sphere_in_frustum(const EyeCamera& cam, const glm::dvec3& centre, double radius_mm);

@@ -17,19 +17,33 @@ namespace {
 
 using namespace graph;
 
+// Per frame: the eye's view follows the head pose; culling and tessellation follow the view.
 class RasterKernel final : public PassKernel {
  public:
   void prepare(const KernelContext& k) override {
     const scene::Scene s = pass_scene(k.pass, k.plan);
-    renderer_.emplace(k.gpu, s, pass_camera(k.pass, k.plan, s), k.resource("color").size, k.connected("view_depth"), k.name("raster"));
+    camera_ = pass_camera(k.pass, k.plan, s);
+    size_ = k.resource("color").size;
+    renderer_.emplace(k.gpu, s, scene_meshes(k.gpu, s, {{camera_, size_}}, k.name("raster")), camera_.depth, k.slots,
+                      k.connected("view_depth"), k.name("raster"));
   }
-  void update(const KernelContext&, long long frame) override { renderer_->update(frame); }
-  void record(const KernelContext& k, VkCommandBuffer cmd, int) override {
-    renderer_->record(cmd, k.image("color"), k.image("depth"),
-                      k.connected("view_depth") ? &k.image("view_depth") : nullptr);
+  void update(FrameUpdate& u) override {
+    const EyeCamera cam = u.inputs.head ? with_head_pose(camera_, *u.inputs.head) : camera_;
+    u.rerecord |= renderer_->update(u.slot, u.inputs.frame, cam, size_);
+    last_slot_ = u.slot;
+  }
+  void record(const StepRecording& r) const {
+    renderer_->record(r.cmd, r.slot, r.k.image("color"), r.k.image("depth"),
+                      r.k.connected("view_depth") ? &r.k.image("view_depth") : nullptr);
+  }
+  std::vector<std::pair<std::string, double>> counters() const override {
+    return {{"objects drawn", double(renderer_->drawn_objects(last_slot_))}};
   }
 
  private:
+  EyeCamera camera_;
+  Extent size_{};
+  int last_slot_ = 0;
   std::optional<SceneRenderer> renderer_;
 };
 
@@ -65,6 +79,7 @@ PassType raster_pass() {
       errors.push_back("give either 'size' or 'target: distortion' (which sets the size), not both");
     return errors;
   };
+  s.record = records<RasterKernel>([](RasterKernel& k, const StepRecording& r) { k.record(r); });
   return {s, [] { return std::make_unique<RasterKernel>(); }};
 }
 

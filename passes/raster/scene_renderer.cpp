@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <map>
 
 #include "gpu/context.hpp"
 #include "passes/raster/frame_uniforms.hpp"
@@ -21,25 +20,62 @@ void store(float* dst, const glm::dvec3& v, double w = 0.0) {
   dst[0] = float(v.x), dst[1] = float(v.y), dst[2] = float(v.z), dst[3] = float(w);
 }
 
-constexpr double kBackdropHalfSize = 2000;  // mm: the backdrop is 4 m across (scene/scene.hpp)
+constexpr double kBackdropHalfSize = 2000;  // mm (mesh_library.cpp)
 
-// Two triangles facing +z, counter-clockwise seen from the front.
-scene::Mesh backdrop_mesh() {
-  scene::Mesh m;
-  const float h = float(kBackdropHalfSize);
-  m.positions = {{-h, -h, 0}, {h, -h, 0}, {h, h, 0}, {-h, h, 0}};
-  m.normals.assign(4, glm::vec3(0, 0, 1));
-  m.indices = {0, 1, 2, 0, 2, 3};
-  return m;
+// The teapot's bounding radius at scale 1: the level-1 mesh reaches the corner control points.
+double teapot_radius() {
+  static const double r = [] {
+    double m = 0;
+    for (const glm::vec3& v : scene::tessellate_teapot(1).positions) m = std::max(m, double(glm::length(v)));
+    return m;
+  }();
+  return r;
 }
 
 }  // namespace
 
-SceneRenderer::SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, const EyeCamera& camera, Extent size,
-                             bool view_depth, const std::string& name)
-    : scene_(scene), cam_(camera), size_(size), view_depth_(view_depth) {
-  build_geometry(ctx, name);
-  uniforms_.emplace(ctx, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, name + ": frame uniforms");
+DrawSelection select_draws(const scene::Scene& scene, const EyeCamera& cam, Extent size, const MeshLibrary* meshes) {
+  DrawSelection out;
+  const double focal_px = double(size.height) * cam.frustum.near / (cam.frustum.top - cam.frustum.bottom);
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const scene::Object& o = scene.objects[i];
+    if (o.shape == scene::Shape::backdrop) {
+      if (!sphere_in_frustum(cam, o.position, kBackdropHalfSize * std::sqrt(2.0))) continue;
+      out.draws.push_back({int(i), meshes ? meshes->backdrop() : MeshLibrary::Range{}});
+      continue;
+    }
+    // The convex hull of the control points contains the patch, so the level-1 mesh radius (corner control
+    // points) is exact only at the corners; pad it for the curved interior.
+    const double radius = teapot_radius() * o.scale * 1.1;
+    if (!sphere_in_frustum(cam, o.position, radius)) continue;
+    const double distance = glm::length(glm::dvec3(cam.view * glm::dvec4(o.position, 1.0)));
+    const int level = scene.tessellation_auto ? scene::auto_tessellation(radius, distance, focal_px) : scene.tessellation;
+    out.levels.push_back(level);
+    out.draws.push_back({int(i), meshes ? meshes->teapot(meshes->level_at_least(level)) : MeshLibrary::Range{}});
+  }
+  return out;
+}
+
+std::shared_ptr<const MeshLibrary> scene_meshes(gpu::Context& ctx, const scene::Scene& scene,
+                                                const std::vector<std::pair<EyeCamera, Extent>>& views,
+                                                const std::string& name) {
+  std::vector<int> levels{scene.tessellation};
+  if (scene.tessellation_auto) {
+    levels = moving_view_levels();
+    // The levels of the views as given, so a still frame draws exactly what it asks for.
+    for (const auto& [cam, size] : views)
+      for (int l : select_draws(scene, cam, size, nullptr).levels) levels.push_back(l);
+  }
+  bool backdrop = false;
+  for (const scene::Object& o : scene.objects) backdrop |= o.shape == scene::Shape::backdrop;
+  return std::make_shared<const MeshLibrary>(ctx, levels, backdrop, name);
+}
+
+SceneRenderer::SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, std::shared_ptr<const MeshLibrary> meshes,
+                             optics::DepthMode depth, int slots, bool view_depth, const std::string& name)
+    : scene_(scene), meshes_(std::move(meshes)), depth_(depth), far_mm_(scene.camera.far_mm), view_depth_(view_depth),
+      recorded_(slots) {
+  uniforms_.emplace(ctx, sizeof(FrameUniforms), slots, name + ": frame uniforms");
   gpu::GraphicsPipelineDesc d;
   d.vertex_shader = "raster_vert";
   d.fragment_shader = "raster_frag";
@@ -48,18 +84,19 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, const
   d.color_formats = {VK_FORMAT_R16G16B16A16_SFLOAT};
   if (view_depth_) d.color_formats.push_back(VK_FORMAT_R32_SFLOAT);
   d.depth_format = VK_FORMAT_D32_SFLOAT;
-  d.depth_compare = cam_.depth == optics::DepthMode::standard ? VK_COMPARE_OP_LESS : VK_COMPARE_OP_GREATER;
+  d.depth_compare = depth_ == optics::DepthMode::standard ? VK_COMPARE_OP_LESS : VK_COMPARE_OP_GREATER;
+  d.bindings = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC};
   d.push_constant_bytes = sizeof(int32_t);
   d.spec = {{0, int32_t(scene_.shading)}};
   pipeline_.emplace(ctx, d, name);
-  pipeline_->bind_uniform_buffer(0, *uniforms_);
+  pipeline_->bind_uniform_ring(0, *uniforms_);
 }
 
-void SceneRenderer::update(long long frame) {
-  auto* u = static_cast<FrameUniforms*>(uniforms_->mapped());
+bool SceneRenderer::update(int slot, long long frame, const EyeCamera& cam, Extent size) {
+  auto* u = static_cast<FrameUniforms*>(uniforms_->slot(slot));
   std::memset(u, 0, sizeof *u);
-  store(u->view, cam_.view);
-  store(u->eye_world, cam_.eye_world, 1.0);
+  store(u->view, cam.view);
+  store(u->eye_world, cam.eye_world, 1.0);
   store(u->ambient_light, scene_.ambient_light);
   u->counts[0] = int32_t(scene_.lights.size());
   u->counts[1] = int32_t(scene_.shading_cost);
@@ -69,7 +106,7 @@ void SceneRenderer::update(long long frame) {
     store(u->light_color[i], l.color);
     store(u->light_attenuation[i], glm::dvec3(l.kc, l.kl, l.kq));
   }
-  const glm::dmat4 vp = cam_.projection * cam_.view;
+  const glm::dmat4 vp = cam.projection * cam.view;
   for (size_t i = 0; i < scene_.objects.size(); ++i) {
     const scene::Object& o = scene_.objects[i];
     const glm::dmat4 model = scene::object_model(o, frame, scene_.frame_time_s);
@@ -82,11 +119,13 @@ void SceneRenderer::update(long long frame) {
     store(ou.specular, o.material.specular, o.material.shininess);
     store(ou.emission, o.material.emission);
   }
+  return recorded_.set(slot, {select_draws(scene_, cam, size, meshes_.get()).draws, size});
 }
 
-void SceneRenderer::record(VkCommandBuffer cmd, const gpu::Image& color_image, const gpu::Image& depth_image,
-                         const gpu::Image* view_depth_image) const {
-  const bool reversed = cam_.depth != optics::DepthMode::standard;
+void SceneRenderer::record(VkCommandBuffer cmd, int slot, const gpu::Image& color_image, const gpu::Image& depth_image,
+                           const gpu::Image* view_depth_image) const {
+  const Recorded& r = recorded_[slot];
+  const bool reversed = depth_ != optics::DepthMode::standard;
   VkRenderingAttachmentInfo color[2]{};
   for (auto& c : color) {
     c.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
@@ -99,8 +138,8 @@ void SceneRenderer::record(VkCommandBuffer cmd, const gpu::Image& color_image, c
   if (view_depth_) {
     color[1].imageView = view_depth_image->view();
     // Background: as far as the mapping goes (infinity for an infinite far plane).
-    const float far = cam_.depth == optics::DepthMode::reversed_infinite ? std::numeric_limits<float>::infinity()
-                                                                       : float(cam_.far_mm);
+    const float far = depth_ == optics::DepthMode::reversed_infinite ? std::numeric_limits<float>::infinity()
+                                                                      : float(far_mm_);
     color[1].clearValue.color = {{far, 0.0f, 0.0f, 0.0f}};
   }
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -109,62 +148,15 @@ void SceneRenderer::record(VkCommandBuffer cmd, const gpu::Image& color_image, c
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   depth.clearValue.depthStencil = {reversed ? 0.0f : 1.0f, 0};
-  pipeline_->begin(cmd, size_.width, size_.height, view_depth_ ? 2 : 1, color, &depth);
-  gpu::GraphicsPipeline::bind_mesh(cmd, *vertices_, *indices_);
-  for (const Draw& d : draws_) {
+  if (r.size.width == 0 || r.size.height == 0) return;  // an empty layer this frame: nothing to draw
+  pipeline_->begin(cmd, r.size.width, r.size.height, view_depth_ ? 2 : 1, color, &depth, slot);
+  gpu::GraphicsPipeline::bind_mesh(cmd, meshes_->vertices(), meshes_->indices());
+  for (const SceneDraw& d : r.draws) {
     const int32_t object = d.object;
     pipeline_->push(cmd, &object);
-    vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, d.vertex_offset, 0);
+    vkCmdDrawIndexed(cmd, d.mesh.index_count, 1, d.mesh.first_index, d.mesh.vertex_offset, 0);
   }
   vkCmdEndRendering(cmd);
-}
-
-void SceneRenderer::build_geometry(gpu::Context& ctx, const std::string& name) {
-  std::vector<glm::vec3> vertex_data;
-  std::vector<uint32_t> index_data;
-  std::map<int, Draw> meshes;
-  const double focal_px = double(size_.height) * cam_.frustum.near / (cam_.frustum.top - cam_.frustum.bottom);
-  const scene::Mesh probe = scene::tessellate_teapot(1);
-  double model_radius = 0;
-  for (const glm::vec3& v : probe.positions) model_radius = std::max(model_radius, double(glm::length(v)));
-  auto add_mesh = [&](int key, const scene::Mesh& m) {
-    Draw d{0, uint32_t(index_data.size()), uint32_t(m.indices.size()), int32_t(vertex_data.size() / 2)};
-    for (size_t v = 0; v < m.positions.size(); ++v) {
-      vertex_data.push_back(m.positions[v]);
-      vertex_data.push_back(m.normals[v]);
-    }
-    index_data.insert(index_data.end(), m.indices.begin(), m.indices.end());
-    meshes[key] = d;
-  };
-  for (size_t i = 0; i < scene_.objects.size(); ++i) {
-    const scene::Object& o = scene_.objects[i];
-    if (o.shape == scene::Shape::backdrop) {
-      constexpr int kBackdropKey = -1;
-      if (!sphere_in_frustum(cam_, o.position, kBackdropHalfSize * std::sqrt(2.0))) continue;
-      if (!meshes.count(kBackdropKey)) add_mesh(kBackdropKey, backdrop_mesh());
-      Draw d = meshes[kBackdropKey];
-      d.object = int(i);
-      draws_.push_back(d);
-      continue;
-    }
-    // The convex hull of the control points contains the patch, so the level-1 mesh radius (corner control
-    // points) is exact only at the corners; pad it for the curved interior.
-    const double radius = model_radius * o.scale * 1.1;
-    if (!sphere_in_frustum(cam_, o.position, radius)) continue;
-    const double distance = glm::length(glm::dvec3(cam_.view * glm::dvec4(o.position, 1.0)));
-    const int level = scene_.tessellation_auto ? scene::auto_tessellation(radius, distance, focal_px)
-                                               : scene_.tessellation;
-    if (!meshes.count(level)) add_mesh(level, scene::tessellate_teapot(level));
-    Draw d = meshes[level];
-    d.object = int(i);
-    draws_.push_back(d);
-  }
-  const size_t vbytes = std::max<size_t>(1, vertex_data.size() * sizeof(glm::vec3));
-  const size_t ibytes = std::max<size_t>(4, index_data.size() * sizeof(uint32_t));
-  vertices_.emplace(ctx, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, name + ": teapot vertices");
-  indices_.emplace(ctx, ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, name + ": teapot indices");
-  if (!vertex_data.empty()) std::memcpy(vertices_->mapped(), vertex_data.data(), vertex_data.size() * sizeof(glm::vec3));
-  if (!index_data.empty()) std::memcpy(indices_->mapped(), index_data.data(), index_data.size() * sizeof(uint32_t));
 }
 
 }  // namespace vrg::passes

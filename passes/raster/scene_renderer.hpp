@@ -1,7 +1,11 @@
 // Draws the scene for one camera into given attachments: the drawing shared by `raster` (one eye) and
-// `foveated_raster` (one renderer per layer, each with its own sub-frustum and culling).
+// `foveated_raster` (one renderer per layer, each with its own sub-frustum and culling). Per frame (docs/live.md)
+// it takes the frame's camera and render size, culls the objects outside that camera's frustum, picks each
+// object's tessellation for that view from a mesh library built once, and writes the frame's uniforms into its
+// slot of a uniform ring; the commands of a slot change only when its draw list or size does.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,35 +13,61 @@
 #include "core/format.hpp"
 #include "gpu/graphics_pipeline.hpp"
 #include "gpu/resources.hpp"
+#include "gpu/uniform_ring.hpp"
+#include "graph/pass_kernel.hpp"
 #include "passes/raster/camera.hpp"
+#include "passes/raster/mesh_library.hpp"
 #include "scene/scene.hpp"
 
 namespace vrg::passes {
 
+// One object to draw: which object's uniforms, and which mesh range.
+struct SceneDraw {
+  int object = 0;
+  MeshLibrary::Range mesh;
+  bool operator==(const SceneDraw&) const = default;
+};
+
+// The objects a camera sees and the tessellation of each, for a render of `size` (pure CPU, shared with the mesh
+// library's level choice): bounding spheres against the camera's frustum, `tessellation: auto` from the view
+// distance (scene::auto_tessellation) rounded up to a level the library holds.
+struct DrawSelection {
+  std::vector<SceneDraw> draws;
+  std::vector<int> levels;  // the teapot levels the view asked for before rounding (for building a library)
+};
+DrawSelection select_draws(const scene::Scene& scene, const EyeCamera& camera, Extent size, const MeshLibrary* meshes);
+
+// The mesh library for the given views of a scene: their levels, and for `tessellation: auto` the levels a moving
+// view may pick (moving_view_levels).
+std::shared_ptr<const MeshLibrary> scene_meshes(gpu::Context& ctx, const scene::Scene& scene,
+                                                const std::vector<std::pair<EyeCamera, Extent>>& views,
+                                                const std::string& name);
+
 class SceneRenderer {
  public:
-  // Builds the meshes of the objects inside the camera's frustum (tessellation per object when the scene asks for
-  // auto), a uniform buffer and the pipeline.
-  SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, const EyeCamera& camera, Extent size, bool view_depth,
-                const std::string& name);
-  void update(long long frame);
-  void record(VkCommandBuffer cmd, const gpu::Image& color, const gpu::Image& depth, const gpu::Image* view_depth) const;
-  size_t drawn_objects() const { return draws_.size(); }
+  SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, std::shared_ptr<const MeshLibrary> meshes,
+                optics::DepthMode depth, int slots, bool view_depth, const std::string& name);
+  // The frame's camera and render size (at most the attachments' size) into slot `slot`; true when what the slot
+  // records changed (its draw list or size).
+  bool update(int slot, long long frame, const EyeCamera& camera, Extent size);
+  void record(VkCommandBuffer cmd, int slot, const gpu::Image& color, const gpu::Image& depth,
+              const gpu::Image* view_depth) const;
+  size_t drawn_objects(int slot) const { return recorded_.has(slot) ? recorded_[slot].draws.size() : 0; }
+  Extent size(int slot) const { return recorded_.has(slot) ? recorded_[slot].size : Extent{}; }
 
  private:
-  struct Draw {
-    int object;
-    uint32_t first_index, index_count;
-    int32_t vertex_offset;
+  struct Recorded {
+    std::vector<SceneDraw> draws;
+    Extent size;
+    bool operator==(const Recorded&) const = default;
   };
-  void build_geometry(gpu::Context& ctx, const std::string& name);
-
   scene::Scene scene_;
-  EyeCamera cam_;
-  Extent size_;
+  std::shared_ptr<const MeshLibrary> meshes_;
+  optics::DepthMode depth_;
+  double far_mm_;
   bool view_depth_;
-  std::vector<Draw> draws_;
-  std::optional<gpu::Buffer> vertices_, indices_, uniforms_;
+  graph::PerSlot<Recorded> recorded_;
+  std::optional<gpu::UniformRing> uniforms_;
   std::optional<gpu::GraphicsPipeline> pipeline_;
 };
 

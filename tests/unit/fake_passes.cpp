@@ -21,6 +21,7 @@ PassType make(std::string type, std::vector<SlotSpec> in, std::vector<SlotSpec> 
   s.inputs = std::move(in);
   s.outputs = std::move(out);
   s.output_shape = std::move(shape);
+  s.record = [](PassKernel&, const StepRecording&) {};  // GPU-free: never recorded
   return {s, nullptr};
 }
 

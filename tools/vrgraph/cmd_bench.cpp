@@ -77,7 +77,9 @@ int cmd_bench(const RunArgs& args) {
 
   gpu::Context ctx({args.device, false});
   std::fprintf(stderr, "device: %s\n", ctx.description().c_str());
-  graph::Executor ex(ctx, s.plan, {args.wall_clock}), copy(ctx, reference, {args.wall_clock});
+  graph::ExecutorOptions timing;
+  timing.step_timing = args.wall_clock ? graph::StepTiming::wall_clock : graph::StepTiming::automatic;
+  graph::Executor ex(ctx, s.plan, timing), copy(ctx, reference, timing);
   ex.upload_inputs(s.input_images);
   copy.upload_inputs({});
   std::vector<std::vector<double>> pass_ms(s.plan.passes.size()), step_ms(s.plan.steps.size());

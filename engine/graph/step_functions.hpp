@@ -1,0 +1,29 @@
+// What a declared step does on the GPU: the function that records it, and an optional per-frame hook. A pass's
+// schema declares them with its steps (graph/pass_schema.hpp), the compiler checks every step has a record
+// function and the plan carries them, so no kernel works out which step it is by its index. GPU-free: the
+// argument types are defined in graph/pass_kernel.hpp.
+#pragma once
+
+#include <functional>
+
+namespace vrg::graph {
+
+class PassKernel;
+struct StepRecording;
+struct FrameUpdate;
+
+using StepRecordFn = std::function<void(PassKernel&, const StepRecording&)>;
+using StepUpdateFn = std::function<void(PassKernel&, FrameUpdate&)>;
+
+// A record function that calls `f(kernel, recording)` on the pass's own kernel type K (which derives from
+// PassKernel), so each step names the member it runs.
+template <class K, class F>
+StepRecordFn records(F f) {
+  return [f](PassKernel& k, const StepRecording& r) { f(static_cast<K&>(k), r); };
+}
+template <class K, class F>
+StepUpdateFn updates(F f) {
+  return [f](PassKernel& k, FrameUpdate& u) { f(static_cast<K&>(k), u); };
+}
+
+}  // namespace vrg::graph
