@@ -14,6 +14,7 @@ add_library(vrg_passes STATIC
   gaussian/gaussian.cpp
   gaussian/separable_blur.cpp
   pattern/pattern.cpp
+  present/present.cpp
   raster/camera.cpp
   raster/mesh_library.cpp
   raster/raster.cpp

@@ -15,6 +15,7 @@ const graph::PassRegistry& builtin_registry() {
     r.add(foveate_pass());
     r.add(dof_pass());
     r.add(distort_pass());
+    r.add(present_pass());
     return r;
   }();
   return registry;

@@ -18,5 +18,6 @@ graph::PassType foveated_raster_pass();
 graph::PassType foveate_pass();
 graph::PassType dof_pass();
 graph::PassType distort_pass();
+graph::PassType present_pass();  // internal: the compiler inserts it
 
 }  // namespace vrg::passes

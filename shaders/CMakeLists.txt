@@ -62,6 +62,8 @@ vrg_shader(raster_vert SOURCE raster.vert)
 vrg_shader(distort_mesh_vert SOURCE distort_mesh.vert)
 vrg_shader(distort_mesh_frag SOURCE distort_mesh.frag)
 vrg_shader(raster_frag SOURCE raster.frag)
+vrg_shader(present_vert SOURCE present.vert)
+vrg_shader(present_frag SOURCE present.frag)
 
 # The table from shader name to SPIR-V words.
 set(table ${CMAKE_CURRENT_BINARY_DIR}/spirv_table.cpp)

@@ -24,7 +24,7 @@ GraphicsPipeline::GraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& des
   }
   VkVertexInputBindingDescription binding{0, desc.vertex_stride, VK_VERTEX_INPUT_RATE_VERTEX};
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vi.vertexBindingDescriptionCount = 1;
+  vi.vertexBindingDescriptionCount = desc.attributes.empty() ? 0 : 1;  // a full-screen triangle has no vertices
   vi.pVertexBindingDescriptions = &binding;
   vi.vertexAttributeDescriptionCount = uint32_t(desc.attributes.size());
   vi.pVertexAttributeDescriptions = desc.attributes.data();

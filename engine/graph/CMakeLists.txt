@@ -4,6 +4,8 @@ add_library(vrg_graph STATIC
   barrier_plan.cpp
   compiler.cpp
   context.cpp
+  frame_source.cpp
+  imports.cpp
   loader.cpp
   memory_plan.cpp
   overrides.cpp

@@ -62,18 +62,53 @@ struct Tracker {
   }
 };
 
+// An imported image arrives anew each frame in the caller's layout, after the caller's semaphore: its first use
+// waits in its own stage (where the semaphore wait is), from the arrival layout.
+void arrive_imports(const Plan& plan, Tracker& t) {
+  for (const PlannedImport& imp : plan.imports) {
+    const PlannedResource& r = plan.resources[size_t(imp.resource)];
+    t.layout[size_t(imp.resource)] = imp.desc.arrive;
+    unsigned stages = 0;
+    for (const StepResourceUse& u : plan.steps[size_t(r.first_step)].uses)
+      if (u.resource == imp.resource) stages |= use_info(u.use).stages;
+    t.memory[t.memory_key(imp.resource)] = MemoryState{stages, access_none, 0, 0, 0};
+  }
+}
+
 void simulate_frame(Plan& plan, Tracker& t, bool record) {
+  arrive_imports(plan, t);
   for (int s = 0; s < int(plan.steps.size()); ++s) {
     PlannedStep& step = plan.steps[s];
     if (record) step.barriers.clear();
     for (const StepResourceUse& u : step.uses) {
       const PlannedResource& r = plan.resources[u.resource];
-      // A history keeps its content from the previous frame; everything else written first in a frame is new.
-      const bool discard = r.kind != ResourceKind::input && r.kind != ResourceKind::history && r.first_step == s &&
-                           use_writes(u.use);
+      // A history keeps its content from the previous frame, an imported image arriving in a defined layout keeps
+      // the caller's; everything else written first in a frame is new.
+      bool keeps = r.kind == ResourceKind::input || r.kind == ResourceKind::history;
+      for (const PlannedImport& imp : plan.imports)
+        if (imp.resource == u.resource && imp.desc.arrive != Layout::undefined) keeps = true;
+      const bool discard = !keeps && r.first_step == s && use_writes(u.use);
       Barrier b;
       if (t.access(u.resource, u.use, discard, b) && record) step.barriers.push_back(b);
     }
+  }
+  // Outputs copied out at the end of every frame are part of the frame: the next frame's first use waits for it.
+  if (record) plan.frame_readback_barriers.clear();
+  if (plan.readback_every_frame)
+    for (const std::string& name : plan.outputs) {
+      const int r = plan.find_resource(name);
+      if (r < 0 || plan.resources[size_t(r)].kind == ResourceKind::imported) continue;
+      Barrier b;
+      if (t.access(r, Use::transfer_read, false, b) && record) plan.frame_readback_barriers.push_back(b);
+    }
+  // Imported images leave each frame in the layout the caller takes them in (presentation, for a swapchain).
+  if (record) plan.frame_end_barriers.clear();
+  for (const PlannedImport& imp : plan.imports) {
+    const MemoryState& m = t.memory[t.memory_key(imp.resource)];
+    const Layout from = t.layout[size_t(imp.resource)];
+    if (record && (from != imp.desc.leave || m.write_stages))
+      plan.frame_end_barriers.push_back({imp.resource, from, imp.desc.leave, m.write_stages | m.read_stages,
+                                         m.write_access, stage_none, access_none});
   }
 }
 
@@ -111,7 +146,7 @@ void plan_barriers(Plan& plan) {
   // Readback: outputs to the copy source layout after the last frame.
   for (const std::string& name : plan.outputs) {
     const int r = plan.find_resource(name);
-    if (r < 0) continue;
+    if (r < 0 || plan.resources[size_t(r)].kind == ResourceKind::imported) continue;
     Barrier b;
     if (t.access(r, Use::transfer_read, false, b)) plan.readback_barriers.push_back(b);
   }

@@ -84,6 +84,7 @@ void resolve_passes(Build& b) {
   for (const PassDesc& d : b.graph.passes) {
     if (d.type.empty()) continue;  // the loader reported it
     const PassType* type = b.registry.find(d.type);
+    if (type && type->schema.internal) type = nullptr;  // the compiler's own (imports.cpp), not for graph files
     if (!type) {
       for (const SlotBinding& o : d.out) b.unresolved_outputs.insert(o.resource);  // no cascade of "nobody writes"
       b.diag.error(d.type_loc, "unknown pass type '" + d.type + "'" + did_you_mean(d.type, b.registry.type_names()) +
@@ -153,6 +154,9 @@ std::optional<Plan> compile_graph(const GraphDesc& graph, const PassRegistry& re
   if (!detail::check_cycles(b)) return std::nullopt;
   detail::cull_and_order(b);
   detail::shape_resources(b);
+  if (diag.error_count() > errors_before) return std::nullopt;
+  b.plan.readback_every_frame = options.readback_every_frame;
+  detail::plan_imports(b);
   if (diag.error_count() > errors_before) return std::nullopt;
   detail::plan_memory(b.plan);
   detail::plan_barriers(b.plan);

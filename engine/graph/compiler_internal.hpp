@@ -39,6 +39,7 @@ void resolve_passes(Build& b);     // types, parameters, slots, producers, reade
 bool check_cycles(Build& b);       // false when a cycle was reported
 void cull_and_order(Build& b);     // culled passes with reasons; stable topological order
 void shape_resources(Build& b);    // formats, sizes, scratch images, steps
+void plan_imports(Build& b);       // outputs written into the caller's images; conversion passes inserted
 void plan_memory(Plan& plan);      // lifetimes, aliasing into blocks
 void plan_barriers(Plan& plan);    // per-step barriers, setup and readback barriers
 

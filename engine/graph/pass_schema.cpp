@@ -30,7 +30,8 @@ const PassType* PassRegistry::find(const std::string& type) const {
 
 std::vector<std::string> PassRegistry::type_names() const {
   std::vector<std::string> out;
-  for (const PassType& t : types_) out.push_back(t.schema.type);
+  for (const PassType& t : types_)
+    if (!t.schema.internal) out.push_back(t.schema.type);
   return out;
 }
 

@@ -59,19 +59,34 @@ std::string plan_text(const Plan& plan) {
       for (int s = 0; s < p.step_count; ++s) steps.push_back(plan.steps[p.first_step + s].name);
       out += "  steps: " + join(steps, ", ");
     }
+    if (!p.inserted_because.empty()) out += "  (inserted: " + p.inserted_because + ")";
     out += "\n";
+  }
+  if (!plan.imports.empty()) {
+    out += "\nimported outputs (the caller's images):\n";
+    for (const PlannedImport& imp : plan.imports)
+      out += "  " + imp.output + ": " + std::string(format_name(imp.desc.format)) + ", " +
+             import_usage_string(imp.desc.usage) + (imp.desc.rotating ? ", a new image each frame" : "") + ", arrives " +
+             std::string(layout_name(imp.desc.arrive)) + ", leaves " + std::string(layout_name(imp.desc.leave)) + "; " +
+             (imp.converted_by < 0 ? "written directly by pass '" + plan.passes[size_t(plan.resources[size_t(imp.resource)].producer)].name + "'"
+                                   : "written by the inserted pass '" + plan.passes[size_t(imp.converted_by)].name + "'") +
+             "\n";
   }
   out += "\nculled:\n";
   if (plan.culled.empty()) out += "  (none)\n";
   for (const CulledPass& c : plan.culled) out += "  " + c.name + " (" + c.type + ", " + loc_string(c.loc) + "): " + c.reason + "\n";
-  out += "\nresources:\n  " + pad("name", 18) + pad("kind", 11) + pad("format", 9) + pad("size", 11) + pad("steps", 8) +
-         pad("memory", 22) + "size from\n";
+  size_t res_w = 18, format_w = 9;  // columns widen for long names, keeping a space after each
+  for (const PlannedResource& r : plan.resources)
+    res_w = std::max(res_w, r.name.size() + 1), format_w = std::max(format_w, format_name(r.format).size() + 1);
+  out += "\nresources:\n  " + pad("name", res_w) + pad("kind", 11) + pad("format", format_w) + pad("size", 11) +
+         pad("steps", 8) + pad("memory", 22) + "size from\n";
   for (const PlannedResource& r : plan.resources) {
     const std::string steps = r.first_step < 0 ? "unused" : std::to_string(r.first_step) + "-" + std::to_string(r.last_step);
     const std::string mem = r.block >= 0 ? "block " + std::to_string(r.block) + " (" + human_bytes(r.bytes) + ")"
-                                         : "own (" + human_bytes(r.bytes) + ")";
-    out += "  " + pad(r.name, 18) + pad(std::string(resource_kind_name(r.kind)), 11) +
-           pad(r.buffer ? "buffer" : std::string(format_name(r.format)), 9) +
+                            : r.kind == ResourceKind::imported ? std::string("the caller's")
+                                                               : "own (" + human_bytes(r.bytes) + ")";
+    out += "  " + pad(r.name, res_w) + pad(std::string(resource_kind_name(r.kind)), 11) +
+           pad(r.buffer ? "buffer" : std::string(format_name(r.format)), format_w) +
            pad(r.buffer ? std::to_string(r.bytes) + " B" : extent_string(r.size), 11) + pad(steps, 8) + pad(mem, 22) +
            r.size_source + "\n";
   }
@@ -89,6 +104,10 @@ std::string plan_text(const Plan& plan) {
   for (const PlannedStep& s : plan.steps)
     for (const Barrier& b : s.barriers)
       out += "  before " + step_label(plan, s) + ": " + barrier_string(b, plan.resources) + "\n";
+  for (const Barrier& b : plan.frame_readback_barriers)
+    out += "  end of each frame, before its readback: " + barrier_string(b, plan.resources) + "\n";
+  for (const Barrier& b : plan.frame_end_barriers)
+    out += "  end of each frame, to the caller: " + barrier_string(b, plan.resources) + "\n";
   for (const Barrier& b : plan.readback_barriers) out += "  before readback: " + barrier_string(b, plan.resources) + "\n";
   return out;
 }
@@ -102,6 +121,7 @@ nlohmann::json plan_json(const Plan& plan) {
   nlohmann::json passes = nlohmann::json::array();
   for (const PlannedPass& p : plan.passes) {
     nlohmann::json jp{{"name", p.name}, {"type", p.type}, {"line", p.loc.line}};
+    if (!p.inserted_because.empty()) jp["inserted_because"] = p.inserted_because;
     for (const auto& [slot, r] : p.inputs) jp["in"][slot] = plan.resources[r].name;
     for (const auto& [slot, r] : p.outputs) jp["out"][slot] = plan.resources[r].name;
     for (const auto& [name, v] : p.params.values()) jp["params"][name] = param_value_string(v);
@@ -145,6 +165,19 @@ nlohmann::json plan_json(const Plan& plan) {
   for (const Barrier& b : plan.setup_barriers) j["setup_barriers"].push_back(barrier_json(b, plan));
   j["readback_barriers"] = nlohmann::json::array();
   for (const Barrier& b : plan.readback_barriers) j["readback_barriers"].push_back(barrier_json(b, plan));
+  j["frame_end_barriers"] = nlohmann::json::array();
+  for (const Barrier& b : plan.frame_end_barriers) j["frame_end_barriers"].push_back(barrier_json(b, plan));
+  j["imports"] = nlohmann::json::array();
+  for (const PlannedImport& imp : plan.imports)
+    j["imports"].push_back({{"output", imp.output},
+                            {"format", format_name(imp.desc.format)},
+                            {"usage", import_usage_string(imp.desc.usage)},
+                            {"rotating", imp.desc.rotating},
+                            {"arrive", layout_name(imp.desc.arrive)},
+                            {"leave", layout_name(imp.desc.leave)},
+                            {"converted_by", imp.converted_by < 0 ? nlohmann::json(nullptr)
+                                                                  : nlohmann::json(plan.passes[size_t(imp.converted_by)].name)},
+                            {"reason", imp.reason}});
   return j;
 }
 

@@ -34,6 +34,7 @@ std::string passes_markdown() {
                    "Parameters are set under `params:` in a graph, or with `--set PASS.PARAM=VALUE`.\n";
   for (const graph::PassType& t : passes::builtin_registry().all()) {
     const graph::PassSchema& s = t.schema;
+    if (s.internal) continue;  // inserted by the compiler, never named in a graph
     md += "\n## `" + s.type + "`\n\n" + s.summary + "\n\n";
     md += "| slot | direction | formats | description |\n|---|---|---|---|\n";
     for (const auto& slot : s.inputs)
@@ -59,6 +60,8 @@ int cmd_passes(bool json, bool markdown) {
     nlohmann::json j = nlohmann::json::array();
     for (const graph::PassType& t : all) {
       const graph::PassSchema& s = t.schema;
+      if (s.internal) continue;
+    if (s.internal) continue;  // inserted by the compiler, never named in a graph
       nlohmann::json jt{{"type", s.type}, {"summary", s.summary},
                         {"kind", s.kind == graph::PassKind::raster ? "raster" : "compute"}};
       jt["inputs"] = nlohmann::json::array();
@@ -77,6 +80,7 @@ int cmd_passes(bool json, bool markdown) {
   }
   for (const graph::PassType& t : all) {
     const graph::PassSchema& s = t.schema;
+    if (s.internal) continue;  // inserted by the compiler, never named in a graph
     std::printf("%s: %s\n", s.type.c_str(), s.summary.c_str());
     for (const auto& slot : s.inputs)
       std::printf("  in  %-10s %-28s %s\n", slot.name.c_str(), formats(slot.formats).c_str(), slot.description.c_str());

@@ -68,38 +68,81 @@ void print_timings(const graph::Plan& plan, const graph::Executor& ex, const gra
   std::printf("%-29s %10.3f (submit to fence)\n", "frame", t.frame_ms);
 }
 
+// OUT.exr -> OUT_00012.exr: one file per frame with --every-frame.
+std::string numbered(const std::string& path, long long frame) {
+  const size_t dot = path.rfind('.');
+  char digits[16];
+  std::snprintf(digits, sizeof digits, "_%05lld", frame);
+  return path.substr(0, dot) + digits + path.substr(dot);
+}
+
+// Writes one output (and its PNG preview beside an EXR when asked), and says so.
+void write_output(const std::string& path, const io::ImageF& img, const graph::PlannedResource& r, bool preview,
+                  bool quiet) {
+  std::vector<std::string> written{path};
+  if (ends_with(path, ".png")) {
+    io::write_png(path, img);
+  } else {
+    io::write_exr(path, img);
+    if (preview) {
+      written.push_back(path.substr(0, path.size() - 4) + ".png");
+      io::write_png(written.back(), img);
+    }
+  }
+  if (quiet) return;
+  for (const std::string& w : written)
+    std::fprintf(stderr, "wrote %s (%s %s)\n", w.c_str(), extent_string(r.size).c_str(),
+                 std::string(format_name(r.format)).c_str());
+}
+
+graph::Recording parse_recording(const std::string& name) {
+  if (name == "when-changed") return graph::Recording::when_changed;
+  if (name == "every-frame") return graph::Recording::every_frame;
+  throw InputError("--recording must be when-changed or every-frame, got '" + name + "'");
+}
+
 }  // namespace
 
 int cmd_run(const RunArgs& args) {
-  GraphSession s = open_graph(args.graph, true);
+  GraphArgs graph_args = args.graph;
+  graph_args.readback_every_frame = args.every_frame;
+  GraphSession s = open_graph(graph_args, true);
   check_inputs_bound(s);
   const auto paths = output_paths(args, s.plan);
+  const graph::FrameSource source(args.motion.options());
   gpu::Context ctx({args.device, false});
   std::fprintf(stderr, "device: %s\n", ctx.description().c_str());
-  graph::Executor ex(ctx, s.plan);
+  graph::ExecutorOptions options;
+  options.frames_in_flight = args.frames_in_flight;
+  options.recording = parse_recording(args.recording);
+  options.step_timing = args.timings ? graph::StepTiming::automatic : graph::StepTiming::none;
+  graph::Executor ex(ctx, s.plan, options);
   ex.upload_inputs(s.input_images);
   graph::FrameTiming last;
+  long long written_frames = 0;
+  auto take = [&](std::vector<graph::CompletedFrame> done) {
+    for (graph::CompletedFrame& f : done) {
+      last = f.timing;
+      if (!args.every_frame) continue;
+      for (const auto& [name, path] : paths)
+        write_output(numbered(path, f.timing.frame), f.outputs.at(name),
+                     s.plan.resources[size_t(s.plan.find_resource(name))], args.preview, true);
+      ++written_frames;
+    }
+  };
   for (int f = 0; f < args.frames; ++f) {
-    last = ex.run_frame();
+    take(ex.submit(source.frame(f)));
     if (args.frames >= 10 && (f + 1) % std::max(1, args.frames / 10) == 0)
       std::fprintf(stderr, "frame %d/%d\n", f + 1, args.frames);
   }
-  for (const auto& [name, path] : paths) {
-    const io::ImageF img = ex.read_output(name);
-    const graph::PlannedResource& r = s.plan.resources[size_t(s.plan.find_resource(name))];
-    std::vector<std::string> written{path};
-    if (ends_with(path, ".png")) {
-      io::write_png(path, img);
-    } else {
-      io::write_exr(path, img);
-      if (args.preview) {
-        written.push_back(path.substr(0, path.size() - 4) + ".png");
-        io::write_png(written.back(), img);
-      }
-    }
-    for (const std::string& w : written)
-      std::fprintf(stderr, "wrote %s (%s %s)\n", w.c_str(), extent_string(r.size).c_str(),
-                   std::string(format_name(r.format)).c_str());
+  take(ex.finish());
+  if (args.every_frame) {
+    for (const auto& [name, path] : paths)
+      std::fprintf(stderr, "wrote %lld frames of %s as %s ... %s\n", written_frames, name.c_str(),
+                   numbered(path, 0).c_str(), numbered(path, args.frames - 1).c_str());
+  } else {
+    for (const auto& [name, path] : paths)
+      write_output(path, ex.read_output(name), s.plan.resources[size_t(s.plan.find_resource(name))], args.preview, false);
   }
   if (args.timings) print_timings(s.plan, ex, last, args.json);
   return finish_with_validation(0, ctx.validation_errors());

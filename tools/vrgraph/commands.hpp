@@ -10,6 +10,10 @@ namespace vrg::tool {
 
 struct RunArgs {
   GraphArgs graph;
+  MotionArgs motion;
+  bool every_frame = false;       // run: write every frame's outputs, numbered
+  int frames_in_flight = 2;
+  std::string recording = "when-changed";  // when-changed | every-frame (docs/live.md)
   std::vector<std::string> outputs;  // NAME=FILE
   std::string out_dir = "out";
   int frames = 1;

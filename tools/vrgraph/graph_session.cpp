@@ -54,11 +54,37 @@ GraphSession open_graph(const GraphArgs& args, bool read_pixels) {
       diag.append(e.diagnostics());
     }
   }
+  options.readback_every_frame = args.readback_every_frame;
+  for (const std::string& binding : args.swapchains) {
+    auto [name, format] = split_binding(binding, "--swapchain");
+    const auto f = parse_import_format(format);
+    if (!f) {
+      diag.error({"--swapchain " + binding, 0, 0}, "unknown format '" + format + "'; expected bgra8_srgb, bgra8, "
+                                                   "rgba8_srgb, rgba8 or rgba16f");
+      continue;
+    }
+    // What a swapchain of that format offers: color-attachment and transfer usage, a different image each frame,
+    // arriving undefined and presented afterwards.
+    graph::ImportDesc d;
+    d.format = *f;
+    d.usage = graph::import_color_attachment | graph::import_transfer_dst;
+    d.rotating = true;
+    d.leave = graph::Layout::present_src;
+    options.imports[name] = d;
+  }
   auto plan = graph::compile_graph(s.desc, passes::builtin_registry(), options, diag);
   if (diag.has_errors() || !plan) throw InputError(diag);
   for (const Diagnostic& d : diag.all()) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
   s.plan = std::move(*plan);
   return s;
+}
+
+graph::FrameSourceOptions MotionArgs::options() const {
+  graph::FrameSourceOptions o = source;
+  if (!motion.empty()) o.motion = motion;
+  if (!pose_path.empty()) o.pose_path = pose_path;
+  if (!gaze_path.empty()) o.gaze_path = gaze_path;
+  return o;
 }
 
 std::vector<std::string> fill_missing_inputs(GraphSession& s) {

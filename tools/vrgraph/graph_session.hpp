@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "graph/frame_source.hpp"
 #include "graph/graph_desc.hpp"
 #include "graph/plan.hpp"
 #include "io/image.hpp"
@@ -16,6 +17,17 @@ struct GraphArgs {
   std::string graph;
   std::vector<std::string> sets;
   std::vector<std::string> inputs;  // NAME=FILE
+  // What the command plans for besides the graph: outputs read back every frame, outputs written into images the
+  // caller owns (check --swapchain).
+  bool readback_every_frame = false;
+  std::vector<std::string> swapchains;  // OUTPUT=FORMAT
+};
+
+// The motion options of the commands that run live frames (docs/live.md).
+struct MotionArgs {
+  graph::FrameSourceOptions source;
+  std::string motion, pose_path, gaze_path;  // empty: not given
+  graph::FrameSourceOptions options() const;
 };
 
 struct GraphSession {

@@ -23,6 +23,24 @@ void add_run_options(CLI::App* cmd, tool::RunArgs& r) {
   cmd->add_option("--input", r.graph.inputs, "bind a graph input to an EXR file")->type_name("NAME=FILE");
   cmd->add_option("--device", r.device, "auto (discrete, integrated GPU, then CPU), cpu, gpu or a device index")
       ->capture_default_str();
+  // Live frames (docs/live.md): each frame gets the head pose and gaze of its display time, frame / fps.
+  cmd->add_option("--motion", r.motion.motion,
+                  "head motion: yaw:DEG_PER_S, pitch:DEG_PER_S, roll:DEG_PER_S, nod:AMPLITUDE_DEG[:PERIOD_S], "
+                  "shake:AMPLITUDE_DEG[:PERIOD_S] (positive yaw turns left)")
+      ->type_name("SPEC");
+  cmd->add_option("--pose-path", r.motion.pose_path,
+                  "head poses over time: a CSV of t_s,x_mm,y_mm,z_mm,qw,qx,qy,qz (linear and slerp between rows)")
+      ->type_name("FILE");
+  cmd->add_option("--gaze-path", r.motion.gaze_path,
+                  "gaze over time: a CSV of t_s,u,v or t_s,u_left,v_left,u_right,v_right (image coordinates in [0, 1])")
+      ->type_name("FILE");
+  cmd->add_option("--fps", r.motion.source.fps, "frame rate: frame i is displayed at i / fps seconds")
+      ->capture_default_str();
+  cmd->add_option("--frames-in-flight", r.frames_in_flight, "frames the host may submit before the oldest completes")
+      ->check(CLI::Range(1, 8))->capture_default_str();
+  cmd->add_option("--recording", r.recording,
+                  "when-changed: record each frame slot once and again only when its commands change; every-frame")
+      ->check(CLI::IsMember({"when-changed", "every-frame"}))->capture_default_str();
 }
 
 }  // namespace
@@ -40,6 +58,10 @@ int main(int argc, char** argv) {
   check->add_option("--input", check_args.inputs, "bind an input EXR (only its header is read) for real sizes")
       ->type_name("NAME=FILE");
   check->add_flag("--json", check_json, "print the plan as one JSON document (docs/check-json.md)");
+  check->add_option("--swapchain", check_args.swapchains,
+                    "plan OUTPUT as written into a swapchain's images of FORMAT (bgra8_srgb, bgra8, rgba8_srgb, rgba8, "
+                    "rgba16f): shows the conversion the compiler inserts (docs/live.md)")
+      ->type_name("OUTPUT=FORMAT");
 
   tool::RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "run a graph and write its outputs");
@@ -51,6 +73,8 @@ int main(int argc, char** argv) {
   run->add_option("--frames", run_args.frames, "frames to run (outputs are of the last)")
       ->check(CLI::Range(1, 100000))->capture_default_str();
   run->add_flag("--timings", run_args.timings, "print per-pass times of the last frame");
+  run->add_flag("--every-frame", run_args.every_frame,
+                "write every frame's outputs, numbered: NAME_00000.exr, NAME_00001.exr, ... (with --preview also PNG)");
   run->add_flag("--preview", run_args.preview, "also write an 8-bit sRGB NAME.png beside every NAME.exr output");
   run->add_flag("--json", run_args.json, "with --timings: print them as JSON");
 
