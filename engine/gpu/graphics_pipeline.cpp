@@ -89,14 +89,21 @@ void GraphicsPipeline::bind(VkCommandBuffer cmd, uint32_t width, uint32_t height
 void GraphicsPipeline::begin(VkCommandBuffer cmd, uint32_t width, uint32_t height, uint32_t color_count,
                              const VkRenderingAttachmentInfo* colors, const VkRenderingAttachmentInfo* depth,
                              int slot) const {
+  begin(cmd, {{0, 0}, {width, height}}, width, height, color_count, colors, depth, slot);
+}
+
+void GraphicsPipeline::begin(VkCommandBuffer cmd, VkRect2D area, uint32_t width, uint32_t height, uint32_t color_count,
+                             const VkRenderingAttachmentInfo* colors, const VkRenderingAttachmentInfo* depth,
+                             int slot) const {
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  ri.renderArea = {{0, 0}, {width, height}};
+  ri.renderArea = area;
   ri.layerCount = 1;
   ri.colorAttachmentCount = color_count;
   ri.pColorAttachments = colors;
   ri.pDepthAttachment = depth;
   vkCmdBeginRendering(cmd, &ri);
   bind(cmd, width, height, slot);
+  vkCmdSetScissor(cmd, 0, 1, &area);
 }
 
 void GraphicsPipeline::bind_mesh(VkCommandBuffer cmd, const Buffer& vertices, const Buffer& indices) {

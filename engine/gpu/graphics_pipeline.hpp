@@ -47,6 +47,10 @@ class GraphicsPipeline {
   // Begins dynamic rendering over [0, width) x [0, height) into the attachments, then binds as bind() does.
   void begin(VkCommandBuffer cmd, uint32_t width, uint32_t height, uint32_t color_count,
              const VkRenderingAttachmentInfo* colors, const VkRenderingAttachmentInfo* depth, int slot = 0) const;
+  // The same over `area` only (render area and scissor), the viewport staying [0, width) x [0, height): part of a
+  // render, each pixel as the whole render has it.
+  void begin(VkCommandBuffer cmd, VkRect2D area, uint32_t width, uint32_t height, uint32_t color_count,
+             const VkRenderingAttachmentInfo* colors, const VkRenderingAttachmentInfo* depth, int slot = 0) const;
   // Binds an indexed mesh at vertex binding 0 (uint32 indices).
   static void bind_mesh(VkCommandBuffer cmd, const Buffer& vertices, const Buffer& indices);
   void push(VkCommandBuffer cmd, const void* data) const { set_.push(cmd, data); }

@@ -45,8 +45,9 @@ class FoveatedRasterKernel final : public PassKernel {
       renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, s, meshes, full_.depth, k.slots, view_depth_,
                                                               k.name(color_name(i))));
     const double blend = k.pass.params.number("blend_px");
-    composite_.emplace(k, plan_, blend, color_name, [](size_t) { return false; });
-    if (view_depth_) depth_composite_.emplace(k, plan_, blend, view_name, [](size_t) { return false; }, "view_depth");
+    const auto full_size = [this](size_t i) { return full_density(i); };
+    composite_.emplace(k, plan_, blend, color_name, full_size);
+    if (view_depth_) depth_composite_.emplace(k, plan_, blend, view_name, full_size, "view_depth");
   }
 
   void update(FrameUpdate& u) override {
@@ -57,9 +58,18 @@ class FoveatedRasterKernel final : public PassKernel {
       plan = optics::move_gaze(plan_, g);
     }
     const EyeCamera full = u.inputs.head ? with_head_pose(full_, *u.inputs.head) : full_;
-    for (size_t i = 0; i < renderers_.size(); ++i)
-      u.rerecord |= renderers_[i]->update(u.slot, u.inputs.frame, layer_camera(full, plan.layers[i]),
-                                          plan.layers[i].render_px);
+    for (size_t i = 0; i < renderers_.size(); ++i) {
+      const optics::LayerPlan& l = plan.layers[i];
+      const EyeCamera part = layer_camera(full, l);
+      if (full_density(i)) {
+        // The fovea: the full-resolution render drawn over its square only, so each of its pixels is the full
+        // render's pixel, bit for bit (its image is display-sized; only the square is drawn and read).
+        const RenderArea area{l.x0, l.y0, l.render_px.width, l.render_px.height};
+        u.rerecord |= renderers_[i]->update(u.slot, u.inputs.frame, full, display_, area, &part);
+      } else {
+        u.rerecord |= renderers_[i]->update(u.slot, u.inputs.frame, part, l.render_px);
+      }
+    }
     u.rerecord |= composite_->set_plan(u.slot, plan);
     if (depth_composite_) u.rerecord |= depth_composite_->set_plan(u.slot, plan);
     last_slot_ = u.slot;
@@ -87,6 +97,7 @@ class FoveatedRasterKernel final : public PassKernel {
   }
 
  private:
+  bool full_density(size_t i) const { return fovea_full_size(plan_, i); }
   // The camera of a layer's square; an empty square keeps the full camera (it draws nothing).
   EyeCamera layer_camera(const EyeCamera& full, const optics::LayerPlan& l) const {
     if (l.empty()) return full;

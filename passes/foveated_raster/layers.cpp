@@ -34,7 +34,12 @@ optics::FoveationGeometry foveated_geometry(const ParamSet& p, const optics::Dis
   return g;
 }
 
+bool fovea_full_size(const optics::FoveationPlan& plan, size_t i) {
+  return i == 0 && i + 1 < plan.layers.size() && plan.layers[0].sampling_factor == 1.0;
+}
+
 Extent layer_allocation(const optics::FoveationGeometry& g, const optics::FoveationPlan& plan, size_t i) {
+  if (fovea_full_size(plan, i)) return g.display_px;
   if (i + 1 == plan.layers.size()) return plan.layers[i].render_px;
   return optics::max_render_px(g, plan.layers[i]);
 }

@@ -21,9 +21,12 @@ optics::FoveationPlan foveated_layers(const graph::ParamSet& params, const optic
 // The geometry that plan was made for (its gaze: the `gaze` parameter or the image centre).
 optics::FoveationGeometry foveated_geometry(const graph::ParamSet& params, const optics::DisplayProfile& profile,
                                             Extent display);
-// The size layer i's image is allocated at: what the layer can take at any gaze (optics::max_render_px), the
-// outermost layer's own size.
+// The size layer i's image is allocated at: the display's for the fovea (fovea_full_size), what the layer can
+// take at any gaze (optics::max_render_px) for the others, the outermost layer's own size.
 Extent layer_allocation(const optics::FoveationGeometry& g, const optics::FoveationPlan& plan, size_t i);
+// Whether layer i is the fovea drawn at one pixel per display pixel into a display-sized image (over its square
+// only), so that it is bit for bit the full-resolution render.
+bool fovea_full_size(const optics::FoveationPlan& plan, size_t i);
 
 // Push constants of shaders/foveate_composite.comp, shared by both foveation passes.
 struct CompositePush {

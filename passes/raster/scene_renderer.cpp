@@ -1,5 +1,6 @@
 #include "passes/raster/scene_renderer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -92,7 +93,8 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, std::
   pipeline_->bind_uniform_ring(0, *uniforms_);
 }
 
-bool SceneRenderer::update(int slot, long long frame, const EyeCamera& cam, Extent size) {
+bool SceneRenderer::update(int slot, long long frame, const EyeCamera& cam, Extent size, const RenderArea& area,
+                           const EyeCamera* cull) {
   auto* u = static_cast<FrameUniforms*>(uniforms_->slot(slot));
   std::memset(u, 0, sizeof *u);
   store(u->view, cam.view);
@@ -119,7 +121,14 @@ bool SceneRenderer::update(int slot, long long frame, const EyeCamera& cam, Exte
     store(ou.specular, o.material.specular, o.material.shininess);
     store(ou.emission, o.material.emission);
   }
-  return recorded_.set(slot, {select_draws(scene_, cam, size, meshes_.get()).draws, size});
+  std::vector<SceneDraw> draws = select_draws(scene_, cam, size, meshes_.get()).draws;
+  if (cull) {
+    const std::vector<SceneDraw> inside = select_draws(scene_, *cull, {area.width, area.height}, nullptr).draws;
+    std::erase_if(draws, [&](const SceneDraw& d) {
+      return std::none_of(inside.begin(), inside.end(), [&](const SceneDraw& i) { return i.object == d.object; });
+    });
+  }
+  return recorded_.set(slot, {std::move(draws), size, area});
 }
 
 void SceneRenderer::record(VkCommandBuffer cmd, int slot, const gpu::Image& color_image, const gpu::Image& depth_image,
@@ -149,7 +158,9 @@ void SceneRenderer::record(VkCommandBuffer cmd, int slot, const gpu::Image& colo
   depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   depth.clearValue.depthStencil = {reversed ? 0.0f : 1.0f, 0};
   if (r.size.width == 0 || r.size.height == 0) return;  // an empty layer this frame: nothing to draw
-  pipeline_->begin(cmd, r.size.width, r.size.height, view_depth_ ? 2 : 1, color, &depth, slot);
+  const RenderArea area = r.area.empty() ? RenderArea{0, 0, r.size.width, r.size.height} : r.area;
+  pipeline_->begin(cmd, {{area.x, area.y}, {area.width, area.height}}, r.size.width, r.size.height,
+                   view_depth_ ? 2 : 1, color, &depth, slot);
   gpu::GraphicsPipeline::bind_mesh(cmd, meshes_->vertices(), meshes_->indices());
   for (const SceneDraw& d : r.draws) {
     const int32_t object = d.object;

@@ -43,13 +43,25 @@ std::shared_ptr<const MeshLibrary> scene_meshes(gpu::Context& ctx, const scene::
                                                 const std::vector<std::pair<EyeCamera, Extent>>& views,
                                                 const std::string& name);
 
+// The part of a render that is drawn: a rectangle of the attachments, the rest untouched. The viewport stays the
+// whole render's, so every pixel drawn is, bit for bit, the pixel of the whole render (the fovea of a layered
+// render). Empty: the whole render.
+struct RenderArea {
+  int32_t x = 0, y = 0;
+  uint32_t width = 0, height = 0;
+  bool empty() const { return width == 0 || height == 0; }
+  bool operator==(const RenderArea&) const = default;
+};
+
 class SceneRenderer {
  public:
   SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, std::shared_ptr<const MeshLibrary> meshes,
                 optics::DepthMode depth, int slots, bool view_depth, const std::string& name);
   // The frame's camera and render size (at most the attachments' size) into slot `slot`; true when what the slot
-  // records changed (its draw list or size).
-  bool update(int slot, long long frame, const EyeCamera& camera, Extent size);
+  // records changed (its draw list, size or area). With an area only that part is drawn, and `cull`, the camera
+  // of the part, skips the objects outside it.
+  bool update(int slot, long long frame, const EyeCamera& camera, Extent size, const RenderArea& area = {},
+              const EyeCamera* cull = nullptr);
   void record(VkCommandBuffer cmd, int slot, const gpu::Image& color, const gpu::Image& depth,
               const gpu::Image* view_depth) const;
   size_t drawn_objects(int slot) const { return recorded_.has(slot) ? recorded_[slot].draws.size() : 0; }
@@ -59,6 +71,7 @@ class SceneRenderer {
   struct Recorded {
     std::vector<SceneDraw> draws;
     Extent size;
+    RenderArea area;
     bool operator==(const Recorded&) const = default;
   };
   scene::Scene scene_;

@@ -52,7 +52,7 @@ std::string params(double m, const std::vector<double>& s, double blend) {
 
 }  // namespace
 
-TEST_CASE("foveated_raster equals the full-resolution render inside the inner layer") {
+TEST_CASE("foveated_raster equals the full-resolution render bit for bit inside the inner layer") {
   const double m = 0.05, blend = 8;
   const std::vector<double> s{1, 2, 4};
   const auto out = test::run_graph(foveated_graph(params(m, s, blend)), {}, 1, kSmallDisplay);
@@ -73,10 +73,9 @@ TEST_CASE("foveated_raster equals the full-resolution render inside the inner la
       }
   INFO(compared << " values inside the fovea, " << identical << " identical, worst " << worst_ulps << " half ulp");
   REQUIRE(compared > 3000);
-  // The layer's sub-frustum gives each of its pixels the ray of that display pixel; only float rounding in the
-  // two projection matrices can differ: within 2 rgba16f ulps, nearly all bit-identical.
-  CHECK(worst_ulps <= 2.0);
-  CHECK(double(identical) / double(compared) >= 0.99);
+  // The fovea is the full-resolution render drawn over its square only (same projection, same viewport): bit
+  // for bit the same pixels.
+  CHECK(identical == compared);
 }
 
 TEST_CASE("foveated_raster periphery error decreases as the sampling factors decrease") {
@@ -131,8 +130,7 @@ TEST_CASE("foveated_raster on the distortion render target equals raster on it i
         worst_ulps = std::max(worst_ulps, std::fabs(a - b) / test::half_ulp(a));
       }
   INFO(compared << " values at the centre, " << identical << " identical, worst " << worst_ulps << " half ulp");
-  CHECK(worst_ulps <= 2.0);
-  CHECK(double(identical) / double(compared) >= 0.99);
+  CHECK(identical == compared);
 }
 
 TEST_CASE("foveated_raster composites a linear view depth that equals raster's in the fovea") {
@@ -176,7 +174,7 @@ TEST_CASE("foveated_raster composites a linear view depth that equals raster's i
   INFO("fovea: " << inside << " pixels, worst relative error " << worst_fovea << "; whole image: mean " << mean << ", "
                  << far_off << " pixels off by more than 5%, " << off_edge << " of them away from a depth edge");
   REQUIRE(inside > 1000);
-  CHECK(worst_fovea < 1e-6);  // the same rays, float32 both sides
+  CHECK(worst_fovea == 0);  // the full render's own pixels
   // The periphery is upsampled: smooth surfaces interpolate closely, and only depth edges move.
   CHECK(mean < 0.01);
   CHECK(off_edge == 0);
