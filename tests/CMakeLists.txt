@@ -9,9 +9,12 @@ add_executable(vrg_unit_tests
   unit/dof_optics_test.cpp
   unit/error_messages_test.cpp
   unit/fake_passes.cpp
+  unit/foveation_gaze_test.cpp
   unit/foveation_test.cpp
+  unit/imports_test.cpp
   unit/frustum_cull_test.cpp
   unit/io_test.cpp
+  unit/live_inputs_test.cpp
   unit/loader_test.cpp
   unit/optics_test.cpp
   unit/profile_test.cpp
@@ -32,10 +35,12 @@ add_executable(vrg_gpu_tests
   gpu/dof_test.cpp
   gpu/foveate_test.cpp
   gpu/foveation_test.cpp
+  gpu/live_test.cpp
   gpu/passes_test.cpp
   gpu/raster_test.cpp
 )
 target_link_libraries(vrg_gpu_tests PRIVATE vrg_executor vrg_passes vrg_optics Catch2::Catch2WithMain)
+target_compile_definitions(vrg_gpu_tests PRIVATE VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(vrg_gpu_tests TEST_PREFIX "gpu: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
 
 add_executable(vrg_cli_tests cli/cli_test.cpp)

@@ -51,12 +51,14 @@ CompileOptions graph_context(const GraphDesc& graph, const PassRegistry& registr
 
 std::optional<Plan> compile_graph_text(const std::string& yaml, const std::string& name,
                                        const std::vector<std::string>& sets, const PassRegistry& registry,
-                                       Diagnostics& diag, const std::map<std::string, Extent>& input_sizes) {
+                                       Diagnostics& diag, const std::map<std::string, Extent>& input_sizes,
+                                       const std::function<void(CompileOptions&)>& adjust) {
   GraphDesc g = parse_graph(yaml, name, diag);
   if (diag.has_errors()) return std::nullopt;
   apply_overrides(g, sets, diag);
   CompileOptions options = graph_context(g, registry, default_config_dirs(), diag);
   options.input_sizes = input_sizes;
+  if (adjust) adjust(options);
   if (diag.has_errors()) return std::nullopt;
   return compile_graph(g, registry, options, diag);
 }

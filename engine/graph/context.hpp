@@ -2,6 +2,7 @@
 // raster pass needs one) and the scene (`scene:`), with their `--set display.K=V` / `--set scene.K=V` overrides.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -24,9 +25,11 @@ CompileOptions graph_context(const GraphDesc& graph, const PassRegistry& registr
                              const std::vector<std::string>& config_dirs, Diagnostics& diag);
 
 // Parses, overrides, resolves the profile and scene, and compiles a graph given as YAML text (tools that make
-// graphs, and tests). Every problem goes to `diag`; nothing is returned when there are errors.
+// graphs, and tests). Every problem goes to `diag`; nothing is returned when there are errors. `adjust` may change
+// the options before compiling (imports, readback every frame).
 std::optional<Plan> compile_graph_text(const std::string& yaml, const std::string& name,
                                        const std::vector<std::string>& sets, const PassRegistry& registry,
-                                       Diagnostics& diag, const std::map<std::string, Extent>& input_sizes = {});
+                                       Diagnostics& diag, const std::map<std::string, Extent>& input_sizes = {},
+                                       const std::function<void(CompileOptions&)>& adjust = {});
 
 }  // namespace vrg::graph

@@ -3,6 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <filesystem>
+
+#include <unistd.h>
 #include <random>
 
 #include "graph/compiler.hpp"
@@ -41,6 +44,14 @@ std::map<std::string, io::ImageF> run_graph(const std::string& yaml, const std::
   }
   REQUIRE(ctx.validation_errors() == errors_before);
   return out;
+}
+
+std::string temp_dir(const std::string& name) {
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / ("vrgraph_gpu_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d.string();
 }
 
 io::ImageF random_image(uint32_t w, uint32_t h, int channels, unsigned seed) {

@@ -59,6 +59,13 @@ const PassRegistry& fake_registry() {
     b.same_size_as = "a";
     reg.add(make("mix", {{"a", Use::storage_read, kColor, "first"}, b}, {{"dst", Use::storage_write, kColor, "output"}},
                  [](const ShapeQuery& q, const std::string&) { return like(q, "a"); }));
+    // The compiler's conversion into an imported image (passes/present), as the real one declares it.
+    PassType present = make("present", {{"src", Use::sampled_read, kColor, "input"}},
+                            {{"dst", Use::color_attachment, {Format::rgba8, Format::rgba16f, Format::bgra8_srgb}, "output"}},
+                            [](const ShapeQuery& q, const std::string&) { return like(q, "src"); });
+    present.schema.internal = true;
+    present.schema.kind = PassKind::raster;
+    reg.add(present);
     PassType probe = make("probe", {{"src", Use::storage_read, kColor, "input"}}, {}, nullptr);
     probe.schema.side_effect = true;
     reg.add(probe);

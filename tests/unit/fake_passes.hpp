@@ -15,6 +15,7 @@ namespace vrg::test {
 // sampler: in src (sampled read, any color or d32), out dst like src.
 // mix: in a, b (b same size as a), out dst like a.
 // probe: in src, no outputs, side effect (never culled).
+// present: internal (the compiler inserts it): in src (sampled), out dst (color attachment).
 const graph::PassRegistry& fake_registry();
 
 // Compiles YAML text with the fake registry; the diagnostics are returned through `diag`.
