@@ -30,6 +30,7 @@ add_executable(vrg_gpu_tests
   gpu/anaglyph_test.cpp
   gpu/context_test.cpp
   gpu/gaussian_test.cpp
+  gpu/import_test.cpp
   gpu/gpu_fixture.cpp
   gpu/distort_test.cpp
   gpu/dof_test.cpp
@@ -43,7 +44,7 @@ target_link_libraries(vrg_gpu_tests PRIVATE vrg_executor vrg_passes vrg_optics C
 target_compile_definitions(vrg_gpu_tests PRIVATE VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(vrg_gpu_tests TEST_PREFIX "gpu: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
 
-add_executable(vrg_cli_tests cli/cli_test.cpp)
+add_executable(vrg_cli_tests cli/cli_support.cpp cli/cli_test.cpp cli/live_test.cpp)
 target_link_libraries(vrg_cli_tests PRIVATE vrg_io Catch2::Catch2WithMain)
 target_compile_definitions(vrg_cli_tests PRIVATE VRGRAPH_EXE="$<TARGET_FILE:vrgraph>"
                                                  FOVEABENCH_EXE="$<TARGET_FILE:foveabench>"

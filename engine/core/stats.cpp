@@ -14,8 +14,12 @@ Summary summarize(std::vector<double> v) {
   s.min = v.front();
   s.max = v.back();
   s.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  const size_t rank = size_t(std::ceil(0.95 * double(n)));
-  s.p95 = v[std::max<size_t>(rank, 1) - 1];
+  auto nearest_rank = [&](double q) { return v[std::max<size_t>(size_t(std::ceil(q * double(n))), 1) - 1]; };
+  s.p95 = nearest_rank(0.95);
+  s.p99 = nearest_rank(0.99);
+  double sum = 0;
+  for (double x : v) sum += x;
+  s.mean = sum / double(n);
   return s;
 }
 

@@ -4,6 +4,7 @@ add_executable(vrgraph
   cmd_check.cpp
   cmd_run.cpp
   cmd_bench.cpp
+  bench_throughput.cpp
   cmd_passes.cpp
   cmd_optics.cpp
   cmd_tradeoff.cpp

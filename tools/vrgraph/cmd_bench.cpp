@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_throughput.hpp"
 #include "commands.hpp"
 #include "core/stats.hpp"
 #include "gpu/context.hpp"
@@ -75,6 +76,7 @@ int cmd_bench(const RunArgs& args) {
   const Extent ref = reference_size(s.plan);
   const graph::Plan reference = copy_plan(ref);
 
+  const graph::FrameSource source(args.motion.options());
   gpu::Context ctx({args.device, false});
   std::fprintf(stderr, "device: %s\n", ctx.description().c_str());
   graph::ExecutorOptions timing;
@@ -87,7 +89,7 @@ int cmd_bench(const RunArgs& args) {
   const int copy_pass = reference.find_pass("copy");
   for (int f = 0; f < args.warmup + args.frames; ++f) {
     // Alternate graph and reference frame by frame, so slow drift of the machine affects both alike.
-    const graph::FrameTiming t = ex.run_frame();
+    const graph::FrameTiming t = ex.run_frame(source.frame(f));
     const graph::FrameTiming c = copy.run_frame();
     if (f < args.warmup) continue;
     for (size_t i = 0; i < pass_ms.size(); ++i) pass_ms[i].push_back(t.pass_ms[i]);
@@ -98,6 +100,10 @@ int cmd_bench(const RunArgs& args) {
       std::fprintf(stderr, "frame %d/%d\n", f - args.warmup + 1, args.frames);
   }
   const Summary frame = summarize(frame_ms), cp = summarize(copy_ms);
+  std::fprintf(stderr, "frames in flight: 1 to %d, %d frames each\n", args.frames_in_flight, args.frames);
+  const std::vector<ThroughputResult> live =
+      measure_throughput(ctx, s.plan, s.input_images, source, args.frames, args.frames_in_flight,
+                         args.recording == "every-frame" ? graph::Recording::every_frame : graph::Recording::when_changed);
   const uint64_t copy_bytes = 2 * ref.pixels() * 8;
 
   if (args.json) {
@@ -134,6 +140,18 @@ int cmd_bench(const RunArgs& args) {
     j["copy_reference"]["size"] = {ref.width, ref.height};
     j["copy_reference"]["format"] = "rgba16f";
     j["copy_reference"]["bandwidth_gb_s"] = gb_per_s(copy_bytes, cp.median);
+    j["motion"] = source.moves();
+    j["fps"] = source.fps();
+    j["recording"] = args.recording;
+    j["frames_in_flight"] = nlohmann::json::array();
+    for (const ThroughputResult& r : live) {
+      nlohmann::json jl = summary_json(r.frame_ms);
+      jl["in_flight"] = r.in_flight;
+      jl["frames_per_second"] = r.fps;
+      jl["p99_ms"] = r.frame_ms.p99;
+      jl["recorded_share"] = r.recorded;
+      j["frames_in_flight"].push_back(jl);
+    }
     std::printf("%s\n", j.dump(2).c_str());
     return finish_with_validation(0, ctx.validation_errors());
   }
@@ -162,6 +180,14 @@ int cmd_bench(const RunArgs& args) {
   std::printf("%-27s %9.3f %9.3f %9.3f %9.3f %12llu %8.2f   (%s rgba16f, same run)\n", "copy reference", cp.median,
               cp.p95, cp.min, cp.max, static_cast<unsigned long long>(ref.pixels()), gb_per_s(copy_bytes, cp.median),
               extent_string(ref).c_str());
+  std::printf("\nframes in flight (%d frames each, alternated in blocks of 10; no per-step timing, %s):\n",
+              args.frames, args.recording == "every-frame" ? "recorded every frame" : "recorded when changed");
+  std::printf("%-10s %9s %9s %9s %9s %9s %9s\n", "in flight", "fps", "median", "p95", "p99", "max", "recorded");
+  for (const ThroughputResult& r : live)
+    std::printf("%-10d %9.2f %9.3f %9.3f %9.3f %9.3f %8.0f%%\n", r.in_flight, r.fps, r.frame_ms.median, r.frame_ms.p95,
+                r.frame_ms.p99, r.frame_ms.max, 100 * r.recorded);
+  if (live.size() > 1 && live[0].fps > 0)
+    std::printf("%d in flight against 1: %.3fx the frames per second\n", live.back().in_flight, live.back().fps / live[0].fps);
   std::printf("times in ms\n");
   return finish_with_validation(0, ctx.validation_errors());
 }

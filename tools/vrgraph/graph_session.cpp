@@ -12,10 +12,11 @@
 
 namespace vrg::tool {
 
-std::pair<std::string, std::string> split_binding(const std::string& text, const std::string& option) {
+std::pair<std::string, std::string> split_binding(const std::string& text, const std::string& option,
+                                                  const std::string& form) {
   const size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    throw InputError(option + " " + text + ": expected NAME=FILE");
+    throw InputError(option + " " + text + ": expected " + form);
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
@@ -56,7 +57,7 @@ GraphSession open_graph(const GraphArgs& args, bool read_pixels) {
   }
   options.readback_every_frame = args.readback_every_frame;
   for (const std::string& binding : args.swapchains) {
-    auto [name, format] = split_binding(binding, "--swapchain");
+    auto [name, format] = split_binding(binding, "--swapchain", "OUTPUT=FORMAT");
     const auto f = parse_import_format(format);
     if (!f) {
       diag.error({"--swapchain " + binding, 0, 0}, "unknown format '" + format + "'; expected bgra8_srgb, bgra8, "

@@ -40,7 +40,8 @@ struct GraphSession {
 GraphSession open_graph(const GraphArgs& args, bool read_pixels);
 
 // Splits NAME=FILE; a malformed argument is an InputError naming the option.
-std::pair<std::string, std::string> split_binding(const std::string& text, const std::string& option);
+std::pair<std::string, std::string> split_binding(const std::string& text, const std::string& option,
+                                                  const std::string& form = "NAME=FILE");
 
 // Fills every unbound input with seeded white noise of its planned size (bench without --input).
 std::vector<std::string> fill_missing_inputs(GraphSession& s);

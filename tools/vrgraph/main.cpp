@@ -36,7 +36,7 @@ void add_run_options(CLI::App* cmd, tool::RunArgs& r) {
       ->type_name("FILE");
   cmd->add_option("--fps", r.motion.source.fps, "frame rate: frame i is displayed at i / fps seconds")
       ->capture_default_str();
-  cmd->add_option("--frames-in-flight", r.frames_in_flight, "frames the host may submit before the oldest completes")
+  cmd->add_option("--frames-in-flight", r.frames_in_flight, "frames the host may submit before the oldest completes (bench measures 1 to this many)")
       ->check(CLI::Range(1, 8))->capture_default_str();
   cmd->add_option("--recording", r.recording,
                   "when-changed: record each frame slot once and again only when its commands change; every-frame")

@@ -1,0 +1,107 @@
+// Live frames through the tools (docs/live.md): motions and path files, numbered outputs, the frames-in-flight
+// bench, the conversion into a swapchain's images that check shows, and every bad-input path with exit 2.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "cli_support.hpp"
+#include <nlohmann/json.hpp>
+
+#include "io/exr.hpp"
+
+namespace fs = std::filesystem;
+using namespace vrg;
+using namespace vrg::test;
+
+namespace {
+const std::string kSmall = " --set display.resolution=[192,108]";
+}
+
+TEST_CASE("run writes one numbered file per frame of a turning head, and the frames turn") {
+  const fs::path dir = temp_dir("every_frame");
+  const Result r = vrgraph("run " + src("configs/graphs/anaglyph.yaml") + kSmall +
+                           " --frames 6 --fps 10 --motion yaw:90 --every-frame --out-dir " + dir.string());
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("wrote 6 frames of anaglyph as " + (dir / "anaglyph_00000.exr").string() + " ... " +
+                   (dir / "anaglyph_00005.exr").string()) != std::string::npos);
+  for (int f = 0; f < 6; ++f) CHECK(fs::exists(dir / ("left_eye_0000" + std::to_string(f) + ".exr")));
+  const io::ImageF first = io::read_exr_rgba((dir / "left_eye_00000.exr").string());
+  const io::ImageF last = io::read_exr_rgba((dir / "left_eye_00005.exr").string());
+  CHECK(first.data != last.data);  // 45 degrees later
+}
+
+TEST_CASE("run follows a pose path and a gaze path") {
+  const fs::path dir = temp_dir("paths");
+  write_text(dir / "poses.csv", "t_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n0,0,0,0,1,0,0,0\n1,50,0,0,0.9961947,0,0.0871557,0\n");
+  write_text(dir / "gaze.csv", "t_s,u,v\n0,0.3,0.3\n1,0.7,0.6\n");
+  const Result r = vrgraph("run " + src("configs/graphs/headset_layered.yaml") + " --set display.resolution=[216,120]" +
+                           " --frames 3 --fps 2 --pose-path " + (dir / "poses.csv").string() + " --gaze-path " +
+                           (dir / "gaze.csv").string() + " --output panel=" + (dir / "panel.exr").string());
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  CHECK(fs::exists(dir / "panel.exr"));
+}
+
+TEST_CASE("bad motions and path files are exit 2 naming the option or the file and line") {
+  const fs::path dir = temp_dir("bad_paths");
+  write_text(dir / "poses.csv", "0,0,0,0,1,0,0,0\n0.5,0,0,0,1,0,0,0\n0.4,0,0,0,1,0,0,0\n");
+  write_text(dir / "gaze.csv", "0,0.5,0.5\n1,0.5,1.2\n");
+  const std::string graph = "run " + src("configs/graphs/anaglyph.yaml") + kSmall + " --frames 2 ";
+  Result r = vrgraph(graph + "--pose-path " + (dir / "poses.csv").string());
+  CHECK(r.status == 2);
+  CHECK(r.out.find((dir / "poses.csv").string() + ":3:1: error: time 0.400000 s does not follow 0.500000 s") !=
+        std::string::npos);
+  r = vrgraph(graph + "--gaze-path " + (dir / "gaze.csv").string());
+  CHECK(r.status == 2);
+  CHECK(r.out.find((dir / "gaze.csv").string() + ":2:1: error: the gaze must lie on the image") != std::string::npos);
+  r = vrgraph(graph + "--motion twirl:3");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("--motion twirl:3: unknown motion 'twirl'") != std::string::npos);
+  r = vrgraph(graph + "--motion yaw:10 --pose-path " + (dir / "poses.csv").string());
+  CHECK(r.status == 2);
+  CHECK(r.out.find("give one head motion") != std::string::npos);
+  r = vrgraph(graph + "--fps -5");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("--fps must be") != std::string::npos);
+  r = vrgraph(graph + "--pose-path " + (dir / "missing.csv").string());
+  CHECK(r.status == 2);
+  CHECK(r.out.find("missing.csv") != std::string::npos);
+}
+
+TEST_CASE("check shows the conversion into a swapchain's images and refuses bad swapchain arguments") {
+  Result r = vrgraph("check " + src("configs/graphs/headset_layered.yaml") + " --swapchain panel=bgra8_srgb");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("panel:present present         in: src=panel:src  out: dst=panel  (inserted: a different image "
+                   "each frame") != std::string::npos);
+  CHECK(r.out.find("end of each frame, to the caller: 'panel' COLOR_ATTACHMENT -> PRESENT_SRC") != std::string::npos);
+  r = vrgraph("check " + src("configs/graphs/headset_layered.yaml") + " --swapchain panel=bgr5");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("--swapchain panel=bgr5: error: unknown format 'bgr5'") != std::string::npos);
+  r = vrgraph("check " + src("configs/graphs/headset_layered.yaml") + " --swapchain panl=bgra8_srgb");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("'panl' is not an output of the graph (did you mean 'panel'?)") != std::string::npos);
+  r = vrgraph("check " + src("configs/graphs/headset_layered.yaml") + " --swapchain panel");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("--swapchain panel: expected OUTPUT=FORMAT") != std::string::npos);
+}
+
+TEST_CASE("bench reports frames per second with one and two frames in flight") {
+  const Result r = vrgraph("bench " + src("configs/graphs/anaglyph.yaml") + kSmall +
+                           " --frames 10 --warmup 1 --motion yaw:90 --json");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  const std::string json = r.out.substr(r.out.find('{'));
+  const auto j = nlohmann::json::parse(json);
+  REQUIRE(j["frames_in_flight"].size() == 2);
+  for (int n = 0; n < 2; ++n) {
+    const auto& row = j["frames_in_flight"][n];
+    CHECK(row["in_flight"] == n + 1);
+    CHECK(row["frames_per_second"].get<double>() > 0);
+    CHECK(row["median_ms"].get<double>() <= row["p95_ms"].get<double>());
+    CHECK(row["p95_ms"].get<double>() <= row["p99_ms"].get<double>());
+    CHECK(row["p99_ms"].get<double>() <= row["max_ms"].get<double>());
+  }
+  CHECK(j["motion"] == true);
+}
