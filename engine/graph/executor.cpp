@@ -303,4 +303,6 @@ void Executor::set_frames_in_flight(int n) {
 
 int Executor::frames_in_flight() const { return impl_->in_flight_limit; }
 
+void Executor::set_recording(Recording r) { impl_->options.recording = r; }
+
 }  // namespace vrg::graph

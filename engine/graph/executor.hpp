@@ -91,6 +91,7 @@ class Executor {
   // Frames allowed in flight at once, 1 to ExecutorOptions::frames_in_flight (1: each frame waits for the last).
   void set_frames_in_flight(int n);
   int frames_in_flight() const;
+  void set_recording(Recording r);  // from the next frame on
   // (Re)binds the images of an imported output written by the conversion step (a recreated swapchain); waits
   // for the frames in flight first.
   void bind_import(const std::string& output, const ImportedImages& images);

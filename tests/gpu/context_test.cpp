@@ -355,3 +355,26 @@ TEST_CASE("a Vulkan driver without devices is a runtime failure that says what t
     WARN("this machine has an Intel Vulkan device but not a CPU one: " << e.what());
   }
 }
+
+TEST_CASE("a required device extension the device lacks rejects it and the error says which", "[gpu][context]") {
+  ContextOptions options = lavapipe_options();
+  options.device_extensions = {"VK_VRGRAPH_no_such_extension"};
+  CHECK_THROWS_WITH(Context(options), Contains("unsuitable: missing extension VK_VRGRAPH_no_such_extension"));
+  options.device = "auto";
+  CHECK_THROWS_AS(Context(options), vrg::RuntimeFailure);
+}
+
+TEST_CASE("a required instance extension that is missing is a runtime failure naming it", "[gpu][context]") {
+  ContextOptions options = lavapipe_options();
+  options.instance_extensions = {"VK_VRGRAPH_no_such_surface"};
+  CHECK_THROWS_WITH(Context(options), Contains("the Vulkan instance has no VK_VRGRAPH_no_such_surface"));
+}
+
+TEST_CASE("the context counts what it creates, and a one-time submission creates a command buffer", "[gpu][context]") {
+  Context ctx(lavapipe_options());
+  const CreationCounts before = ctx.creation_counts();
+  ctx.submit_and_wait([](VkCommandBuffer) {});
+  CHECK(ctx.creation_counts().command_buffers == before.command_buffers + 1);
+  Buffer b(ctx, 256, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "counted");
+  CHECK(ctx.creation_counts().memory_allocations == before.memory_allocations + 1);
+}

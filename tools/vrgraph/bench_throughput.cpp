@@ -8,45 +8,45 @@ namespace vrg::tool {
 std::vector<ThroughputResult> measure_throughput(gpu::Context& ctx, const graph::Plan& plan,
                                                  const std::map<std::string, io::ImageF>& inputs,
                                                  const graph::FrameSource& source, int frames, int max_in_flight,
-                                                 graph::Recording recording, int block) {
+                                                 const std::vector<graph::Recording>& recordings, int block) {
   using Clock = std::chrono::steady_clock;
   graph::ExecutorOptions options;
   options.frames_in_flight = max_in_flight;
-  options.recording = recording;
   options.step_timing = graph::StepTiming::none;
   graph::Executor ex(ctx, plan, options);
   ex.upload_inputs(inputs);
-  std::vector<std::vector<double>> periods(static_cast<size_t>(max_in_flight));
-  std::vector<double> busy_ms(size_t(max_in_flight), 0.0);
-  std::vector<int> recorded(size_t(max_in_flight), 0), counted(size_t(max_in_flight), 0);
+  // One configuration per (recording, in flight), measured in turn block by block.
+  std::vector<ThroughputResult> out;
+  for (graph::Recording r : recordings)
+    for (int n = 1; n <= max_in_flight; ++n) out.push_back({n, r});
+  std::vector<std::vector<double>> periods(out.size());
+  std::vector<int> recorded(out.size(), 0), collected(out.size(), 0);
   long long index = 0;
   for (int done = 0; done < frames; done += block)
-    for (int n = 1; n <= max_in_flight; ++n) {
+    for (size_t c = 0; c < out.size(); ++c) {
+      auto count_recorded = [&](const std::vector<graph::CompletedFrame>& frames_done) {
+        for (const graph::CompletedFrame& f : frames_done) {
+          recorded[c] += f.timing.recorded;
+          ++collected[c];
+        }
+      };
       ex.finish();  // each block starts from an idle device
-      ex.set_frames_in_flight(n);
+      ex.set_frames_in_flight(out[c].in_flight);
+      ex.set_recording(out[c].recording);
       Clock::time_point last{};
       const int count = std::min(block, frames - done) + 1;  // the block's first frame only starts the clock
       for (int k = 0; k < count; ++k) {
-        for (const graph::CompletedFrame& f : ex.submit(source.frame(index++))) recorded[size_t(n - 1)] += f.timing.recorded;
+        count_recorded(ex.submit(source.frame(index++)));
         const Clock::time_point now = Clock::now();
-        if (k > 0) {
-          const double ms = std::chrono::duration<double, std::milli>(now - last).count();
-          periods[size_t(n - 1)].push_back(ms);
-          busy_ms[size_t(n - 1)] += ms;
-          ++counted[size_t(n - 1)];
-        }
+        if (k > 0) periods[c].push_back(std::chrono::duration<double, std::milli>(now - last).count());
         last = now;
       }
+      count_recorded(ex.finish());
     }
-  ex.finish();
-  std::vector<ThroughputResult> out;
-  for (int n = 1; n <= max_in_flight; ++n) {
-    ThroughputResult r;
-    r.in_flight = n;
-    r.frame_ms = summarize(periods[size_t(n - 1)]);
-    r.fps = busy_ms[size_t(n - 1)] > 0 ? 1000.0 * counted[size_t(n - 1)] / busy_ms[size_t(n - 1)] : 0;
-    r.recorded = double(recorded[size_t(n - 1)]) / std::max(1, counted[size_t(n - 1)]);
-    out.push_back(r);
+  for (size_t c = 0; c < out.size(); ++c) {
+    out[c].frame_ms = summarize(periods[c]);
+    out[c].fps = out[c].frame_ms.mean > 0 ? 1000.0 / out[c].frame_ms.mean : 0;
+    out[c].recorded = double(recorded[c]) / std::max(1, collected[c]);
   }
   return out;
 }

@@ -21,15 +21,17 @@ namespace vrg::tool {
 
 struct ThroughputResult {
   int in_flight = 1;
+  graph::Recording recording = graph::Recording::when_changed;
   Summary frame_ms;     // period between successive submissions
   double fps = 0;       // frames over the time they took, the blocks' first frames excluded
   double recorded = 0;  // share of frames whose command buffers were recorded for them
 };
 
-// `frames` timed frames for each in-flight count 1..max_in_flight, in blocks of `block` frames.
+// `frames` timed frames for each in-flight count 1..max_in_flight and each recording mode given, in blocks of
+// `block` frames.
 std::vector<ThroughputResult> measure_throughput(gpu::Context& ctx, const graph::Plan& plan,
                                                  const std::map<std::string, io::ImageF>& inputs,
                                                  const graph::FrameSource& source, int frames, int max_in_flight,
-                                                 graph::Recording recording, int block = 10);
+                                                 const std::vector<graph::Recording>& recordings, int block = 10);
 
 }  // namespace vrg::tool

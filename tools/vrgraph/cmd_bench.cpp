@@ -101,9 +101,11 @@ int cmd_bench(const RunArgs& args) {
   }
   const Summary frame = summarize(frame_ms), cp = summarize(copy_ms);
   std::fprintf(stderr, "frames in flight: 1 to %d, %d frames each\n", args.frames_in_flight, args.frames);
+  std::vector<graph::Recording> recordings;
+  if (args.recording != "every-frame") recordings.push_back(graph::Recording::when_changed);
+  if (args.recording != "when-changed") recordings.push_back(graph::Recording::every_frame);
   const std::vector<ThroughputResult> live =
-      measure_throughput(ctx, s.plan, s.input_images, source, args.frames, args.frames_in_flight,
-                         args.recording == "every-frame" ? graph::Recording::every_frame : graph::Recording::when_changed);
+      measure_throughput(ctx, s.plan, s.input_images, source, args.frames, args.frames_in_flight, recordings);
   const uint64_t copy_bytes = 2 * ref.pixels() * 8;
 
   if (args.json) {
@@ -147,6 +149,7 @@ int cmd_bench(const RunArgs& args) {
     for (const ThroughputResult& r : live) {
       nlohmann::json jl = summary_json(r.frame_ms);
       jl["in_flight"] = r.in_flight;
+      jl["recording"] = r.recording == graph::Recording::every_frame ? "every-frame" : "when-changed";
       jl["frames_per_second"] = r.fps;
       jl["p99_ms"] = r.frame_ms.p99;
       jl["recorded_share"] = r.recorded;
@@ -180,14 +183,17 @@ int cmd_bench(const RunArgs& args) {
   std::printf("%-27s %9.3f %9.3f %9.3f %9.3f %12llu %8.2f   (%s rgba16f, same run)\n", "copy reference", cp.median,
               cp.p95, cp.min, cp.max, static_cast<unsigned long long>(ref.pixels()), gb_per_s(copy_bytes, cp.median),
               extent_string(ref).c_str());
-  std::printf("\nframes in flight (%d frames each, alternated in blocks of 10; no per-step timing, %s):\n",
-              args.frames, args.recording == "every-frame" ? "recorded every frame" : "recorded when changed");
-  std::printf("%-10s %9s %9s %9s %9s %9s %9s\n", "in flight", "fps", "median", "p95", "p99", "max", "recorded");
+  std::printf("\nframes in flight (%d frames each, alternated in blocks of 10, no per-step timing; frame time is the\n"
+              "period between submissions):\n", args.frames);
+  std::printf("%-10s %-13s %9s %9s %9s %9s %9s %9s\n", "in flight", "recording", "fps", "median", "p95", "p99", "max",
+              "recorded");
   for (const ThroughputResult& r : live)
-    std::printf("%-10d %9.2f %9.3f %9.3f %9.3f %9.3f %8.0f%%\n", r.in_flight, r.fps, r.frame_ms.median, r.frame_ms.p95,
-                r.frame_ms.p99, r.frame_ms.max, 100 * r.recorded);
-  if (live.size() > 1 && live[0].fps > 0)
-    std::printf("%d in flight against 1: %.3fx the frames per second\n", live.back().in_flight, live.back().fps / live[0].fps);
+    std::printf("%-10d %-13s %9.2f %9.3f %9.3f %9.3f %9.3f %8.0f%%\n", r.in_flight,
+                r.recording == graph::Recording::every_frame ? "every frame" : "when changed", r.fps, r.frame_ms.median,
+                r.frame_ms.p95, r.frame_ms.p99, r.frame_ms.max, 100 * r.recorded);
+  for (size_t i = 1; i < live.size(); ++i)
+    if (live[i].recording == live[0].recording && live[0].fps > 0)
+      std::printf("%d in flight against 1: %.3fx the frames per second\n", live[i].in_flight, live[i].fps / live[0].fps);
   std::printf("times in ms\n");
   return finish_with_validation(0, ctx.validation_errors());
 }

@@ -98,7 +98,7 @@ void write_output(const std::string& path, const io::ImageF& img, const graph::P
 graph::Recording parse_recording(const std::string& name) {
   if (name == "when-changed") return graph::Recording::when_changed;
   if (name == "every-frame") return graph::Recording::every_frame;
-  throw InputError("--recording must be when-changed or every-frame, got '" + name + "'");
+  throw InputError("--recording for run is when-changed or every-frame, got '" + name + "'");
 }
 
 }  // namespace

@@ -39,8 +39,9 @@ void add_run_options(CLI::App* cmd, tool::RunArgs& r) {
   cmd->add_option("--frames-in-flight", r.frames_in_flight, "frames the host may submit before the oldest completes (bench measures 1 to this many)")
       ->check(CLI::Range(1, 8))->capture_default_str();
   cmd->add_option("--recording", r.recording,
-                  "when-changed: record each frame slot once and again only when its commands change; every-frame")
-      ->check(CLI::IsMember({"when-changed", "every-frame"}))->capture_default_str();
+                  "when-changed: record each frame slot once and again only when its commands change; every-frame; "
+                  "bench also takes both (measures each)")
+      ->check(CLI::IsMember({"when-changed", "every-frame", "both"}))->capture_default_str();
 }
 
 }  // namespace
