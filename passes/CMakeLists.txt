@@ -6,6 +6,7 @@ add_library(vrg_passes STATIC
   convert/convert.cpp
   copy/copy.cpp
   distort/distort.cpp
+  distort/timewarp.cpp
   dof/dof.cpp
   foveate/foveate.cpp
   foveated_raster/composite.cpp

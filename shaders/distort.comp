@@ -16,6 +16,12 @@ layout(set = 0, binding = 3, rgba32f) uniform readonly image2D lut;
 layout(constant_id = 0) const int LUT_N = 32;
 #endif
 #include "distort.glsl"
+#ifdef USE_LUT
+#define TIMEWARP_BINDING 4
+#else
+#define TIMEWARP_BINDING 3
+#endif
+#include "timewarp.glsl"
 
 float bilinear_channel(bool right, vec2 pos, ivec2 size, int c) {
   // Black outside the rendered field: a sample must land inside the image.
@@ -59,9 +65,10 @@ void main() {
   const vec4 b0 = imageLoad(lut, o + b + gi), b1 = imageLoad(lut, o + b + gi + ivec2(1, 0));
   const vec4 b2 = imageLoad(lut, o + b + gi + ivec2(0, 1)), b3 = imageLoad(lut, o + b + gi + ivec2(1, 1));
   const vec2 bl = mix(mix(b0, b1, f.x), mix(b2, b3, f.x), f.y).xy;
-  c.r = bilinear_channel(right, rg.xy, eye_size, 0);
-  c.g = bilinear_channel(right, rg.zw, eye_size, 1);
-  c.b = bilinear_channel(right, bl, eye_size, 2);
+  const int eye = right ? 1 : 0;
+  c.r = bilinear_channel(right, timewarp(rg.xy, eye, vec2(eye_size)), eye_size, 0);
+  c.g = bilinear_channel(right, timewarp(rg.zw, eye, vec2(eye_size)), eye_size, 1);
+  c.b = bilinear_channel(right, timewarp(bl, eye, vec2(eye_size)), eye_size, 2);
 #else
   const vec2 centre = right ? pc.centre_right_px : pc.centre_left_px;
   const vec4 to_image = right ? pc.to_image_right : pc.to_image_left;
@@ -70,7 +77,7 @@ void main() {
   const float g = warp_factor(r);
   for (int ch = 0; ch < 3; ++ch) {
     const vec2 s = centre + d * (g * pc.channel_scale[ch]);  // viewport pixels
-    c[ch] = bilinear_channel(right, (s - to_image.xy) * to_image.zw, eye_size, ch);
+    c[ch] = bilinear_channel(right, timewarp((s - to_image.xy) * to_image.zw, right ? 1 : 0, vec2(eye_size)), eye_size, ch);
   }
 #endif
   imageStore(dst, p, vec4(c, 1.0));

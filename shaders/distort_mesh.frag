@@ -10,6 +10,8 @@ layout(location = 1) noperspective in vec2 green;
 layout(location = 2) noperspective in vec2 blue;
 layout(location = 0) out vec4 color;
 layout(push_constant) uniform Push { vec2 panel_px; int eye; } pc;
+#define TIMEWARP_BINDING 2
+#include "timewarp.glsl"
 
 vec4 fetch(ivec2 i, ivec2 size) {
   const ivec2 c = clamp_to_image(i, size);
@@ -27,5 +29,7 @@ float bilinear_channel(vec2 pos, ivec2 size, int c) {
 
 void main() {
   const ivec2 size = textureSize(left_eye, 0);
-  color = vec4(bilinear_channel(red, size, 0), bilinear_channel(green, size, 1), bilinear_channel(blue, size, 2), 1.0);
+  const vec2 s = vec2(size);
+  color = vec4(bilinear_channel(timewarp(red, pc.eye, s), size, 0), bilinear_channel(timewarp(green, pc.eye, s), size, 1),
+               bilinear_channel(timewarp(blue, pc.eye, s), size, 2), 1.0);
 }

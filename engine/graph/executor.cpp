@@ -149,9 +149,18 @@ void Executor::Impl::create_slots() {
   if (per_step_wall_clock)
     for (int i = 0; i < int(plan.steps.size()); ++i) segments.push_back({i});
   if (!per_step_wall_clock || plan.steps.empty()) {
+    // One submission per frame, or two when a late step must wait for the rest of the frame (timewarp).
     segments.assign(1, {});
-    for (int i = 0; i < int(plan.steps.size()); ++i) segments[0].push_back(i);
+    for (int i = 0; i < int(plan.steps.size()); ++i) {
+      if (plan.steps[size_t(i)].late && !segments.back().empty() && late_segment < 0) {
+        late_segment = int(segments.size());
+        segments.push_back({});
+      }
+      segments.back().push_back(i);
+    }
   }
+  for (size_t g = 0; g < segments.size() && late_segment < 0; ++g)
+    if (!segments[g].empty() && plan.steps[size_t(segments[g][0])].late) late_segment = int(g);
   const int n = options.frames_in_flight;
   if (timestamps) {
     VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};

@@ -44,6 +44,7 @@ struct Executor::Impl {
   std::vector<std::unique_ptr<PassKernel>> kernels;    // by pass
 
   std::vector<std::vector<int>> segments;  // steps per submission; one segment unless steps are timed by wall clock
+  int late_segment = -1;  // the segment that starts with the first late step (timewarp), or -1
   std::vector<bool> step_wall_clock;
   bool timestamps = false;  // steps timed by GPU timestamps
   VkQueryPool queries = VK_NULL_HANDLE;  // 2 per step per slot
@@ -70,6 +71,8 @@ struct Executor::Impl {
   void record(Slot& s, int slot);
   void record_frame_end(Slot& s, int slot, VkCommandBuffer cmd);
   void submit_segment(Slot& s, size_t segment, const FrameSync& sync, VkFence fence);
+  // Before the late segment: the newest pose into FrameInputs::display_head and the late steps' hooks again.
+  void run_late_hooks(const FrameInputs& inputs, int slot);
   Slot* oldest_pending();
 };
 

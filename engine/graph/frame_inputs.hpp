@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -25,6 +26,11 @@ struct FrameInputs {
   std::array<std::optional<glm::dvec2>, 2> gaze;
   // When the pose was measured (a tracker sample), for latency statistics; NaN when it was not measured.
   double pose_sample_time_s = std::numeric_limits<double>::quiet_NaN();
+  // Rotational timewarp (docs/hmdview.md): the pose the frame will be seen at. A distort pass with `timewarp`
+  // rotates its samples from `head` to it. `late_head`, when given, is called just before the late steps (the
+  // distortion) are submitted, after the rest of the frame has finished, and its pose becomes display_head.
+  std::optional<optics::HeadPose> display_head;
+  std::function<std::optional<optics::HeadPose>()> late_head;
 };
 
 }  // namespace vrg::graph

@@ -141,6 +141,17 @@ void Executor::Impl::submit_segment(Slot& s, size_t g, const FrameSync& sync, Vk
   VK_CHECK(vkQueueSubmit2(ctx.queue(), 1, &si, fence));
 }
 
+void Executor::Impl::run_late_hooks(const FrameInputs& inputs, int slot) {
+  FrameInputs late = inputs;
+  late.display_head = inputs.late_head();
+  for (int i : segments[size_t(late_segment)]) {
+    const PlannedStep& step = plan.steps[size_t(i)];
+    if (!step.late || !step.update) continue;
+    FrameUpdate u{contexts[size_t(step.pass)], late, slot};
+    step.update(*kernels[size_t(step.pass)], u);  // uniform data only: the commands are recorded already
+  }
+}
+
 std::vector<CompletedFrame> Executor::Impl::submit(const FrameInputs& inputs, const FrameSync& sync) {
   if (read_back) throw std::logic_error("a frame after read_output");
   const int slot = int(submitted_frames % (long long)slots.size());
@@ -181,6 +192,7 @@ std::vector<CompletedFrame> Executor::Impl::submit(const FrameInputs& inputs, co
     s.timing.cpu_ms = ms_between(start, Clock::now());
     s.timing.step_ms.assign(plan.steps.size(), 0.0);
     for (size_t g = 0; g < segments.size(); ++g) {
+      if (int(g) == late_segment && inputs.late_head) run_late_hooks(inputs, slot);
       const Clock::time_point t0 = Clock::now();
       submit_segment(s, g, sync, s.fence);
       wait_fence(ctx, s.fence);
@@ -195,7 +207,17 @@ std::vector<CompletedFrame> Executor::Impl::submit(const FrameInputs& inputs, co
   }
   {
     s.submitted = Clock::now();
-    submit_segment(s, 0, sync, s.fence);
+    for (size_t g = 0; g < segments.size(); ++g) {
+      // A segment followed by a late one that waits for it signals the fence; so does the last.
+      const bool waited_for = int(g) + 1 == late_segment && inputs.late_head;
+      if (int(g) == late_segment && inputs.late_head) {
+        // Late latching: the frame so far must finish before the newest pose is read, so its rotation covers
+        // all the time the rendering took.
+        wait_fence(ctx, s.fence);
+        run_late_hooks(inputs, slot);
+      }
+      submit_segment(s, g, sync, waited_for || g + 1 == segments.size() ? s.fence : VK_NULL_HANDLE);
+    }
     s.timing.cpu_ms = ms_between(start, Clock::now());
   }
   s.pending = true;

@@ -78,6 +78,9 @@ struct StepSpec {
   bool raster = false;  // draws (timed by fence wall clock on lavapipe); otherwise compute (timestamps)
   StepRecordFn record;  // required: records the step (graph/step_functions.hpp)
   StepUpdateFn update;  // optional: the step's own per-frame hook, after the pass's
+  // A late step (the distortion with timewarp): when a frame brings FrameInputs::late_head, the steps before it
+  // are submitted and finished first, then its hook runs again with the newest pose, then it is submitted.
+  bool late = false;
 };
 
 struct PassSchema {

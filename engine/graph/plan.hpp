@@ -72,6 +72,7 @@ struct PlannedStep {
   std::vector<Barrier> barriers;  // recorded before the step
   StepRecordFn record;            // from the pass's schema
   StepUpdateFn update;            // optional per-frame hook
+  bool late = false;              // StepSpec::late
 };
 
 struct PlannedPass {

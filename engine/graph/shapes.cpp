@@ -179,6 +179,7 @@ void add_steps(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pass_in
     ps.raster = s.raster;
     ps.record = s.record;
     ps.update = s.update;
+    ps.late = s.late;
     for (const StepUse& u : s.uses) {
       int r = -1;
       for (const auto* m : {&pp.inputs, &pp.outputs, &pp.scratch})

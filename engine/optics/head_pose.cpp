@@ -58,4 +58,14 @@ HeadPose interpolate(const HeadPose& a, const HeadPose& b, double t) {
   return {a.position_mm + (b.position_mm - a.position_mm) * t, glm::normalize(glm::slerp(a.orientation, qb, t))};
 }
 
+glm::dmat3 reprojection_rotation(const glm::dquat& render, const glm::dquat& display) {
+  return glm::transpose(glm::mat3_cast(glm::normalize(render))) * glm::mat3_cast(glm::normalize(display));
+}
+
+std::optional<glm::dvec2> reproject_tan(const glm::dmat3& rotation, glm::dvec2 tan_display) {
+  const glm::dvec3 v = rotation * glm::dvec3(tan_display, -1.0);
+  if (!(v.z < 0)) return std::nullopt;
+  return glm::dvec2(v.x / -v.z, v.y / -v.z);
+}
+
 }  // namespace vrg::optics

@@ -5,6 +5,8 @@
 // the display profile's eye offset composed with this pose, so the identity pose is the graph as written.
 #pragma once
 
+#include <optional>
+
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -35,5 +37,13 @@ double angle_between_deg(const glm::dquat& a, const glm::dquat& b);
 
 // Linear in position, spherical-linear (shortest arc) in orientation; t in [0, 1].
 HeadPose interpolate(const HeadPose& a, const HeadPose& b, double t);
+
+// Rotational reprojection (timewarp, docs/hmdview.md): an image rendered with the head at orientation `render`
+// shown with the head at `display`. A view direction v of the display-time eye frame is the direction
+// R_r^-1 · R_d · v of the render-time eye frame (eye offsets are translations and drop out of a pure rotation).
+glm::dmat3 reprojection_rotation(const glm::dquat& render, const glm::dquat& display);
+// Where a display-time direction with tan-angles (x, y) (x right, y up, looking down -Z) is in the render-time
+// image, as tan-angles; nothing when it points behind the render-time eye.
+std::optional<glm::dvec2> reproject_tan(const glm::dmat3& rotation, glm::dvec2 tan_display);
 
 }  // namespace vrg::optics

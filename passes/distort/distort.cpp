@@ -22,6 +22,7 @@
 #include "optics/stereo.hpp"
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
+#include "passes/distort/timewarp.hpp"
 #include "passes/raster/camera.hpp"
 
 namespace vrg::passes {
@@ -88,19 +89,29 @@ class DistortKernel final : public PassKernel {
     const double panel_pitch_mm = profile.width_mm / (2.0 * viewport.width);
     u.px_to_r = float(panel_pitch_mm / w.radius_scale_mm);
     size_ = k.resource("dst").size;
+    // The rendered images' frusta, for the timewarp's reprojection (their angles do not depend on near).
+    std::array<optics::Frustum, 2> frusta;
+    for (int e = 0; e < 2; ++e)
+      frusta[size_t(e)] = target_frustum(k.pass.params, profile, eye_of(e), optics::eye_frustum(profile, eye_of(e), 1.0));
+    timewarp_.emplace(k.gpu, k.slots, frusta, k.pass.params.flag("timewarp"), k.name("timewarp"));
+    const gpu::SpecConstant timewarp_spec{5, timewarp_->enabled() ? 1 : 0};
     if (k.pass.params.choice("method") == "mesh") {
-      prepare_mesh(k, w, viewport, u.px_to_r);
+      prepare_mesh(k, w, viewport, u.px_to_r, timewarp_spec);
       return;
     }
     lut_ = k.pass.params.choice("method") == "lut";
     const int32_t n = int32_t(k.pass.params.integer("lut_size"));
     const auto storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    kernel_.emplace(k.gpu, shader_for(lut_ ? "distort_lut" : "distort", k.resource("left").format),
-                    std::vector<VkDescriptorType>(lut_ ? 4 : 3, storage), uint32_t(sizeof u),
-                    lut_ ? std::vector<gpu::SpecConstant>{{0, n}} : std::vector<gpu::SpecConstant>{}, k.name("distort"));
+    std::vector<VkDescriptorType> bindings(lut_ ? 4 : 3, storage);
+    bindings.push_back(VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC);  // shaders/timewarp.glsl
+    std::vector<gpu::SpecConstant> spec{timewarp_spec};
+    if (lut_) spec.push_back({0, n});
+    kernel_.emplace(k.gpu, shader_for(lut_ ? "distort_lut" : "distort", k.resource("left").format), bindings,
+                    uint32_t(sizeof u), spec, k.name("distort"));
     kernel_->bind_storage_image(0, k.image("left"));
     kernel_->bind_storage_image(1, k.image("right"));
     kernel_->bind_storage_image(2, k.image("dst"));
+    kernel_->bind_uniform_ring(lut_ ? 4 : 3, timewarp_->ring());
     if (lut_) {
       kernel_->bind_storage_image(3, k.image("lut"));
       lut_push_ = {u, n};
@@ -112,9 +123,14 @@ class DistortKernel final : public PassKernel {
     }
   }
   void update(FrameUpdate& u) override {
+    if (timewarp_->enabled()) timewarp_->update(u.slot, u.inputs);
     if (!frame_) return;
     const int32_t index = int32_t(std::min<long long>(u.inputs.frame, 1 << 30));
     frame_->write(u.slot, index);
+  }
+  // The warp step's late hook: the newest display pose, just before the step is submitted.
+  void late_update(FrameUpdate& u) {
+    if (timewarp_->enabled()) timewarp_->update(u.slot, u.inputs);
   }
 
   // Step "lut": the sample map, on the first frame only (shaders/distort_lut.comp; kept in a history image).
@@ -123,12 +139,13 @@ class DistortKernel final : public PassKernel {
   }
   // Step "warp": the panel image.
   void record_warp(const StepRecording& r) const {
-    if (mesh_) return record_mesh(r.k, r.cmd);
-    kernel_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+    if (mesh_) return record_mesh(r.k, r.cmd, r.slot);
+    kernel_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8), &push_, r.slot);
   }
 
  private:
-  void prepare_mesh(const KernelContext& k, const optics::LensWarp& w, Extent eye, double px_to_r) {
+  void prepare_mesh(const KernelContext& k, const optics::LensWarp& w, Extent eye, double px_to_r,
+                    gpu::SpecConstant timewarp_spec) {
     const uint32_t n = uint32_t(k.pass.params.integer("mesh_size"));
     std::vector<MeshVertex> vertices;
     std::vector<uint32_t> indices;
@@ -165,21 +182,24 @@ class DistortKernel final : public PassKernel {
     d.vertex_stride = sizeof(MeshVertex);
     for (uint32_t a = 0; a < 4; ++a) d.attributes.push_back({a, 0, VK_FORMAT_R32G32_SFLOAT, a * 8});
     d.color_formats = {k.image("dst").vk_format()};
-    d.bindings = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER};
+    d.bindings = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                  VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC};
     d.push_constant_bytes = sizeof(MeshPush);
+    d.spec = {timewarp_spec};
     pipeline_.emplace(k.gpu, d, k.name("mesh"));
     pipeline_->bind_sampled_image(0, k.image("left"), sampler_->handle());
     pipeline_->bind_sampled_image(1, k.image("right"), sampler_->handle());
+    pipeline_->bind_uniform_ring(2, timewarp_->ring());
     mesh_ = true;
   }
 
-  void record_mesh(const KernelContext& k, VkCommandBuffer cmd) const {
+  void record_mesh(const KernelContext& k, VkCommandBuffer cmd, int slot) const {
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     color.imageView = k.image("dst").view();
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the two grids cover every panel pixel
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    pipeline_->begin(cmd, size_.width, size_.height, 1, &color, nullptr);
+    pipeline_->begin(cmd, size_.width, size_.height, 1, &color, nullptr, slot);
     gpu::GraphicsPipeline::bind_mesh(cmd, *vertices_, *indices_);
     for (int32_t e = 0; e < 2; ++e) {
       const MeshPush push{{float(size_.width), float(size_.height)}, e};
@@ -206,6 +226,7 @@ class DistortKernel final : public PassKernel {
   std::optional<gpu::Sampler> sampler_;  // before the pipeline whose descriptors name it
   std::optional<gpu::ComputeKernel> kernel_, build_;
   std::optional<gpu::UniformRing> frame_;
+  std::optional<Timewarp> timewarp_;
   std::optional<gpu::Buffer> vertices_, indices_;
   std::optional<gpu::GraphicsPipeline> pipeline_;
   bool mesh_ = false;
@@ -230,7 +251,10 @@ PassType distort_pass() {
               {"lut_size", ParamType::integer, "", 2, 512, ParamValue{32LL}, "", "lut: grid points per side"},
               {"mesh_size", ParamType::integer, "", 2, 512, ParamValue{32LL}, "", "mesh: grid points per side"},
               target_param("the eye images' field: viewport (the panel half, one pixel per panel pixel) or "
-                           "distortion (raster passes with target: distortion, at the size vrgraph optics reports)")};
+                           "distortion (raster passes with target: distortion, at the size vrgraph optics reports)"),
+              {"timewarp", ParamType::boolean, "", 0, 1, ParamValue{false}, "",
+               "rotational reprojection: rotate the samples from the frame's render pose to its display pose, read "
+               "just before this step is submitted (hmdview turns it on)"}};
   s.scratch = [](const ShapeQuery& q) {
     std::vector<ScratchSpec> out;
     const uint32_t n = uint32_t(q.params.integer("lut_size"));
@@ -240,9 +264,13 @@ PassType distort_pass() {
   s.steps = [](const ShapeQuery& q) {
     std::vector<StepSpec> steps;
     const StepRecordFn warp_fn = records<DistortKernel>([](DistortKernel& k, const StepRecording& r) { k.record_warp(r); });
+    // With timewarp the warp is a late step: its hook runs again with the newest pose just before it is submitted.
+    const bool timewarp = q.params.flag("timewarp");
+    const StepUpdateFn late_fn =
+        timewarp ? updates<DistortKernel>([](DistortKernel& k, FrameUpdate& u) { k.late_update(u); }) : nullptr;
     if (q.params.choice("method") == "mesh") {
       StepSpec draw{"warp", {{"left", Use::sampled_read}, {"right", Use::sampled_read}, {"dst", Use::color_attachment}},
-                    true, warp_fn};
+                    true, warp_fn, late_fn, timewarp};
       return std::vector<StepSpec>{draw};
     }
     const bool lut = q.params.choice("method") == "lut";
@@ -250,7 +278,7 @@ PassType distort_pass() {
       steps.push_back({"lut", {{"lut", Use::storage_read_write}}, false,
                        records<DistortKernel>([](DistortKernel& k, const StepRecording& r) { k.record_lut(r); })});
     StepSpec warp{"warp", {{"left", Use::storage_read}, {"right", Use::storage_read}, {"dst", Use::storage_write}},
-                  false, warp_fn};
+                  false, warp_fn, late_fn, timewarp};
     if (lut) warp.uses.push_back({"lut", Use::storage_read});
     steps.push_back(warp);
     return steps;
