@@ -22,6 +22,23 @@ target_link_libraries(vrg_unit_tests PRIVATE vrg_graph vrg_passes vrg_io vrg_opt
 target_compile_definitions(vrg_unit_tests PRIVATE VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(vrg_unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
 
+# engine/tracking, no Vulkan: its own executable because it links the scripted hidapi (unit/fake_hidapi.cpp) in place
+# of the library, and so it builds alone for a sanitizer run.
+add_library(vrg_fake_hidapi STATIC unit/fake_hidapi.cpp)
+target_link_libraries(vrg_fake_hidapi PUBLIC vrg_tracking_hidapi_code)
+add_executable(vrg_tracking_tests
+  unit/tracking_fusion_test.cpp
+  unit/tracking_fuzz_test.cpp
+  unit/tracking_pose_source_test.cpp
+  unit/tracking_recording_test.cpp
+  unit/tracking_reports_test.cpp
+  unit/tracking_stream_test.cpp
+  unit/tracking_synthetic.cpp
+)
+target_link_libraries(vrg_tracking_tests PRIVATE vrg_fake_hidapi vrg_tracking Catch2::Catch2WithMain)
+target_compile_definitions(vrg_tracking_tests PRIVATE VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+catch_discover_tests(vrg_tracking_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
+
 add_executable(vrg_gpu_tests
   gpu/anaglyph_test.cpp
   gpu/context_test.cpp

@@ -28,6 +28,7 @@
 #define STB_IMAGE_STATIC
 #include <stb/stb_image.h>
 
+#include "../support/temp_dir.hpp"
 #include "core/diagnostics.hpp"
 #include "io/atomic_file.hpp"
 #include "io/exr.hpp"
@@ -39,24 +40,9 @@ namespace fs = std::filesystem;
 using vrg::InputError;
 using vrg::RuntimeFailure;
 using vrg::io::ImageF;
+using vrg::test::TempDir;
 
 namespace {
-
-// A fresh folder per test, removed afterwards.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string templ = (fs::temp_directory_path() / "vrg_io_test-XXXXXX").string();
-    REQUIRE(::mkdtemp(templ.data()) != nullptr);
-    path = templ;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  size_t entries() const { return size_t(std::distance(fs::directory_iterator(path), fs::directory_iterator())); }
-};
 
 uint32_t bits(float f) {
   uint32_t u;
