@@ -54,7 +54,7 @@ add_executable(vrg_gpu_tests
 target_link_libraries(vrg_gpu_tests PRIVATE vrg_executor vrg_passes vrg_optics Catch2::Catch2WithMain)
 catch_discover_tests(vrg_gpu_tests TEST_PREFIX "gpu: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
 
-add_executable(vrg_cli_tests cli/cli_test.cpp)
+add_executable(vrg_cli_tests cli/cli_test.cpp cli/track_test.cpp)
 target_link_libraries(vrg_cli_tests PRIVATE vrg_io Catch2::Catch2WithMain)
 target_compile_definitions(vrg_cli_tests PRIVATE VRGRAPH_EXE="$<TARGET_FILE:vrgraph>"
                                                  FOVEABENCH_EXE="$<TARGET_FILE:foveabench>"

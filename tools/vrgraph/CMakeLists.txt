@@ -7,6 +7,7 @@ add_executable(vrgraph
   cmd_passes.cpp
   cmd_optics.cpp
   cmd_tradeoff.cpp
+  cmd_track.cpp
 )
-target_link_libraries(vrgraph PRIVATE vrg_executor vrg_passes vrg_io CLI11::CLI11)
+target_link_libraries(vrgraph PRIVATE vrg_executor vrg_passes vrg_io vrg_tracking_hidapi CLI11::CLI11)
 target_compile_definitions(vrgraph PRIVATE VRGRAPH_CONFIG_DIR="${VRGRAPH_CONFIG_DIR}")

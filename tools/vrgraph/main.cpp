@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cmd_optics.hpp"
+#include "cmd_track.hpp"
 #include "commands.hpp"
 #include "graph/context.hpp"
 #include "core/diagnostics.hpp"
@@ -98,6 +99,10 @@ int main(int argc, char** argv) {
   optics->add_option("--set", optics_sets, "override a profile field: KEY=VALUE or display.KEY=VALUE")->type_name("K=V");
   optics->add_flag("--json", optics_json, "as one JSON object");
 
+  tool::TrackArgs track_args;
+  CLI::App* track = app.add_subcommand("track", "the headset tracker over HID: list, record, replay, fused orientation");
+  tool::add_track_options(track, track_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -115,6 +120,7 @@ int main(int argc, char** argv) {
     if (*tradeoff) return tool::cmd_tradeoff(trade);
     if (*passes) return tool::cmd_passes(passes_json, passes_markdown);
     if (*optics) return tool::cmd_optics(optics_profile, optics_sets, optics_json, graph::default_config_dirs());
+    if (*track) return tool::cmd_track(track_args);
   } catch (const InputError& e) {
     std::fputs(e.diagnostics().format().c_str(), stderr);
     std::fprintf(stderr, "vrgraph: %d error%s\n", e.diagnostics().error_count(),
