@@ -1,9 +1,6 @@
 // vrgraph end to end: exit statuses, messages, outputs on disk (docs/design.md, command-line contract).
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
