@@ -105,3 +105,39 @@ TEST_CASE("bench reports frames per second with one and two frames in flight") {
   }
   CHECK(j["motion"] == true);
 }
+
+TEST_CASE("a run driven by a replayed tracker recording turns with it") {
+  // configs/tracking/rift_dk2_synthetic.txt: still for 1 s, a turn 90 degrees left by 2.5 s, a nod, a turn back.
+  const fs::path dir = temp_dir("tracker");
+  const Result r = vrgraph("run " + src("configs/graphs/anaglyph.yaml") + " --set display.resolution=[240,135]" +
+                           " --frames 60 --fps 10 --tracker replay:" + src("configs/tracking/rift_dk2_synthetic.txt") +
+                           " --every-frame --output left_eye=" + (dir / "l.exr").string());
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  auto lit = [&](int frame) {
+    char name[32];
+    std::snprintf(name, sizeof name, "l_%05d.exr", frame);
+    const io::ImageF img = io::read_exr_rgba((dir / name).string());
+    double n = 0, x = 0;
+    for (uint32_t y = 0; y < img.height; ++y)
+      for (uint32_t i = 0; i < img.width; ++i)
+        if (img.at(i, y, 0) + img.at(i, y, 1) + img.at(i, y, 2) > 0) n += 1, x += i;
+    return std::pair{n, n > 0 ? x / n : 0.0};
+  };
+  const auto start = lit(0), turning = lit(14), away = lit(25), back = lit(59);
+  CHECK(start.first > 100);
+  CHECK(turning.second > start.second + 20);  // turning left: the teapots move right
+  CHECK(away.first == 0);                     // 90 degrees left: out of view
+  CHECK(back.first > 100);
+  CHECK(std::abs(back.second - start.second) < 10);
+}
+
+TEST_CASE("a tracker that is not there is a clear error") {
+  const Result r = vrgraph("run " + src("configs/graphs/anaglyph.yaml") + kSmall + " --tracker replay:/nonexistent.txt");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("/nonexistent.txt") != std::string::npos);
+  const Result both = vrgraph("run " + src("configs/graphs/anaglyph.yaml") + kSmall + " --motion yaw:10 --tracker replay:" +
+                              src("configs/tracking/rift_dk2_synthetic.txt"));
+  CHECK(both.status == 2);
+  CHECK(both.out.find("give one head motion") != std::string::npos);
+}

@@ -5,6 +5,7 @@ add_executable(vrgraph
   cmd_run.cpp
   cmd_bench.cpp
   bench_throughput.cpp
+  tracker_input.cpp
   cmd_passes.cpp
   cmd_optics.cpp
   cmd_tradeoff.cpp

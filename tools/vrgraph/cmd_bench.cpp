@@ -8,6 +8,7 @@
 
 #include "bench_throughput.hpp"
 #include "commands.hpp"
+#include "tracker_input.hpp"
 #include "core/stats.hpp"
 #include "gpu/context.hpp"
 #include "graph/compiler.hpp"
@@ -76,7 +77,8 @@ int cmd_bench(const RunArgs& args) {
   const Extent ref = reference_size(s.plan);
   const graph::Plan reference = copy_plan(ref);
 
-  const graph::FrameSource source(args.motion.options());
+  const TrackerInput tracker = open_tracker_input(args.motion.tracker);
+  const graph::FrameSource source(args.motion.options(), tracker.provider);
   gpu::Context ctx({args.device, false});
   std::fprintf(stderr, "device: %s\n", ctx.description().c_str());
   graph::ExecutorOptions timing;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "tracker_input.hpp"
 #include "core/spelling.hpp"
 #include "gpu/context.hpp"
 #include "graph/executor.hpp"
@@ -109,7 +110,8 @@ int cmd_run(const RunArgs& args) {
   GraphSession s = open_graph(graph_args, true);
   check_inputs_bound(s);
   const auto paths = output_paths(args, s.plan);
-  const graph::FrameSource source(args.motion.options());
+  const TrackerInput tracker = open_tracker_input(args.motion.tracker);
+  const graph::FrameSource source(args.motion.options(), tracker.provider);
   gpu::Context ctx({args.device, false});
   std::fprintf(stderr, "device: %s\n", ctx.description().c_str());
   graph::ExecutorOptions options;

@@ -26,7 +26,7 @@ struct GraphArgs {
 // The motion options of the commands that run live frames (docs/live.md).
 struct MotionArgs {
   graph::FrameSourceOptions source;
-  std::string motion, pose_path, gaze_path;  // empty: not given
+  std::string motion, pose_path, gaze_path, tracker;  // empty: not given
   graph::FrameSourceOptions options() const;
 };
 

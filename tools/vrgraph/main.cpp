@@ -35,6 +35,10 @@ void add_run_options(CLI::App* cmd, tool::RunArgs& r) {
   cmd->add_option("--gaze-path", r.motion.gaze_path,
                   "gaze over time: a CSV of t_s,u,v or t_s,u_left,v_left,u_right,v_right (image coordinates in [0, 1])")
       ->type_name("FILE");
+  cmd->add_option("--tracker", r.motion.tracker,
+                  "head pose from a headset tracker: auto (the first Rift found), replay:FILE (a recording, frame i "
+                  "at i / fps seconds into it), VID:PID or a hidraw path (docs/tracking.md)")
+      ->type_name("SPEC");
   cmd->add_option("--fps", r.motion.source.fps, "frame rate: frame i is displayed at i / fps seconds")
       ->capture_default_str();
   cmd->add_option("--frames-in-flight", r.frames_in_flight, "frames the host may submit before the oldest completes (bench measures 1 to this many)")
