@@ -10,6 +10,7 @@ add_library(vrg_gpu STATIC
   graphics_pipeline.cpp
   pipeline_layout.cpp
   resources.cpp
+  swapchain.cpp
   uniform_ring.cpp
 )
 target_link_libraries(vrg_gpu PUBLIC vrg_core vrg_shaders Vulkan::Vulkan)

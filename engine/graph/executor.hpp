@@ -84,6 +84,10 @@ class Executor {
   std::vector<CompletedFrame> submit(const FrameInputs& inputs, const FrameSync& sync = {});
   // Waits for every frame in flight.
   std::vector<CompletedFrame> finish();
+  // Waits for the frame that last used the slot the next submit takes (so what the caller pairs with that slot,
+  // such as an acquire semaphore, is free again).
+  std::vector<CompletedFrame> free_next_slot();
+  int next_slot() const;
   // Submits and waits: the frame's own timing. Without inputs, the next frame index with the default inputs.
   FrameTiming run_frame(const FrameInputs& inputs);
   FrameTiming run_frame();

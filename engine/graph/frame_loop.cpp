@@ -232,6 +232,15 @@ std::vector<CompletedFrame> Executor::submit(const FrameInputs& inputs, const Fr
 
 std::vector<CompletedFrame> Executor::finish() { return impl_->drain(0); }
 
+std::vector<CompletedFrame> Executor::free_next_slot() {
+  Slot& s = impl_->slots[size_t(next_slot())];
+  std::vector<CompletedFrame> done;
+  if (s.pending) done.push_back(impl_->collect(s));
+  return done;
+}
+
+int Executor::next_slot() const { return int(impl_->submitted_frames % (long long)impl_->slots.size()); }
+
 FrameTiming Executor::run_frame(const FrameInputs& inputs) {
   std::vector<CompletedFrame> done = impl_->submit(inputs, {});
   for (CompletedFrame& f : impl_->drain(0)) done.push_back(std::move(f));

@@ -57,6 +57,11 @@ void append_bytes(void* context, void* data, int size) {
 
 }  // namespace
 
+float srgb8_to_linear(uint8_t code) {
+  const double v = code / 255.0;
+  return float(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
+}
+
 uint8_t linear_to_srgb8(float linear) {
   // IEC 61966-2-1 piecewise OETF, in double so the 8-bit rounding is decided by the formula, not float error.
   const double v = clamp01(linear);

@@ -18,5 +18,7 @@ void write_png(const std::string& path, const ImageF& img);
 
 // The 8-bit sRGB code for a linear value, as write_png stores it. Exposed so callers and tests share one definition.
 uint8_t linear_to_srgb8(float linear);
+// The linear value of an 8-bit sRGB code (the inverse transfer function); linear_to_srgb8 maps it back to `code`.
+float srgb8_to_linear(uint8_t code);
 
 }  // namespace vrg::io

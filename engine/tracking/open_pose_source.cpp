@@ -48,8 +48,8 @@ std::string name_of(const HidDeviceInfo& d) {
 [[noreturn]] void fail_not_found(const TrackerSpec& spec, HidBackend& backend) {
   const std::vector<HidDeviceInfo> seen = backend.enumerate(0, 0);
   const std::vector<std::string> nodes = hidraw_nodes();
-  if (spec.kind != TrackerSpec::Kind::ids) throw RuntimeFailure(no_headset_message(seen, nodes));
-  throw RuntimeFailure("no HID device " + ids_string(spec.vendor_id, spec.product_id) + " found\n" +
+  if (spec.kind != TrackerSpec::Kind::ids) throw DeviceNotFound(no_headset_message(seen, nodes));
+  throw DeviceNotFound("no HID device " + ids_string(spec.vendor_id, spec.product_id) + " found\n" +
                        devices_seen_text(seen, nodes) + access_advice());
 }
 

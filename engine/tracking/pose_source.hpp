@@ -18,6 +18,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/diagnostics.hpp"
 #include "tracking/clock.hpp"
 #include "tracking/fusion.hpp"
 #include "tracking/hid_device.hpp"
@@ -81,6 +82,13 @@ class PoseSource {
   virtual std::optional<TrackedPose> pose_at(double t_s) = 0;
   virtual PoseStats stats() const = 0;
   virtual const SourceInfo& info() const = 0;
+};
+
+// Nothing to open: no headset (or no device of the ids asked for) is plugged in. A RuntimeFailure to the tools that
+// treat it as one; hmdview reports it as a missing headset (exit status 2), distinct from a device that fails.
+class DeviceNotFound : public RuntimeFailure {
+ public:
+  using RuntimeFailure::RuntimeFailure;
 };
 
 // spec: "auto" (the first Rift found), "replay:FILE", "VID:PID" (hex, e.g. 2833:0021) or a hidraw path. Throws

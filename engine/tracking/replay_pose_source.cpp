@@ -1,5 +1,7 @@
 #include "tracking/replay_pose_source.hpp"
 
+#include <algorithm>
+
 #include "tracking/rift_models.hpp"
 
 namespace vrg::tracking {
@@ -22,10 +24,13 @@ void ReplayPoseSource::restart() {
   fed_until_s_ = 0;
 }
 
-std::optional<TrackedPose> ReplayPoseSource::pose_at(double t_s) {
-  if (t_s < fed_until_s_) restart();
-  fed_until_s_ = t_s;
-  for (; next_ < recording_.reports.size() && recording_.time_s(next_) <= t_s; ++next_)
+std::optional<TrackedPose> ReplayPoseSource::pose_at(double t_s) { return pose_at(t_s, t_s); }
+
+std::optional<TrackedPose> ReplayPoseSource::pose_at(double t_s, double known_s) {
+  known_s = std::min(known_s, t_s);
+  if (known_s < fed_until_s_) restart();
+  fed_until_s_ = known_s;
+  for (; next_ < recording_.reports.size() && recording_.time_s(next_) <= known_s; ++next_)
     tracker_->ingest(recording_.time_s(next_), recording_.reports[next_].bytes);
   return tracker_->pose_at(t_s);
 }
@@ -37,10 +42,10 @@ PoseStats ReplayPoseSource::stats() const {
 }
 
 PacedReplayPoseSource::PacedReplayPoseSource(Recording recording, const PoseSourceOptions& options, const Clock& clock)
-    : replay_(std::move(recording), options), start_s_(clock.now_s()) {}
+    : replay_(std::move(recording), options), clock_(clock), start_s_(clock.now_s()) {}
 
 std::optional<TrackedPose> PacedReplayPoseSource::pose_at(double t_s) {
-  std::optional<TrackedPose> p = replay_.pose_at(t_s - start_s_);
+  std::optional<TrackedPose> p = replay_.pose_at(t_s - start_s_, clock_.now_s() - start_s_);
   if (p) {
     p->sample_time_s += start_s_;
     p->predicted_for_s += start_s_;

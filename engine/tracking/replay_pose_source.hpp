@@ -19,6 +19,8 @@ class ReplayPoseSource : public PoseSource {
   // Times must not go back; one that does restarts the replay from the first report (and calls the observers
   // again), so the answer is still the one a fresh replay gives.
   std::optional<TrackedPose> pose_at(double t_s) override;
+  // What a live device knows at `known_s` (<= t_s): the reports up to it, predicted to t_s.
+  std::optional<TrackedPose> pose_at(double t_s, double known_s);
   PoseStats stats() const override;
   const SourceInfo& info() const override { return info_; }
   const Recording& recording() const { return recording_; }
@@ -36,7 +38,8 @@ class ReplayPoseSource : public PoseSource {
 };
 
 // A replay in real time, as if the device were live: t = 0 of the recording is the clock's time at open, and times
-// in and out of pose_at are the clock's (the observers still see the recording's own clock).
+// in and out of pose_at are the clock's (the observers still see the recording's own clock). Only the reports up to
+// the clock's now are known; a later time is a prediction, as for a live device.
 class PacedReplayPoseSource : public PoseSource {
  public:
   PacedReplayPoseSource(Recording recording, const PoseSourceOptions& options, const Clock& clock);
@@ -47,6 +50,7 @@ class PacedReplayPoseSource : public PoseSource {
 
  private:
   ReplayPoseSource replay_;
+  const Clock& clock_;
   double start_s_;
 };
 

@@ -97,16 +97,24 @@ TEST_CASE("a replay takes in the reports up to t and predicts to t within the ho
   CHECK(glm::length(s.gyro_bias_rad_s - shipped_dk2().imu.gyro_bias_rad_s) < 0.003);
 }
 
-TEST_CASE("a paced replay runs on the clock it was opened at") {
+TEST_CASE("a paced replay runs on the clock it was opened at and knows only the reports up to now") {
   ManualClock clock(500.0);
   PacedReplayPoseSource paced(dk2_recording(), {}, clock);
   ReplayPoseSource plain(dk2_recording(), {});
+  // At 500 s only the recording's first report has arrived: a pose of its sample, not of the one 1.25 s in.
+  if (const std::optional<TrackedPose> early = paced.pose_at(501.25)) CHECK(early->sample_time_s < 500.01);
+  clock.sleep_until_s(501.25);
   const std::optional<TrackedPose> a = paced.pose_at(501.25), b = plain.pose_at(1.25);
   REQUIRE(a);
   REQUIRE(b);
   CHECK(a->orientation == b->orientation);
   CHECK(a->sample_time_s == Approx(b->sample_time_s + 500.0));
   CHECK(a->predicted_for_s == Approx(501.25));
+  // A display time ahead of the clock is a prediction from the last report that has arrived.
+  const std::optional<TrackedPose> ahead = paced.pose_at(501.27);
+  REQUIRE(ahead);
+  CHECK(ahead->sample_time_s <= 501.25);
+  CHECK(ahead->predicted_for_s == Approx(501.27));
 }
 
 TEST_CASE("open_pose_source opens a replay and rejects a bad spec or a malformed recording") {
@@ -119,8 +127,10 @@ TEST_CASE("open_pose_source opens a replay and rejects a bad spec or a malformed
   CHECK(s->stats().rejected() == 0);
   PoseSourceOptions paced;
   paced.pace_replay = true;
-  CHECK(open_pose_source("replay:" + src("configs/tracking/rift_dk1_synthetic.txt"), paced, none, clock)
-            ->pose_at(clock.now_s() + 0.5));
+  const std::unique_ptr<PoseSource> live_like =
+      open_pose_source("replay:" + src("configs/tracking/rift_dk1_synthetic.txt"), paced, none, clock);
+  clock.sleep_until_s(clock.now_s() + 0.5);
+  CHECK(live_like->pose_at(clock.now_s()));
   CHECK_THROWS_AS(open_pose_source("bogus", {}, none, clock), vrg::InputError);
   CHECK_THROWS_WITH(open_pose_source("replay:/nonexistent.txt", {}, none, clock),
                     Catch::Contains("cannot read recording '/nonexistent.txt'"));

@@ -21,6 +21,8 @@ struct GraphArgs {
   // caller owns (check --swapchain).
   bool readback_every_frame = false;
   std::vector<std::string> swapchains;  // OUTPUT=FORMAT
+  std::string profile;                  // replaces the graph's `display:` (hmdview --profile); empty: the graph's
+  std::map<std::string, graph::ImportDesc> imports;  // outputs into the caller's images (hmdview's swapchain)
 };
 
 // The motion options of the commands that run live frames (docs/live.md).

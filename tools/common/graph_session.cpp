@@ -26,6 +26,7 @@ GraphSession open_graph(const GraphArgs& args, bool read_pixels) {
   s.desc = graph::load_graph_file(args.graph, diag);
   if (diag.has_errors()) throw InputError(diag);
   graph::apply_overrides(s.desc, args.sets, diag);
+  if (!args.profile.empty()) s.desc.display = graph::NamedRef{args.profile, {"--profile " + args.profile, 0, 0}};
 
   graph::CompileOptions options = graph::graph_context(s.desc, passes::builtin_registry(), graph::default_config_dirs(), diag);
   std::vector<std::string> input_names;
@@ -56,6 +57,7 @@ GraphSession open_graph(const GraphArgs& args, bool read_pixels) {
     }
   }
   options.readback_every_frame = args.readback_every_frame;
+  for (const auto& [name, desc] : args.imports) options.imports[name] = desc;
   for (const std::string& binding : args.swapchains) {
     auto [name, format] = split_binding(binding, "--swapchain", "OUTPUT=FORMAT");
     const auto f = parse_import_format(format);
