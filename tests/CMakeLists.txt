@@ -3,6 +3,7 @@
 set(VRG_TEST_ENV "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;VRGRAPH_VALIDATION=1")
 
 add_executable(vrg_unit_tests
+  unit/barrier_alias_test.cpp
   unit/compiler_test.cpp
   unit/distortion_test.cpp
   unit/docs_test.cpp
@@ -61,10 +62,11 @@ target_link_libraries(vrg_gpu_tests PRIVATE vrg_executor vrg_passes vrg_optics C
 target_compile_definitions(vrg_gpu_tests PRIVATE VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(vrg_gpu_tests TEST_PREFIX "gpu: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
 
-add_executable(vrg_cli_tests cli/cli_support.cpp cli/cli_test.cpp cli/live_test.cpp cli/track_test.cpp)
+add_executable(vrg_cli_tests cli/cli_support.cpp cli/cli_test.cpp cli/hmdview_test.cpp cli/live_test.cpp cli/track_test.cpp)
 target_link_libraries(vrg_cli_tests PRIVATE vrg_io Catch2::Catch2WithMain)
 target_compile_definitions(vrg_cli_tests PRIVATE VRGRAPH_EXE="$<TARGET_FILE:vrgraph>"
+                                                 HMDVIEW_EXE="$<TARGET_FILE:hmdview>"
                                                  FOVEABENCH_EXE="$<TARGET_FILE:foveabench>"
                                                  VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(vrg_cli_tests vrgraph foveabench)
+add_dependencies(vrg_cli_tests vrgraph foveabench hmdview)
 catch_discover_tests(vrg_cli_tests TEST_PREFIX "cli: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")

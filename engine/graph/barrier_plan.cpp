@@ -4,6 +4,12 @@
 // be ordered against each other; layouts are tracked per image. A transient image's first use in a frame discards
 // (old layout UNDEFINED) after waiting for whatever last touched its block. Frames repeat, so the plan is the steady
 // state: the frame is simulated once to find the state it ends in, then planned again starting from that state.
+//
+// Images that share a block differ in size, and an image barrier covers its own image only: the part of a block
+// beyond a smaller image was last touched by some larger one, which that smaller image's barrier does not name. So
+// a transient image's discarding transition waits for every stage that touches its block in a frame (and every
+// write), not only for the last user: each aliased image's first barrier then orders it directly after all
+// others, which the synchronization validation layer checks per image.
 #include <map>
 
 #include "graph/compiler_internal.hpp"
@@ -21,8 +27,18 @@ struct Tracker {
   const Plan& plan;
   std::map<int, MemoryState> memory;  // key: block index, or -1 - resource index for external images
   std::vector<Layout> layout;
+  std::map<int, std::pair<unsigned, unsigned>> block_touch;  // block -> every stage and write access in a frame
 
-  explicit Tracker(const Plan& p) : plan(p), layout(p.resources.size(), Layout::undefined) {}
+  explicit Tracker(const Plan& p) : plan(p), layout(p.resources.size(), Layout::undefined) {
+    for (const PlannedStep& s : p.steps)
+      for (const StepResourceUse& u : s.uses) {
+        const int block = p.resources[size_t(u.resource)].block;
+        if (block < 0) continue;
+        const UseInfo info = use_info(u.use);
+        block_touch[block].first |= info.stages;
+        block_touch[block].second |= info.writes;
+      }
+  }
 
   int memory_key(int r) const { return plan.resources[r].block >= 0 ? plan.resources[r].block : -1 - r; }
 
@@ -40,6 +56,11 @@ struct Tracker {
       // A write, or a layout transition (which writes), waits for the last write and every read since.
       out.src_stages = m.write_stages | m.read_stages;
       out.src_access = m.write_access;
+      const int block = plan.resources[size_t(r)].block;
+      if (discard && block >= 0) {  // and an aliased image for every other user of its block (above)
+        out.src_stages |= block_touch[block].first;
+        out.src_access |= block_touch[block].second;
+      }
       needed = true;
     } else {
       // A read in the same layout waits only for a write it cannot see yet.

@@ -131,6 +131,7 @@ std::filesystem::file_time_type mtime(const std::string& path) {
 
 int run_hmdview(const HmdviewArgs& a) {
   const auto screenshots = parse_screenshots(a.screenshots);
+  HeadInput::check(a.head);
   const auto mode = gpu::parse_present_mode(a.present);
   if (!mode) throw InputError("--present " + a.present + ": expected fifo, mailbox or immediate");
   // A first look at the graph, before any device: which output is shown, how large, which passes distort.
@@ -177,7 +178,11 @@ int run_hmdview(const HmdviewArgs& a) {
   double last_watch_s = start_s;
   for (long long f = 0; (a.frames == 0 || f < a.frames) && !window.should_close(); ++f) {
     window.poll();
-    if (window.framebuffer().width == 0 || window.framebuffer().height == 0) recreate();
+    if (window.minimised()) {
+      // Nothing to draw into while minimised: wait, then rebuild for the window as it comes back.
+      std::fprintf(stderr, "minimised: waiting\n");
+      recreate();
+    }
     if (window.should_close()) break;
     if (a.watch && tracking::steady_now_s() - last_watch_s > 0.5) {
       last_watch_s = tracking::steady_now_s();
@@ -247,6 +252,7 @@ int run_hmdview(const HmdviewArgs& a) {
   }
   for (const auto& done : shown->executor->finish()) stats.completed(done);
   stats.print_summary(stdout);
+  if (a.head.mouse) std::printf("mouse look: yaw %.1f, pitch %.1f deg at the end\n", window.yaw_deg(), window.pitch_deg());
   if (!a.stats_csv.empty()) stats.write_csv(a.stats_csv);
   return ctx.validation_errors() > 0 ? 1 : 0;
 }

@@ -8,11 +8,15 @@
 
 namespace vrg::hmdview {
 
-HeadInput::HeadInput(const HeadInputOptions& o, const Window& window) : options_(o), window_(window) {
+void HeadInput::check(const HeadInputOptions& o) {
   if (o.mouse && !o.tracker.empty()) throw InputError("give --tracker or --mouse, not both");
   if (!o.mouse && o.tracker.empty()) throw InputError("give --tracker auto|replay:FILE, or --mouse to look with the mouse");
   if (o.as_fast_as_possible && o.tracker.rfind("replay:", 0) != 0)
     throw InputError("--as-fast-as-possible replays a recording on the frame clock: it needs --tracker replay:FILE");
+}
+
+HeadInput::HeadInput(const HeadInputOptions& o, const Window& window) : options_(o), window_(window) {
+  check(o);
   if (o.mouse) return;
   tracking::PoseSourceOptions so;
   so.prediction_horizon_s = o.prediction_horizon_s;

@@ -24,6 +24,8 @@ struct HeadInputOptions {
 class HeadInput {
  public:
   HeadInput(const HeadInputOptions& options, const Window& window);
+  // The option checks alone, before any window opens; throws vrg::InputError.
+  static void check(const HeadInputOptions& options);
   ~HeadInput();
   // The pose predicted for `display_time_s` (the tracker's clock: steady seconds, or the recording's on the frame
   // clock). Nothing before a tracker's first sample.

@@ -96,6 +96,7 @@ Window::Window(const WindowOptions& o) {
     glfwSetWindowUserPointer(window_, this);
     glfwSetKeyCallback(window_, on_key);
     glfwSetCursorPosCallback(window_, on_cursor);
+    glfwSetMouseButtonCallback(window_, on_button);
   } catch (...) {
     if (--g_windows == 0) glfwTerminate();
     throw;
@@ -121,11 +122,15 @@ VkExtent2D Window::framebuffer() const {
 
 bool Window::should_close() const { return glfwWindowShouldClose(window_); }
 
+bool Window::minimised() const {
+  const VkExtent2D f = framebuffer();
+  return f.width == 0 || f.height == 0 || glfwGetWindowAttrib(window_, GLFW_ICONIFIED);
+}
+
 void Window::poll() { glfwPollEvents(); }
 
 void Window::wait_while_minimised() {
-  while (!should_close() && (framebuffer().width == 0 || framebuffer().height == 0 || glfwGetWindowAttrib(window_, GLFW_ICONIFIED)))
-    glfwWaitEventsTimeout(0.1);
+  while (!should_close() && minimised()) glfwWaitEventsTimeout(0.1);
 }
 
 double Window::refresh_hz() const {
@@ -146,15 +151,21 @@ void Window::on_key(GLFWwindow* w, int key, int, int action, int) {
   if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) glfwSetWindowShouldClose(w, GLFW_TRUE);
 }
 
+void Window::on_button(GLFWwindow* w, int button, int action, int) {
+  if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+  auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
+  // The drag starts where the cursor was last seen (events arrive queued: the server's current position may be
+  // where the drag already ended).
+  self->dragging_ = action == GLFW_PRESS;
+}
+
 void Window::on_cursor(GLFWwindow* w, double x, double y) {
   auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
-  const bool down = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-  if (down && self->dragging_) {
+  if (self->dragging_) {
     // Dragging right turns the head right (a negative yaw); dragging down looks down.
     self->yaw_deg_ -= 0.2 * (x - self->last_x_);
     self->pitch_deg_ = std::clamp(self->pitch_deg_ - 0.2 * (y - self->last_y_), -89.0, 89.0);
   }
-  self->dragging_ = down;
   self->last_x_ = x, self->last_y_ = y;
 }
 

@@ -32,7 +32,8 @@ class Window {
   static std::vector<std::string> required_instance_extensions();
   VkSurfaceKHR create_surface(VkInstance instance) const;
 
-  VkExtent2D framebuffer() const;  // pixels; 0 x 0 while minimised
+  VkExtent2D framebuffer() const;  // pixels; 0 x 0 while minimised on some systems
+  bool minimised() const;          // iconified, or an empty framebuffer
   bool should_close() const;
   void poll();
   void wait_while_minimised();  // blocks on events until the framebuffer is not empty (or the window closes)
@@ -46,6 +47,7 @@ class Window {
  private:
   static void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
   static void on_cursor(GLFWwindow* w, double x, double y);
+  static void on_button(GLFWwindow* w, int button, int action, int mods);
   GLFWwindow* window_ = nullptr;
   bool fullscreen_ = false;
   double last_x_ = 0, last_y_ = 0;
