@@ -57,6 +57,7 @@ add_executable(vrg_gpu_tests
   gpu/live_test.cpp
   gpu/passes_test.cpp
   gpu/raster_test.cpp
+  gpu/timewarp_test.cpp
 )
 target_link_libraries(vrg_gpu_tests PRIVATE vrg_executor vrg_passes vrg_optics Catch2::Catch2WithMain)
 target_compile_definitions(vrg_gpu_tests PRIVATE VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
