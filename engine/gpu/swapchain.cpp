@@ -66,7 +66,7 @@ Swapchain::Swapchain(Context& ctx, VkExtent2D framebuffer, SwapchainOptions opti
   }
   if (vk_format_ == VK_FORMAT_UNDEFINED)
     throw RuntimeFailure("the window's surface offers no 8-bit RGBA or BGRA sRGB format");
-  create(framebuffer, VK_NULL_HANDLE);
+  if (!create(framebuffer, VK_NULL_HANDLE)) throw RuntimeFailure("the window's surface is empty (minimised?) at start");
 }
 
 Swapchain::~Swapchain() {
@@ -87,15 +87,17 @@ std::vector<PresentMode> Swapchain::offered_modes() const {
   return out;
 }
 
-void Swapchain::create(VkExtent2D framebuffer, VkSwapchainKHR old) {
+bool Swapchain::create(VkExtent2D framebuffer, VkSwapchainKHR old) {
   VkSurfaceCapabilitiesKHR caps{};
   VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx_.physical_device(), ctx_.surface(), &caps));
   // The surface decides the size when it knows it; otherwise the framebuffer's, within the surface's limits.
-  extent_ = caps.currentExtent.width != UINT32_MAX
-                ? caps.currentExtent
-                : VkExtent2D{std::clamp(framebuffer.width, caps.minImageExtent.width, caps.maxImageExtent.width),
-                             std::clamp(framebuffer.height, caps.minImageExtent.height, caps.maxImageExtent.height)};
-  if (extent_.width == 0 || extent_.height == 0) throw std::logic_error("a swapchain for an empty (minimised) window");
+  auto within = [](uint32_t v, uint32_t lo, uint32_t hi) { return std::max(lo, std::min(v, std::max(lo, hi))); };
+  const VkExtent2D extent = caps.currentExtent.width != UINT32_MAX
+                                ? caps.currentExtent
+                                : VkExtent2D{within(framebuffer.width, caps.minImageExtent.width, caps.maxImageExtent.width),
+                                             within(framebuffer.height, caps.minImageExtent.height, caps.maxImageExtent.height)};
+  if (extent.width == 0 || extent.height == 0) return false;
+  extent_ = extent;
   uint32_t count = std::max(options_.min_images, caps.minImageCount);
   if (caps.maxImageCount > 0) count = std::min(count, caps.maxImageCount);
   // Transfer source for screenshots, where the surface allows it.
@@ -126,13 +128,22 @@ void Swapchain::create(VkExtent2D framebuffer, VkSwapchainKHR old) {
   VK_CHECK(vkGetSwapchainImagesKHR(ctx_.device(), swapchain_, &n, images_.data()));
   for (uint32_t i = 0; i < n; ++i)
     ctx_.name(images_[i], VK_OBJECT_TYPE_IMAGE, "swapchain image " + std::to_string(i));
+  return true;
 }
 
-void Swapchain::recreate(VkExtent2D framebuffer) {
+bool Swapchain::recreate(VkExtent2D framebuffer) {
   VK_CHECK(vkDeviceWaitIdle(ctx_.device()));
+  // The old swapchain is handed to the new one and destroyed by create() once that exists.
   VkSwapchainKHR old = swapchain_;
   swapchain_ = VK_NULL_HANDLE;
-  create(framebuffer, old);
+  try {
+    if (create(framebuffer, old)) return true;
+  } catch (...) {
+    swapchain_ = old;
+    throw;
+  }
+  swapchain_ = old;  // an empty surface: keep the old one until the window comes back
+  return false;
 }
 
 Acquired Swapchain::acquire(VkSemaphore signal) {

@@ -41,9 +41,9 @@ class Swapchain {
   Swapchain(const Swapchain&) = delete;
   Swapchain& operator=(const Swapchain&) = delete;
 
-  // Rebuilds for the window's framebuffer size (waits for the device first). An empty extent (a minimised window)
-  // is refused: wait for the window to come back first.
-  void recreate(VkExtent2D framebuffer);
+  // Rebuilds for the window's framebuffer size (waits for the device first). False, and nothing rebuilt, when the
+  // surface is empty (a minimised window): wait for it to come back and call again.
+  bool recreate(VkExtent2D framebuffer);
 
   vrg::Format format() const { return format_; }
   VkFormat vk_format() const { return vk_format_; }
@@ -60,7 +60,7 @@ class Swapchain {
   bool present(uint32_t index, VkSemaphore wait);
 
  private:
-  void create(VkExtent2D framebuffer, VkSwapchainKHR old);
+  bool create(VkExtent2D framebuffer, VkSwapchainKHR old);
   Context& ctx_;
   SwapchainOptions options_;
   VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;

@@ -76,7 +76,8 @@ std::string stages_string(unsigned stages) {
                                                            {stage_color_output, "color-output"},
                                                            {stage_depth_tests, "depth-tests"},
                                                            {stage_copy, "copy"},
-                                                           {stage_indirect, "indirect"}};
+                                                           {stage_indirect, "indirect"},
+                                                           {stage_all, "all"}};
   return bits_string(stages, names);
 }
 
@@ -86,7 +87,7 @@ std::string access_string(unsigned access) {
       {access_sampled_read, "sampled-read"}, {access_color_write, "color-write"},
       {access_depth_read, "depth-read"},     {access_depth_write, "depth-write"},
       {access_transfer_read, "transfer-read"}, {access_transfer_write, "transfer-write"},
-      {access_indirect_read, "indirect-read"}};
+      {access_indirect_read, "indirect-read"}, {access_memory, "memory"}};
   return bits_string(access, names);
 }
 

@@ -30,11 +30,13 @@ enum class Layout : unsigned char {
 };
 
 // Pipeline stages and accesses as bit sets (a reader set can span stages).
+// stage_all and access_memory: whatever comes next, for images handed to the caller at the end of a frame.
 enum StageBits : unsigned { stage_none = 0, stage_compute = 1, stage_fragment = 2, stage_color_output = 4,
-                            stage_depth_tests = 8, stage_copy = 16, stage_indirect = 32 };
+                            stage_depth_tests = 8, stage_copy = 16, stage_indirect = 32, stage_all = 64 };
 enum AccessBits : unsigned { access_none = 0, access_storage_read = 1, access_storage_write = 2, access_sampled_read = 4,
                              access_color_write = 8, access_depth_read = 16, access_depth_write = 32,
-                             access_transfer_read = 64, access_transfer_write = 128, access_indirect_read = 256 };
+                             access_transfer_read = 64, access_transfer_write = 128, access_indirect_read = 256,
+                             access_memory = 512 };
 
 struct UseInfo {
   Layout layout;

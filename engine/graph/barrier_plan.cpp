@@ -122,14 +122,16 @@ void simulate_frame(Plan& plan, Tracker& t, bool record) {
       Barrier b;
       if (t.access(r, Use::transfer_read, false, b) && record) plan.frame_readback_barriers.push_back(b);
     }
-  // Imported images leave each frame in the layout the caller takes them in (presentation, for a swapchain).
+  // Imported images leave each frame in the layout the caller takes them in (presentation, for a swapchain),
+  // made available to whatever comes next: the caller's own work, or the next frame, which may write the same image
+  // (a direct import) while this one is still in flight.
   if (record) plan.frame_end_barriers.clear();
   for (const PlannedImport& imp : plan.imports) {
     const MemoryState& m = t.memory[t.memory_key(imp.resource)];
     const Layout from = t.layout[size_t(imp.resource)];
     if (record && (from != imp.desc.leave || m.write_stages))
       plan.frame_end_barriers.push_back({imp.resource, from, imp.desc.leave, m.write_stages | m.read_stages,
-                                         m.write_access, stage_none, access_none});
+                                         m.write_access, stage_all, access_memory});
   }
 }
 

@@ -144,7 +144,8 @@ void Executor::Impl::build_kernels() {
 void Executor::Impl::create_slots() {
   const bool per_step_wall_clock = options.step_timing == StepTiming::wall_clock ||
                                    (options.step_timing == StepTiming::automatic && ctx.is_cpu());
-  timestamps = !per_step_wall_clock && options.step_timing == StepTiming::automatic && ctx.timestamp_valid_bits() > 0;
+  timestamps = !per_step_wall_clock && ctx.timestamp_valid_bits() > 0 &&
+               (options.step_timing == StepTiming::automatic || options.step_timing == StepTiming::timestamps);
   step_wall_clock.assign(plan.steps.size(), per_step_wall_clock);
   if (per_step_wall_clock)
     for (int i = 0; i < int(plan.steps.size()); ++i) segments.push_back({i});
@@ -161,6 +162,14 @@ void Executor::Impl::create_slots() {
   }
   for (size_t g = 0; g < segments.size() && late_segment < 0; ++g)
     if (!segments[g].empty() && plan.steps[size_t(segments[g][0])].late) late_segment = int(g);
+  // The caller's image arrives (a swapchain's acquire semaphore) only for the part of the frame that writes it:
+  // the eyes render meanwhile.
+  import_segment = -1;
+  for (size_t g = 0; g < segments.size() && import_segment < 0; ++g)
+    for (int i : segments[g])
+      for (const StepResourceUse& u : plan.steps[size_t(i)].uses)
+        if (plan.resources[size_t(u.resource)].kind == ResourceKind::imported && import_segment < 0) import_segment = int(g);
+  if (import_segment < 0) import_segment = 0;
   const int n = options.frames_in_flight;
   if (timestamps) {
     VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -187,9 +196,10 @@ void Executor::Impl::create_slots() {
     s.import_index.assign(plan.imports.size(), 0);
     if (plan.readback_every_frame)
       for (const std::string& o : plan.outputs) {
-        const PlannedResource& r = plan.resources[size_t(plan.find_resource(o))];
-        s.staging.emplace_back(ctx, r.bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                               "readback of '" + o + "', slot " + std::to_string(k));
+        const int r = plan.find_resource(o);
+        if (plan.resources[size_t(r)].kind == ResourceKind::imported) continue;  // the caller reads its own image
+        s.staging.emplace_back(r, gpu::Buffer(ctx, plan.resources[size_t(r)].bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                              "readback of '" + o + "', slot " + std::to_string(k)));
       }
   }
 }

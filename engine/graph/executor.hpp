@@ -40,8 +40,9 @@ struct CompletedFrame {
 // How steps are timed. automatic: GPU timestamps on a GPU (read back when the frame completes, a frame or more
 // later, never by stalling), wall clock per step on a CPU device, where timestamps end before lavapipe's deferred
 // work does (docs/platform.md). wall_clock: every step a submission of its own, waited for (serialises frames).
-// none: one submission per frame, no per-step times.
-enum class StepTiming { none, automatic, wall_clock };
+// none: one submission per frame, no per-step times. timestamps: GPU timestamps on any device (on lavapipe they
+// read short, docs/platform.md; for testing the timestamp path there).
+enum class StepTiming { none, automatic, wall_clock, timestamps };
 
 // when_changed: each slot's command buffers are recorded once and re-recorded only when a pass's hook says what it
 // records changed (or an imported image differs); every_frame: recorded for every frame.

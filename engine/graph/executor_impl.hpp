@@ -23,8 +23,9 @@ struct Slot {
   bool pending = false;
   bool recorded = false;
   std::vector<uint32_t> import_index;  // by Plan::imports: the image its commands were recorded for
-  std::vector<gpu::Buffer> staging;    // readback_every_frame: one per output of Plan::outputs
+  std::vector<std::pair<int, gpu::Buffer>> staging;  // readback_every_frame: per graph output (not imported), by resource
   FrameTiming timing;                  // of its frame in flight
+  long long sequence = 0;              // its frame's place in submission order
   Clock::time_point submitted;
 };
 
@@ -45,6 +46,7 @@ struct Executor::Impl {
 
   std::vector<std::vector<int>> segments;  // steps per submission; one segment unless steps are timed by wall clock
   int late_segment = -1;  // the segment that starts with the first late step (timewarp), or -1
+  int import_segment = 0;  // the first segment that touches an imported image: it waits on FrameSync::wait
   std::vector<bool> step_wall_clock;
   bool timestamps = false;  // steps timed by GPU timestamps
   VkQueryPool queries = VK_NULL_HANDLE;  // 2 per step per slot

@@ -32,7 +32,7 @@ void wait_fence(gpu::Context& ctx, VkFence fence) {
 Slot* Executor::Impl::oldest_pending() {
   Slot* oldest = nullptr;
   for (Slot& s : slots)
-    if (s.pending && (!oldest || s.timing.frame < oldest->timing.frame)) oldest = &s;
+    if (s.pending && (!oldest || s.sequence < oldest->sequence)) oldest = &s;
   return oldest;
 }
 
@@ -68,9 +68,9 @@ CompletedFrame Executor::Impl::harvest(Slot& s) {
     for (size_t i = 0; i < plan.steps.size(); ++i) done.timing.pass_ms[size_t(plan.steps[i].pass)] += done.timing.step_ms[i];
   }
   if (plan.readback_every_frame) {
-    for (size_t o = 0; o < plan.outputs.size(); ++o) {
-      const PlannedResource& res = plan.resources[size_t(plan.find_resource(plan.outputs[o]))];
-      const auto* p = static_cast<const uint8_t*>(s.staging[o].mapped());
+    for (const auto& [r, buffer] : s.staging) {
+      const PlannedResource& res = plan.resources[size_t(r)];
+      const auto* p = static_cast<const uint8_t*>(buffer.mapped());
       done.outputs[res.name] = io::unpack_pixels(std::vector<uint8_t>(p, p + res.bytes), res.format, res.size);
     }
     last_outputs = done.outputs;
@@ -82,12 +82,12 @@ void Executor::Impl::record_frame_end(Slot& s, int, VkCommandBuffer cmd) {
   record_barriers(cmd, plan.frame_end_barriers, image_ptrs, buffer_ptrs);
   if (!plan.readback_every_frame) return;
   record_barriers(cmd, plan.frame_readback_barriers, image_ptrs, buffer_ptrs);
-  for (size_t o = 0; o < plan.outputs.size(); ++o) {
-    const gpu::Image& img = *image_ptrs[size_t(plan.find_resource(plan.outputs[o]))];
+  for (const auto& [r, buffer] : s.staging) {
+    const gpu::Image& img = *image_ptrs[size_t(r)];
     VkBufferImageCopy region{};
     region.imageSubresource = {img.aspect(), 0, 0, 1};
     region.imageExtent = {img.extent().width, img.extent().height, 1};
-    vkCmdCopyImageToBuffer(cmd, img.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, s.staging[o].handle(), 1, &region);
+    vkCmdCopyImageToBuffer(cmd, img.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.handle(), 1, &region);
   }
 }
 
@@ -98,7 +98,9 @@ void Executor::Impl::record(Slot& s, int slot) {
     VK_CHECK(vkResetCommandBuffer(cmd, 0));
     VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
-    if (timestamps && !plan.steps.empty()) vkCmdResetQueryPool(cmd, queries, query_base, uint32_t(2 * plan.steps.size()));
+    // This segment's own queries only: the frame's other segments write theirs.
+    if (timestamps && !segments[g].empty())
+      vkCmdResetQueryPool(cmd, queries, query_base + uint32_t(2 * segments[g].front()), uint32_t(2 * segments[g].size()));
     for (int i : segments[g]) {
       const PlannedStep& step = plan.steps[size_t(i)];
       const PlannedPass& p = plan.passes[size_t(step.pass)];
@@ -130,7 +132,7 @@ void Executor::Impl::submit_segment(Slot& s, size_t g, const FrameSync& sync, Vk
   VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
   si.commandBufferInfoCount = 1;
   si.pCommandBufferInfos = &ci;
-  if (g == 0 && sync.wait) {
+  if (int(g) == import_segment && sync.wait) {
     si.waitSemaphoreInfoCount = 1;
     si.pWaitSemaphoreInfos = &wait;
   }
@@ -147,7 +149,7 @@ void Executor::Impl::run_late_hooks(const FrameInputs& inputs, int slot) {
   for (int i : segments[size_t(late_segment)]) {
     const PlannedStep& step = plan.steps[size_t(i)];
     if (!step.late || !step.update) continue;
-    FrameUpdate u{contexts[size_t(step.pass)], late, slot};
+    FrameUpdate u{contexts[size_t(step.pass)], late, slot, submitted_frames};
     step.update(*kernels[size_t(step.pass)], u);  // uniform data only: the commands are recorded already
   }
 }
@@ -163,7 +165,7 @@ std::vector<CompletedFrame> Executor::Impl::submit(const FrameInputs& inputs, co
 
   bool rerecord = !s.recorded || options.recording == Recording::every_frame;
   for (size_t i = 0; i < plan.passes.size(); ++i) {
-    FrameUpdate u{contexts[i], inputs, slot};
+    FrameUpdate u{contexts[i], inputs, slot, submitted_frames};
     kernels[i]->update(u);
     const PlannedPass& p = plan.passes[i];
     for (int k = 0; k < p.step_count; ++k)
@@ -207,20 +209,26 @@ std::vector<CompletedFrame> Executor::Impl::submit(const FrameInputs& inputs, co
   }
   {
     s.submitted = Clock::now();
+    double waited_ms = 0;
     for (size_t g = 0; g < segments.size(); ++g) {
       // A segment followed by a late one that waits for it signals the fence; so does the last.
       const bool waited_for = int(g) + 1 == late_segment && inputs.late_head;
       if (int(g) == late_segment && inputs.late_head) {
         // Late latching: the frame so far must finish before the newest pose is read, so its rotation covers
-        // all the time the rendering took.
-        wait_fence(ctx, s.fence);
+        // all the time the rendering took (that wait is not the host's work).
+        if (g > 0) {
+          const Clock::time_point w0 = Clock::now();
+          wait_fence(ctx, s.fence);
+          waited_ms += ms_between(w0, Clock::now());
+        }
         run_late_hooks(inputs, slot);
       }
       submit_segment(s, g, sync, waited_for || g + 1 == segments.size() ? s.fence : VK_NULL_HANDLE);
     }
-    s.timing.cpu_ms = ms_between(start, Clock::now());
+    s.timing.cpu_ms = ms_between(start, Clock::now()) - waited_ms;
   }
   s.pending = true;
+  s.sequence = submitted_frames;
   ++submitted_frames;
   next_frame = inputs.frame + 1;
   return done;

@@ -58,6 +58,9 @@ struct FrameUpdate {
   const KernelContext& k;
   const FrameInputs& inputs;
   int slot;
+  // Frames this executor submitted before this one: 0 on its first, whatever FrameInputs::frame says (a history
+  // image starts undefined, so "the first frame" is the executor's, not the caller's numbering).
+  long long submitted_before = 0;
   bool rerecord = false;  // set by a hook when what its pass records for `slot` differs from the last recording
 };
 

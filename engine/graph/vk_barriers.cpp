@@ -27,6 +27,7 @@ VkPipelineStageFlags2 vk_stages(unsigned stages) {
     f |= VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
   if (stages & stage_copy) f |= VK_PIPELINE_STAGE_2_COPY_BIT;
   if (stages & stage_indirect) f |= VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT;
+  if (stages & stage_all) f |= VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
   return f;
 }
 
@@ -41,6 +42,7 @@ VkAccessFlags2 vk_access(unsigned access) {
   if (access & access_transfer_read) f |= VK_ACCESS_2_TRANSFER_READ_BIT;
   if (access & access_transfer_write) f |= VK_ACCESS_2_TRANSFER_WRITE_BIT;
   if (access & access_indirect_read) f |= VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT;
+  if (access & access_memory) f |= VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
   return f;
 }
 

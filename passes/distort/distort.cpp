@@ -125,7 +125,7 @@ class DistortKernel final : public PassKernel {
   void update(FrameUpdate& u) override {
     if (timewarp_->enabled()) timewarp_->update(u.slot, u.inputs);
     if (!frame_) return;
-    const int32_t index = int32_t(std::min<long long>(u.inputs.frame, 1 << 30));
+    const int32_t index = int32_t(std::min<long long>(u.submitted_before, 1 << 30));
     frame_->write(u.slot, index);
   }
   // The warp step's late hook: the newest display pose, just before the step is submitted.

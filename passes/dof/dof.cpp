@@ -187,7 +187,7 @@ class DofKernel final : public PassKernel {
     glm::dvec2 g = rest_gaze_px_;
     if (const auto& gaze = f.inputs.gaze[size_t(eye_index_)]; gaze && !fixed_focus_)
       g = {gaze->x * size_.width, gaze->y * size_.height};
-    FrameBlock b{int32_t(std::min<long long>(f.inputs.frame, 1 << 30)), smoothing_, {-1, -1}};
+    FrameBlock b{int32_t(std::min<long long>(f.submitted_before, 1 << 30)), smoothing_, {-1, -1}};
     if (!fixed_focus_) b.focus_px[0] = int32_t(std::floor(g.x)), b.focus_px[1] = int32_t(std::floor(g.y));
     frame_->write(f.slot, b);
   }

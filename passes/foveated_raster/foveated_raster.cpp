@@ -61,7 +61,10 @@ class FoveatedRasterKernel final : public PassKernel {
     for (size_t i = 0; i < renderers_.size(); ++i) {
       const optics::LayerPlan& l = plan.layers[i];
       const EyeCamera part = layer_camera(full, l);
-      if (full_density(i)) {
+      if (l.empty()) {
+        // The square is off the image this frame: nothing to draw.
+        u.rerecord |= renderers_[i]->update(u.slot, u.inputs.frame, part, {0, 0});
+      } else if (full_density(i)) {
         // The fovea: the full-resolution render drawn over its square only, so each of its pixels is the full
         // render's pixel, bit for bit (its image is display-sized; only the square is drawn and read).
         const RenderArea area{l.x0, l.y0, l.render_px.width, l.render_px.height};

@@ -76,3 +76,54 @@ TEST_CASE("timewarp to pose B matches a frame rendered at B far better than the 
                 << with << " timewarped, " << without << " without");
   }
 }
+
+TEST_CASE("a frame split for its late step keeps every step's timestamps, and a late first step does not wait") {
+  gpu::Context& ctx = test::test_context();
+  const int errors_before = ctx.validation_errors();
+  {
+    // The eyes first, then the late distortion in a segment of its own: each segment resets only its queries.
+    Diagnostics d;
+    auto plan = graph::compile_graph_text(headset_graph("analytic"), "tw.yaml", {"display.resolution=[216,120]"},
+                                          passes::builtin_registry(), d);
+    INFO(d.format());
+    REQUIRE(plan);
+    graph::ExecutorOptions o;
+    o.step_timing = graph::StepTiming::timestamps;
+    graph::Executor ex(ctx, *plan, o);
+    ex.upload_inputs({});
+    std::vector<graph::CompletedFrame> done;
+    for (int f = 0; f < 4; ++f) {
+      graph::FrameInputs in;
+      in.frame = f;
+      in.late_head = [] { return std::optional<optics::HeadPose>(optics::HeadPose{}); };
+      for (auto& c : ex.submit(in)) done.push_back(std::move(c));
+    }
+    for (auto& c : ex.finish()) done.push_back(std::move(c));
+    REQUIRE(done.size() == 4);
+    // Every step has its time: its own begin and end stamps, neither reset by the other segment.
+    for (const auto& c : done) {
+      REQUIRE(c.timing.step_ms.size() == plan->steps.size());
+      for (double ms : c.timing.step_ms) CHECK(ms > 0);
+    }
+  }
+  {
+    // Only the distortion, of two input images: its first step is the late one.
+    const std::string g = "vrgraph: 1\ndisplay: rift_cv1\ninputs: [l, r]\npasses:\n"
+                          "  - {name: panel, type: distort, in: {left: l, right: r}, out: {dst: panel}, "
+                          "params: {timewarp: true}}\noutputs: [panel]\n";
+    Diagnostics d;
+    const io::ImageF eye = test::random_image(108, 120, 4, 3);
+    auto plan = graph::compile_graph_text(g, "late.yaml", {"display.resolution=[216,120]"}, passes::builtin_registry(), d,
+                                          {{"l", eye.extent()}, {"r", eye.extent()}});
+    INFO(d.format());
+    REQUIRE(plan);
+    graph::ExecutorOptions o;
+    o.step_timing = graph::StepTiming::none;
+    graph::Executor ex(ctx, *plan, o);
+    ex.upload_inputs({{"l", eye}, {"r", eye}});
+    graph::FrameInputs in;
+    in.late_head = [] { return std::optional<optics::HeadPose>(optics::HeadPose{}); };
+    ex.run_frame(in);
+  }
+  CHECK(ctx.validation_errors() == errors_before);
+}

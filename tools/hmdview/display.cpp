@@ -106,19 +106,20 @@ struct SyncObjects {
   std::vector<VkSemaphore> acquired;  // per frame slot
   std::vector<VkSemaphore> rendered;  // per swapchain image
   SyncObjects(gpu::Context& c, size_t slots, size_t images) : ctx(c) {
-    resize(acquired, slots);
-    resize(rendered, images);
+    grow(acquired, slots);
+    grow(rendered, images);
   }
   ~SyncObjects() {
     vkDeviceWaitIdle(ctx.device());
     for (VkSemaphore s : acquired) vkDestroySemaphore(ctx.device(), s, nullptr);
     for (VkSemaphore s : rendered) vkDestroySemaphore(ctx.device(), s, nullptr);
   }
-  void resize(std::vector<VkSemaphore>& v, size_t n) {
-    for (VkSemaphore s : v) vkDestroySemaphore(ctx.device(), s, nullptr);
-    v.assign(n, VK_NULL_HANDLE);
+  void grow(std::vector<VkSemaphore>& v, size_t n) {
     VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    for (VkSemaphore& s : v) VK_CHECK(vkCreateSemaphore(ctx.device(), &si, nullptr, &s));
+    while (v.size() < n) {
+      v.push_back(VK_NULL_HANDLE);
+      VK_CHECK(vkCreateSemaphore(ctx.device(), &si, nullptr, &v.back()));
+    }
   }
 };
 
@@ -164,14 +165,18 @@ int run_hmdview(const HmdviewArgs& a) {
   const double frame_clock_hz = a.fps > 0 ? a.fps : window.refresh_hz();
 
   auto recreate = [&] {
-    window.wait_while_minimised();
-    if (window.should_close()) return;
-    shown->executor->finish();
-    swapchain.recreate(window.framebuffer());
+    for (const auto& done : shown->executor->finish()) stats.completed(done);
+    do {
+      window.wait_while_minimised();
+      if (window.should_close()) return;
+    } while (!swapchain.recreate(window.framebuffer()));
     shown->executor->bind_import(output, {swapchain.images(), {swapchain.extent().width, swapchain.extent().height}});
-    sync.resize(sync.rendered, swapchain.images().size());
+    // Render-done semaphores are only ever added: one a present still waits on must not be destroyed.
+    if (swapchain.images().size() > sync.rendered.size()) sync.grow(sync.rendered, swapchain.images().size());
     std::fprintf(stderr, "swapchain recreated: %ux%u\n", swapchain.extent().width, swapchain.extent().height);
   };
+  if (!screenshots.empty() && !(swapchain.usage() & VK_IMAGE_USAGE_TRANSFER_SRC_BIT))
+    throw RuntimeFailure("--screenshot: this window's swapchain images cannot be read back (no transfer-source usage)");
   const double start_s = tracking::steady_now_s();
   double last_present_s = start_s, interval_s = 1.0 / window.refresh_hz();
   auto watched = mtime(args.graph);
@@ -182,6 +187,9 @@ int run_hmdview(const HmdviewArgs& a) {
       // Nothing to draw into while minimised: wait, then rebuild for the window as it comes back.
       std::fprintf(stderr, "minimised: waiting\n");
       recreate();
+    } else if (const VkExtent2D fb = window.framebuffer();
+               fb.width != swapchain.extent().width || fb.height != swapchain.extent().height) {
+      recreate();  // resized, where the surface does not report it as out of date
     }
     if (window.should_close()) break;
     if (a.watch && tracking::steady_now_s() - last_watch_s > 0.5) {
@@ -189,8 +197,11 @@ int run_hmdview(const HmdviewArgs& a) {
       if (const auto t = mtime(args.graph); t != watched) {
         watched = t;
         try {
-          shown->executor->finish();
+          for (const auto& done : shown->executor->finish()) stats.completed(done);
           shown = show(ctx, args, output, swapchain, a.frames_in_flight);
+          std::vector<std::string> names;
+          for (const graph::PlannedPass& p : shown->session.plan.passes) names.push_back(p.name);
+          stats.set_pass_names(names);
           std::fprintf(stderr, "reloaded %s\n", args.graph.c_str());
         } catch (const InputError& e) {
           std::fputs(e.diagnostics().format().c_str(), stderr);
@@ -237,7 +248,10 @@ int run_hmdview(const HmdviewArgs& a) {
     r.frame = f;
     r.t_s = now_s - start_s;
     r.interval_ms = (now_s - last_present_s) * 1e3;
-    if (!head.frame_clock() && !std::isnan(in.pose_sample_time_s)) r.latency_ms = (now_s - in.pose_sample_time_s) * 1e3;
+    if (!head.frame_clock() && !std::isnan(in.pose_sample_time_s)) {
+      r.sample_s = in.pose_sample_time_s - start_s;
+      r.latency_ms = (now_s - in.pose_sample_time_s) * 1e3;
+    }
     if (!head.frame_clock() && !std::isnan(late_sample_s)) r.late_latency_ms = (now_s - late_sample_s) * 1e3;
     if (f > 0) interval_s = 0.9 * interval_s + 0.1 * (now_s - last_present_s);
     last_present_s = now_s;

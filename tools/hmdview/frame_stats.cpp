@@ -81,12 +81,13 @@ void FrameStats::print_summary(std::FILE* out) const {
 }
 
 void FrameStats::write_csv(const std::string& path) const {
-  std::string csv = "frame,t_s,cpu_ms,interval_ms,latency_ms,late_latency_ms";
+  std::string csv = "frame,t_s,sample_s,cpu_ms,interval_ms,latency_ms,late_latency_ms";
   for (const std::string& p : pass_names_) csv += "," + p + "_ms";
   csv += "\n";
   auto num = [](double v) { return std::isnan(v) ? std::string() : std::to_string(v); };
   for (const FrameRecord& r : records_) {
-    csv += std::to_string(r.frame) + "," + num(r.t_s) + "," + num(r.cpu_ms) + "," + num(r.interval_ms) + "," +
+    csv += std::to_string(r.frame) + "," + num(r.t_s) + "," + num(r.sample_s) + "," + num(r.cpu_ms) + "," +
+           num(r.interval_ms) + "," +
            num(r.latency_ms) + "," + num(r.late_latency_ms);
     for (size_t p = 0; p < pass_names_.size(); ++p) csv += "," + (p < r.pass_ms.size() ? num(r.pass_ms[p]) : "");
     csv += "\n";

@@ -17,6 +17,7 @@ namespace vrg::hmdview {
 struct FrameRecord {
   long long frame = 0;
   double t_s = 0;                 // present return, seconds from the first frame
+  double sample_s = NAN;          // when the render pose's tracker sample was taken (same clock); NaN on a frame clock
   double cpu_ms = NAN;            // the host's work for the frame, waits excluded (filled when it completes)
   double interval_ms = 0;         // since the previous present returned
   double latency_ms = NAN;        // render pose's sample to present return; NaN on a frame clock
@@ -28,6 +29,7 @@ class FrameStats {
  public:
   FrameStats(std::vector<std::string> pass_names, double refresh_hz);
   void presented(const FrameRecord& r);
+  void set_pass_names(std::vector<std::string> names) { pass_names_ = std::move(names); }  // a reloaded graph
   void completed(const graph::CompletedFrame& f);  // per-pass times arrive a frame or more later
   void print_second(std::FILE* out);               // a line when a second has passed since the last one
   void print_summary(std::FILE* out) const;
