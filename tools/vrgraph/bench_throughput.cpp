@@ -21,9 +21,10 @@ std::vector<ThroughputResult> measure_throughput(gpu::Context& ctx, const graph:
     for (int n = 1; n <= max_in_flight; ++n) out.push_back({n, r});
   std::vector<std::vector<double>> periods(out.size());
   std::vector<int> recorded(out.size(), 0), collected(out.size(), 0);
-  long long index = 0;
+  // Every configuration runs the same frames of the motion, block by block, so each sees the same views.
   for (int done = 0; done < frames; done += block)
     for (size_t c = 0; c < out.size(); ++c) {
+      long long index = std::max(0, done - 1);
       auto count_recorded = [&](const std::vector<graph::CompletedFrame>& frames_done) {
         for (const graph::CompletedFrame& f : frames_done) {
           recorded[c] += f.timing.recorded;
