@@ -23,13 +23,25 @@ option(VRGRAPH_TESTS "Build the tests" ON)
 # -Wno-restrict: GCC 12 reports false -Wrestrict positives inside libstdc++ string code at -O2.
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wno-restrict)
 
-# The configs folder of the source tree is the default profile and graph search path.
+# Where the tools look for profiles (engine/graph/context.cpp, default_config_dirs): beside their own executable
+# (PREFIX/bin/../share/vrgraph/configs), the source tree's configs/ when they run from this build tree, then the
+# configured install prefix.
+include(GNUInstallDirs)
 set(VRGRAPH_CONFIG_DIR "${CMAKE_SOURCE_DIR}/configs")
+set(VRGRAPH_INSTALL_CONFIG_DIR "${CMAKE_INSTALL_DATADIR}/vrgraph/configs")
+file(RELATIVE_PATH VRGRAPH_EXE_TO_CONFIG_DIR "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_FULL_DATADIR}/vrgraph/configs")
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(passes)
 add_subdirectory(tools)
+# cmake --install build/release --prefix P: the tools in P/bin (installed by tools/*/CMakeLists.txt), the profiles
+# and graphs in P/share/vrgraph/configs, the README and docs/ in P/share/doc/vrgraph.
+install(DIRECTORY configs/ DESTINATION ${VRGRAPH_INSTALL_CONFIG_DIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+
 if(VRGRAPH_TESTS)
   find_package(Catch2 2 CONFIG REQUIRED)
   include(CTest)

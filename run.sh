@@ -32,6 +32,9 @@ build() {
   install_missing
   [ -f build/release/build.ninja ] || cmake --preset release
   cmake --build --preset release
+  # The tools (vrgraph, foveabench) are all in build/release/bin; the README's tour calls them by name.
+  echo "run.sh: the tools are in build/release/bin; to call them by name, run:" >&2
+  echo "  export PATH=\"$PWD/build/release/bin:\$PATH\"" >&2
 }
 
 # Tests and the demo pin lavapipe so results do not depend on other installed drivers (PLATFORM.md).
@@ -40,7 +43,7 @@ export VK_ICD_FILENAMES="${VK_ICD_FILENAMES:-/usr/share/vulkan/icd.d/lvp_icd.x86
 case "${1:-}" in
   demo)
     build
-    ./build/release/tools/vrgraph/vrgraph run configs/graphs/anaglyph.yaml --frames 3 --timings --out-dir out --preview
+    ./build/release/bin/vrgraph run configs/graphs/anaglyph.yaml --frames 3 --timings --out-dir out --preview
     ;;
   test)
     build

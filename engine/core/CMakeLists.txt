@@ -1,6 +1,10 @@
 add_library(vrg_core STATIC
   diagnostics.cpp
   format.cpp
+  json_text.cpp
+  printable.cpp
+  program_path.cpp
+  read_file.cpp
   spelling.cpp
   stats.cpp
   text.cpp
@@ -8,4 +12,4 @@ add_library(vrg_core STATIC
 )
 target_include_directories(vrg_core PUBLIC ${CMAKE_SOURCE_DIR}/engine ${CMAKE_SOURCE_DIR})
 target_compile_features(vrg_core PUBLIC cxx_std_20)
-target_link_libraries(vrg_core PUBLIC yaml-cpp)
+target_link_libraries(vrg_core PUBLIC yaml-cpp nlohmann_json::nlohmann_json)

@@ -2,12 +2,16 @@
 
 #include <algorithm>
 
+#include "core/printable.hpp"
+
 namespace vrg {
 
+// Files, names and values in a message come from the user: printable() escapes terminal controls and bytes that
+// are not UTF-8, so a diagnostic cannot drive the terminal it is printed on, and always ends its line.
 std::string format_diagnostic(const Diagnostic& d) {
   std::string out;
   if (!d.loc.file.empty()) {
-    out += d.loc.file;
+    out += printable(d.loc.file);
     if (d.loc.line > 0) {
       out += ':' + std::to_string(d.loc.line);
       if (d.loc.col > 0) out += ':' + std::to_string(d.loc.col);
@@ -19,7 +23,7 @@ std::string format_diagnostic(const Diagnostic& d) {
     case Severity::warning: out += "warning: "; break;
     case Severity::note: out += "note: "; break;
   }
-  return out + d.message;
+  return out + printable(d.message);
 }
 
 void Diagnostics::error(SourceLoc loc, std::string message) {

@@ -26,6 +26,12 @@ std::string fixed(double value, int decimals) {
   return buf;
 }
 
+std::string short_number(double value, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, value);
+  return buf;
+}
+
 std::string human_bytes(uint64_t bytes) {
   if (bytes < 1024) return std::to_string(bytes) + " B";
   if (bytes < 1024ull * 1024) return fixed(double(bytes) / 1024.0, 1) + " KiB";

@@ -1,12 +1,11 @@
 #include "core/yaml_util.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "core/read_file.hpp"
 #include "core/spelling.hpp"
 
 namespace vrg {
@@ -19,7 +18,17 @@ SourceLoc loc_of(const YAML::Node& node, const std::string& file) {
 
 YAML::Node parse_yaml(const std::string& text, const std::string& file, Diagnostics& diag) {
   try {
-    return YAML::Load(text);
+    // LoadAll, not Load: Load silently drops everything after a second '---', which the user meant to be read.
+    std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.empty()) return YAML::Node(YAML::NodeType::Null);
+    if (docs.size() > 1) {
+      const SourceLoc first = loc_of(docs[0], file), second = loc_of(docs[1], file);
+      diag.error(second.line > 0 ? second : SourceLoc{file, 0, 0},
+                 "a second YAML document (after '---'); the file must hold one, the one starting at line " +
+                     std::to_string(std::max(first.line, 1)));
+      return YAML::Node(YAML::NodeType::Undefined);
+    }
+    return docs[0];
   } catch (const YAML::ParserException& e) {
     diag.error({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
   } catch (const YAML::Exception& e) {
@@ -29,14 +38,10 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file, Diagnost
 }
 
 std::optional<std::string> read_text_file(const std::string& path, Diagnostics& diag) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diag.error({path, 0, 0}, std::string("cannot read file: ") + std::strerror(errno));
-    return std::nullopt;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::string why;
+  if (auto text = read_regular_file(path, kMaxTextFileBytes, why)) return text;
+  diag.error({path, 0, 0}, "cannot read file: " + why);
+  return std::nullopt;
 }
 
 YAML::Node load_yaml_file(const std::string& path, Diagnostics& diag) {
@@ -92,7 +97,9 @@ std::optional<double> as_number(const YAML::Node& n, const std::string& file, co
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(s.c_str(), &end);
-    if (!s.empty() && end == s.c_str() + s.size() && errno == 0 && std::isfinite(v)) return v;
+    // ERANGE also flags an underflow to a subnormal or zero (5e-324), which is a finite number all the same.
+    const bool in_range = errno == 0 || (errno == ERANGE && std::fabs(v) < 1.0);
+    if (!s.empty() && end == s.c_str() + s.size() && in_range && std::isfinite(v)) return v;
     diag.error(loc_of(n, file), what + " must be a finite number, got '" + s + "'");
     return std::nullopt;
   }
@@ -115,14 +122,24 @@ std::optional<long long> as_integer(const YAML::Node& n, const std::string& file
   return std::nullopt;
 }
 
-YAML::Node parse_yaml_value(const std::string& text) {
+YAML::Node parse_yaml_value(const std::string& text, const SourceLoc& loc, Diagnostics& diag) {
   try {
-    YAML::Node n = YAML::Load(text);
+    std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1) {
+      diag.error(loc, "the value holds a second YAML document (after '---'); give one value");
+      return YAML::Node(text);
+    }
+    YAML::Node n = docs.empty() ? YAML::Node(YAML::NodeType::Null) : docs[0];
     if (n.IsNull() && !text.empty() && text != "~" && text != "null") return YAML::Node(text);
     return n;
   } catch (const YAML::Exception&) {
     return YAML::Node(text);  // not YAML: keep the raw text, the schema check will say what is wrong
   }
+}
+
+YAML::Node parse_yaml_value(const std::string& text) {
+  Diagnostics ignored;
+  return parse_yaml_value(text, {}, ignored);
 }
 
 }  // namespace vrg

@@ -13,10 +13,12 @@ namespace vrg {
 
 SourceLoc loc_of(const YAML::Node& node, const std::string& file);
 
-// Parses `text`; on a syntax error reports it at its line and column and returns a null node.
+// Parses `text`, which must hold one YAML document; on a syntax error or a second document reports it at its line
+// and column and returns an undefined node.
 YAML::Node parse_yaml(const std::string& text, const std::string& file, Diagnostics& diag);
 
-// Reads a whole file; a missing or unreadable file is reported against the path.
+// Reads a whole regular file of at most kMaxTextFileBytes (core/read_file.hpp); a missing, unreadable, oversized or
+// not regular file (a folder, FIFO or device) is reported against the path.
 std::optional<std::string> read_text_file(const std::string& path, Diagnostics& diag);
 
 // Reads and parses a file; a missing or unreadable file is reported against the path.
@@ -36,7 +38,9 @@ std::optional<double> as_number(const YAML::Node& n, const std::string& file, co
 std::optional<long long> as_integer(const YAML::Node& n, const std::string& file, const std::string& what,
                                     Diagnostics& diag);
 
-// Parses a scalar or flow sequence given on the command line (`--set k=v`).
-YAML::Node parse_yaml_value(const std::string& text);
+// Parses a scalar or flow sequence given on the command line (`--set k=v`); text that is not YAML stays a string.
+// A second YAML document in it is reported at `loc`.
+YAML::Node parse_yaml_value(const std::string& text, const SourceLoc& loc, Diagnostics& diag);
+YAML::Node parse_yaml_value(const std::string& text);  // for tests: problems are not reported
 
 }  // namespace vrg

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "core/diagnostics.hpp"
+#include "core/text.hpp"
 #include "gpu/check.hpp"
 #include "gpu/context.hpp"
 #include "gpu/formats.hpp"
@@ -22,7 +23,11 @@ VkDeviceMemory allocate(const Context& ctx, VkDeviceSize size, uint32_t type, co
   info.allocationSize = size;
   info.memoryTypeIndex = type;
   VkDeviceMemory memory = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateMemory(ctx.device(), &info, nullptr, &memory));
+  const VkResult result = vkAllocateMemory(ctx.device(), &info, nullptr, &memory);
+  if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
+    throw vrg::RuntimeFailure("out of memory: cannot allocate " + human_bytes(size) + " of device memory for '" +
+                              name + "' (" + std::string(vk_result_name(result)) + ")");
+  VK_CHECK(result);
   ctx.name(memory, VK_OBJECT_TYPE_DEVICE_MEMORY, name);
   return memory;
 }

@@ -6,6 +6,7 @@ add_library(vrg_graph STATIC
   context.cpp
   loader.cpp
   memory_plan.cpp
+  names.cpp
   overrides.cpp
   params.cpp
   pass_kernel.cpp
@@ -16,7 +17,10 @@ add_library(vrg_graph STATIC
   shapes.cpp
 )
 target_link_libraries(vrg_graph PUBLIC vrg_core vrg_optics vrg_scene yaml-cpp nlohmann_json::nlohmann_json)
-target_compile_definitions(vrg_graph PRIVATE VRGRAPH_CONFIG_DIR="${VRGRAPH_CONFIG_DIR}")
+target_compile_definitions(vrg_graph PRIVATE VRGRAPH_CONFIG_DIR="${VRGRAPH_CONFIG_DIR}"
+                                             VRGRAPH_BUILD_DIR="${PROJECT_BINARY_DIR}"
+                                             VRGRAPH_EXE_TO_CONFIG_DIR="${VRGRAPH_EXE_TO_CONFIG_DIR}"
+                                             VRGRAPH_INSTALLED_CONFIG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/vrgraph/configs")
 
 add_library(vrg_executor STATIC
   executor.cpp

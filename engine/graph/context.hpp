@@ -16,7 +16,9 @@ namespace vrg::graph {
 
 inline constexpr const char* kDefaultDisplay = "desktop_1080p_600mm";
 
-// The folders searched for profiles: $VRGRAPH_CONFIG_DIR if set, then the source tree's configs/.
+// The folders searched for profiles, in order: $VRGRAPH_CONFIG_DIR if set; PREFIX/share/vrgraph/configs beside the
+// running executable (an installed tool); the source tree's configs/ when the executable is in this build tree; the
+// install prefix the build was configured with. Folders that do not exist are left out.
 std::vector<std::string> default_config_dirs();
 
 // Loads the profile and scene into compile options; every problem goes to `diag`.

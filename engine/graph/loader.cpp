@@ -5,11 +5,11 @@
 #include "core/spelling.hpp"
 #include "core/text.hpp"
 #include "core/yaml_util.hpp"
+#include "graph/limits.hpp"
+#include "graph/names.hpp"
 
 namespace vrg::graph {
 namespace {
-
-constexpr int kMaxImageDimension = 16384;
 
 struct Reader {
   const std::string& file;
@@ -36,7 +36,7 @@ struct Reader {
     if (!w || !h) return std::nullopt;
     bool ok = true;
     for (auto [v, node, axis] : {std::tuple{*w, n[0], "width"}, std::tuple{*h, n[1], "height"}}) {
-      if (v < 1 || v > kMaxImageDimension) {
+      if (v < 1 || v > int64_t(kMaxImageDimension)) {
         diag.error(loc(node), what + " " + axis + " " + std::to_string(v) + " is outside 1.." +
                                   std::to_string(kMaxImageDimension) + " px");
         ok = false;
@@ -51,6 +51,7 @@ struct Reader {
       InputDesc in;
       in.name = key.Scalar();
       in.loc = loc(key);
+      check_name(in.name, in.loc, "input name", diag);
       if (value && !value->IsNull()) {
         // A yaml-cpp Node assigned to aliases the node it refers to, so pick the channels node without assigning.
         if (value->IsMap()) {
@@ -68,9 +69,11 @@ struct Reader {
         }
       }
       for (const InputDesc& other : g.inputs)
-        if (other.name == in.name) diag.error(in.loc, "input '" + in.name + "' is declared twice");
+        if (other.name == in.name)
+          diag.error(in.loc, "input '" + in.name + "' is declared twice (first at line " + std::to_string(other.loc.line) + ")");
       g.inputs.push_back(in);
     };
+    if (!within_limit(n, "inputs", kMaxDeclared)) return;
     if (n.IsSequence()) {
       for (const YAML::Node& item : n) {
         if (item.IsScalar()) add(item, nullptr);
@@ -89,10 +92,12 @@ struct Reader {
       diag.error(loc(n), "'resources' must be a mapping NAME: {format, size}, got " + yaml_kind(n));
       return;
     }
+    if (!within_limit(n, "resources", kMaxDeclared)) return;
     for (const auto& kv : n) {
       ResourceDesc r;
       r.name = kv.first.Scalar();
       r.loc = loc(kv.first);
+      check_name(r.name, r.loc, "resource name", diag);
       const YAML::Node& v = kv.second;
       if (v.IsMap()) {
         check_keys(v, {"format", "size"}, file, "resource '" + r.name + "'", diag);
@@ -105,7 +110,8 @@ struct Reader {
         diag.error(loc(v), "resource '" + r.name + "' must be a mapping {format, size}, got " + yaml_kind(v));
       }
       for (const ResourceDesc& other : g.resources)
-        if (other.name == r.name) diag.error(r.loc, "resource '" + r.name + "' is declared twice");
+        if (other.name == r.name)
+          diag.error(r.loc, "resource '" + r.name + "' is declared twice (first at line " + std::to_string(other.loc.line) + ")");
       g.resources.push_back(r);
     }
   }
@@ -123,7 +129,7 @@ struct Reader {
       if (!seen.insert(b.slot).second) diag.error(b.slot_loc, "slot '" + b.slot + "' is bound twice in pass '" + pass + "'");
       if (auto r = as_string(kv.second, file, "slot '" + b.slot + "' of pass '" + pass + "'", diag)) {
         b.resource = *r;
-        out.push_back(b);
+        if (check_name(b.resource, b.resource_loc, "resource name", diag)) out.push_back(b);
       }
     }
   }
@@ -133,6 +139,7 @@ struct Reader {
       diag.error(loc(n), "'passes' must be a list of passes, got " + yaml_kind(n));
       return;
     }
+    if (!within_limit(n, "passes", kMaxPasses)) return;
     int order = 0;
     for (const YAML::Node& item : n) {
       if (!item.IsMap()) {
@@ -144,7 +151,10 @@ struct Reader {
       p.file_order = order++;
       check_keys(item, {"name", "type", "in", "out", "params"}, file, "a pass", diag);
       if (!item["name"]) diag.error(p.loc, "pass has no 'name'");
-      else if (auto s = as_string(item["name"], file, "pass name", diag)) p.name = *s;
+      else if (auto s = as_string(item["name"], file, "pass name", diag)) {
+        p.name = *s;
+        check_name(p.name, loc(item["name"]), "pass name", diag);
+      }
       if (!item["type"]) diag.error(p.loc, "pass '" + p.name + "' has no 'type'");
       else if (auto s = as_string(item["type"], file, "pass type", diag)) {
         p.type = *s;
@@ -176,8 +186,18 @@ struct Reader {
       diag.error(loc(n), "'outputs' must be a list of resource names, got " + yaml_kind(n));
       return;
     }
+    if (!within_limit(n, "outputs", kMaxDeclared)) return;
     for (const YAML::Node& item : n)
-      if (auto s = as_string(item, file, "an output", diag)) g.outputs.push_back({*s, loc(item)});
+      if (auto s = as_string(item, file, "an output", diag); s && check_name(*s, loc(item), "output name", diag))
+        g.outputs.push_back({*s, loc(item)});
+  }
+
+  // Every list the user writes has a limit, so a generated or hostile file cannot make the compiler's work unbounded.
+  bool within_limit(const YAML::Node& n, const std::string& what, size_t limit) {
+    if (n.size() <= limit) return true;
+    diag.error(loc(n), "the graph has " + std::to_string(n.size()) + " " + what + "; at most " +
+                           std::to_string(limit) + " are allowed");
+    return false;
   }
 };
 
@@ -217,7 +237,7 @@ std::optional<SizeExpr> parse_size(const YAML::Node& n, const std::string& file,
       }
       if (!sx || !sy) return std::nullopt;
       if (*sx <= 0 || *sy <= 0 || *sx > 64 || *sy > 64) {
-        diag.error(r.loc(sc), "size scale must be in (0, 64], got " + fixed(*sx, 3) + ", " + fixed(*sy, 3));
+        diag.error(r.loc(sc), "size scale must be in (0, 64], got " + short_number(*sx) + ", " + short_number(*sy));
         return std::nullopt;
       }
       s.scale_x = *sx;

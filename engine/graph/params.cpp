@@ -24,7 +24,9 @@ std::string_view param_type_name(ParamType t) {
 namespace {
 std::string number_string(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  if (v == std::floor(v) && std::fabs(v) <= 1e15) return std::to_string(static_cast<long long>(v));
+  // Huge and tiny values in exponent form: "%f" would print 1e300 with 300 digits and 1e-9 as 0.
+  if (std::fabs(v) > 1e15 || std::fabs(v) < 1e-6) return short_number(v);
   std::string s = fixed(v, 6);
   while (s.back() == '0') s.pop_back();
   if (s.back() == '.') s.pop_back();

@@ -52,7 +52,12 @@ struct ShapeQuery {
   bool has_scene = false;
   const optics::DisplayProfile* profile = nullptr;  // the graph's display profile, when it has one
   std::set<std::string> outputs = {};               // the output slots the graph connects
+  // The graph names a profile, or has a scene, that failed to load (and said why): a check that needs it must not
+  // add "needs a display profile" to that report.
+  bool profile_failed = false, scene_failed = false;
   bool connects(const std::string& slot) const { return outputs.count(slot) != 0; }
+  bool lacks_profile() const { return !profile && !profile_failed; }
+  bool lacks_scene() const { return !has_scene && !scene_failed; }
 };
 
 struct ScratchSpec {

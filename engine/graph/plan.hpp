@@ -118,6 +118,9 @@ struct CompileOptions {
   std::shared_ptr<const optics::DisplayProfile> display_profile;
   std::shared_ptr<const scene::Scene> scene;
   Extent assumed_input_size{1920, 1080};      // for inputs whose size is not known yet (check without --input)
+  // The profile or scene the graph names failed to load (graph_context reported why): passes that need it do not
+  // repeat that they have none.
+  bool display_failed = false, scene_failed = false;
 };
 
 }  // namespace vrg::graph

@@ -64,16 +64,21 @@ std::string plan_text(const Plan& plan) {
   out += "\nculled:\n";
   if (plan.culled.empty()) out += "  (none)\n";
   for (const CulledPass& c : plan.culled) out += "  " + c.name + " (" + c.type + ", " + loc_string(c.loc) + "): " + c.reason + "\n";
-  out += "\nresources:\n  " + pad("name", 18) + pad("kind", 11) + pad("format", 9) + pad("size", 11) + pad("steps", 8) +
-         pad("memory", 22) + "size from\n";
+  const auto size_text = [](const PlannedResource& r) {
+    return r.buffer ? std::to_string(r.bytes) + " B" : extent_string(r.size);
+  };
+  size_t res_w = 18, size_w = 11;  // as above: 16384x16384 and long scratch names keep their columns apart
+  for (const PlannedResource& r : plan.resources)
+    res_w = std::max(res_w, r.name.size() + 2), size_w = std::max(size_w, size_text(r).size() + 2);
+  out += "\nresources:\n  " + pad("name", res_w) + pad("kind", 11) + pad("format", 9) + pad("size", size_w) +
+         pad("steps", 8) + pad("memory", 22) + "size from\n";
   for (const PlannedResource& r : plan.resources) {
     const std::string steps = r.first_step < 0 ? "unused" : std::to_string(r.first_step) + "-" + std::to_string(r.last_step);
     const std::string mem = r.block >= 0 ? "block " + std::to_string(r.block) + " (" + human_bytes(r.bytes) + ")"
                                          : "own (" + human_bytes(r.bytes) + ")";
-    out += "  " + pad(r.name, 18) + pad(std::string(resource_kind_name(r.kind)), 11) +
-           pad(r.buffer ? "buffer" : std::string(format_name(r.format)), 9) +
-           pad(r.buffer ? std::to_string(r.bytes) + " B" : extent_string(r.size), 11) + pad(steps, 8) + pad(mem, 22) +
-           r.size_source + "\n";
+    out += "  " + pad(r.name, res_w) + pad(std::string(resource_kind_name(r.kind)), 11) +
+           pad(r.buffer ? "buffer" : std::string(format_name(r.format)), 9) + pad(size_text(r), size_w) +
+           pad(steps, 8) + pad(mem, 22) + r.size_source + "\n";
   }
   out += "\nmemory blocks (transient images with disjoint lifetimes share one):\n";
   if (plan.blocks.empty()) out += "  (none)\n";

@@ -1,17 +1,17 @@
 // Formats and sizes in execution order, scratch images and steps (DESIGN.md: formats and sizes are inferred where
 // not declared; a declared one that contradicts the pass is a mismatch error).
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "core/text.hpp"
 #include "graph/compiler_internal.hpp"
+#include "graph/limits.hpp"
 #include "graph/loader.hpp"
 #include "graph/pass_schema.hpp"
 
 namespace vrg::graph::detail {
 namespace {
-
-constexpr uint32_t kMaxDimension = 16384;
 
 std::string formats_string(const std::vector<Format>& formats) {
   std::vector<std::string> names;
@@ -31,10 +31,25 @@ const ResourceDesc* declared(const Build& b, const std::string& name) {
   return nullptr;
 }
 
-int add_resource(Plan& plan, PlannedResource r) {
-  r.bytes = r.size.pixels() * uint64_t(format_bytes_per_pixel(r.format));
-  plan.resources.push_back(std::move(r));
-  return int(plan.resources.size()) - 1;
+// Every image and buffer enters the plan here, so this is where names are kept unique across resources, scratch
+// images and histories (two of one name would silently share, or split, one image), and where every image size is
+// checked against the limit, whether it was declared, derived from the display profile or chosen by a pass.
+int add_resource(Build& b, PlannedResource r) {
+  if (const int other = b.plan.find_resource(r.name); other >= 0) {
+    const PlannedResource& o = b.plan.resources[size_t(other)];
+    b.diag.error(r.loc, "the name '" + r.name + "' is used twice: by the " + std::string(resource_kind_name(o.kind)) +
+                            " image at line " + std::to_string(o.loc.line) + " (" + o.size_source + ") and by the " +
+                            std::string(resource_kind_name(r.kind)) + " image here (" + r.size_source + ")");
+  }
+  if (!r.buffer) {
+    r.bytes = r.size.pixels() * uint64_t(format_bytes_per_pixel(r.format));
+    if (r.size.width < 1 || r.size.height < 1 || r.size.width > kMaxImageDimension ||
+        r.size.height > kMaxImageDimension)
+      b.diag.error(r.loc, "'" + r.name + "' would be " + extent_string(r.size) + " (" + r.size_source +
+                              "); each side of an image must be 1.." + std::to_string(kMaxImageDimension) + " px");
+  }
+  b.plan.resources.push_back(std::move(r));
+  return int(b.plan.resources.size()) - 1;
 }
 
 // Resolves a declared size; `like` may name any resource shaped so far.
@@ -43,6 +58,7 @@ std::optional<Extent> resolve_size(Build& b, const SizeExpr& s, const std::strin
     case SizeExpr::Kind::fixed: return s.fixed;
     case SizeExpr::Kind::display:
       if (b.options.display) return *b.options.display;
+      if (b.options.display_failed) return std::nullopt;  // its profile's failure is reported
       b.diag.error(s.loc, "size 'display' of '" + owner + "' needs a display profile: add 'display: NAME' to the graph");
       return std::nullopt;
     case SizeExpr::Kind::like: {
@@ -53,14 +69,14 @@ std::optional<Extent> resolve_size(Build& b, const SizeExpr& s, const std::strin
         return std::nullopt;
       }
       const Extent base = b.plan.resources[r].size;
-      const auto scaled = [](uint32_t v, double k) { return uint32_t(std::max(1.0, std::round(v * k))); };
-      const Extent e{scaled(base.width, s.scale_x), scaled(base.height, s.scale_y)};
-      if (e.width > kMaxDimension || e.height > kMaxDimension) {
-        b.diag.error(s.loc, "size of '" + owner + "' is " + extent_string(e) + ", above the " +
-                                std::to_string(kMaxDimension) + " px limit");
+      const double w = std::max(1.0, std::round(base.width * s.scale_x));
+      const double h = std::max(1.0, std::round(base.height * s.scale_y));
+      if (w > kMaxImageDimension || h > kMaxImageDimension) {
+        b.diag.error(s.loc, "size of '" + owner + "' is " + short_number(w) + "x" + short_number(h) + ", above the " +
+                                std::to_string(kMaxImageDimension) + " px limit");
         return std::nullopt;
       }
-      return e;
+      return Extent{uint32_t(w), uint32_t(h)};
     }
   }
   return std::nullopt;
@@ -88,7 +104,7 @@ void add_inputs(Build& b) {
       b.plan.notes.push_back("input '" + in.name + "' has no file bound; its size is assumed to be " +
                              extent_string(r.size));
     }
-    add_resource(b.plan, r);
+    add_resource(b, r);
   }
 }
 
@@ -150,7 +166,7 @@ void shape_outputs(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pas
           }
         }
     }
-    pp.outputs[slot] = add_resource(b.plan, r);
+    pp.outputs[slot] = add_resource(b, r);
   }
 }
 
@@ -210,6 +226,8 @@ void shape_resources(Build& b) {
                          spec.same_size_as + "' gets '" + p.in.at(spec.same_size_as) + "' at " +
                          extent_string(shapes[spec.same_size_as].size) + "; they must match");
     ShapeQuery q{p.params, shapes, b.options.display, b.options.scene != nullptr, b.options.display_profile.get()};
+    q.profile_failed = b.options.display_failed;
+    q.scene_failed = b.options.scene_failed;
     for (const auto& [slot, res] : p.out) q.outputs.insert(slot);
     if (schema.check)
       for (const std::string& e : schema.check(q)) b.diag.error(p.desc->loc, "pass '" + p.desc->name + "': " + e);
@@ -235,13 +253,12 @@ void shape_resources(Build& b) {
         r.size_source = std::string(s.persistent ? "history" : "scratch") + " of pass '" + p.desc->name + "'";
         r.loc = p.desc->loc;
         r.producer = pass_index;
-        const int index = add_resource(b.plan, r);
         if (s.buffer_bytes > 0) {
-          b.plan.resources[size_t(index)].buffer = true;
-          b.plan.resources[size_t(index)].bytes = s.buffer_bytes;
-          b.plan.resources[size_t(index)].size_source = "buffer of pass '" + p.desc->name + "'";
+          r.buffer = true;
+          r.bytes = s.buffer_bytes;
+          r.size_source = "buffer of pass '" + p.desc->name + "'";
         }
-        pp.scratch[s.name] = index;
+        pp.scratch[s.name] = add_resource(b, r);
       }
     add_steps(b, p, q, pass_index, pp);
     b.plan.passes.push_back(std::move(pp));

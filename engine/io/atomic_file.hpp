@@ -6,11 +6,13 @@
 #include <string>
 #include <string_view>
 
+#include "io/temp_file.hpp"  // write_bytes_to
+
 namespace vrg::io {
 
-// Calls write_to with the path of a fresh temporary file in the target's folder (".NAME.tmp-XXXXXX": same folder,
-// so the final rename stays on one file system and is atomic; leading dot, so a file left by a killed process is
-// hidden), fsyncs it, then renames it over path. write_to may open the temporary path by name and truncate it.
+// Calls write_to with the path of a fresh temporary file in the target's folder (io/temp_file.hpp: removed on failure
+// and on SIGINT, SIGTERM and SIGHUP), fsyncs it, then renames it over path. write_to may open the temporary path by
+// name and truncate it.
 //
 // On any failure the temporary file is removed and the target is untouched. OS failures throw vrg::RuntimeFailure
 // naming path and the OS reason ("cannot write 'out/a.exr': No space left on device"); a missing folder gives
@@ -20,9 +22,5 @@ void write_file_atomically(const std::string& path, const std::function<void(con
 // write_file_atomically with bytes already encoded in memory. Writing them here, rather than letting a library
 // write the file, means every short write or full disk is reported with its errno.
 void write_bytes_atomically(const std::string& path, std::string_view bytes);
-
-// Writes bytes to the (existing) file temp_path, truncating it. Failures throw vrg::RuntimeFailure naming
-// target_path, the file the user asked for, rather than the temporary name.
-void write_bytes_to(const std::string& temp_path, std::string_view bytes, const std::string& target_path);
 
 }  // namespace vrg::io

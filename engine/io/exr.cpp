@@ -20,6 +20,7 @@
 #include <stdexcept>
 
 #include "core/diagnostics.hpp"
+#include "core/printable.hpp"  // names and library messages can carry bytes from a corrupt file
 #include "io/atomic_file.hpp"
 
 namespace vrg::io {
@@ -34,23 +35,6 @@ constexpr int64_t kMaxPixels = int64_t(1) << 28;
 // `rest` starts with ": " or " has ...", so both message shapes of the contract read naturally.
 [[noreturn]] void input_error(const std::string& path, const std::string& rest) {
   throw InputError("input '" + path + "'" + rest);
-}
-
-// Names and library messages can carry bytes from a corrupt file; escape control characters so an error message
-// cannot garble the terminal it is printed on.
-std::string printable(const std::string& s) {
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  for (unsigned char ch : s) {
-    if (ch >= 0x20 && ch != 0x7f) {
-      out += char(ch);
-    } else {
-      out += "\\x";
-      out += hex[ch >> 4];
-      out += hex[ch & 15];
-    }
-  }
-  return out;
 }
 
 // What the OS and the first bytes say, checked before OpenEXR sees the file: its own messages for these cases are
@@ -194,7 +178,7 @@ ImageF read_exr_depth(const std::string& path) {
   return guarded_read(path, [&] { return read_channels(path, {"Z"}, {}); });
 }
 
-void write_exr(const std::string& path, const ImageF& img) {
+std::string encode_exr(const std::string& path, const ImageF& img) {
   if (!img.consistent()) throw std::logic_error("write_exr: image data does not match its size and channels");
   if (img.width == 0 || img.height == 0)
     throw RuntimeFailure("cannot write '" + path + "': the image is empty (" + extent_string(img.extent()) + ")");
@@ -239,7 +223,9 @@ void write_exr(const std::string& path, const ImageF& img) {
   } catch (const std::exception& e) {
     throw RuntimeFailure("cannot write '" + path + "': " + e.what());
   }
-  write_bytes_atomically(path, bytes);
+  return bytes;
 }
+
+void write_exr(const std::string& path, const ImageF& img) { write_bytes_atomically(path, encode_exr(path, img)); }
 
 }  // namespace vrg::io

@@ -29,5 +29,7 @@ ImageF read_exr_depth(const std::string& path);
 // 4 channels -> half R, G, B, A; 1 channel -> float Z. Written atomically (io/atomic_file.hpp); failures throw
 // vrg::RuntimeFailure.
 void write_exr(const std::string& path, const ImageF& img);
+// The bytes write_exr writes, for an io::OutputBatch; `path` is only named in messages.
+std::string encode_exr(const std::string& path, const ImageF& img);
 
 }  // namespace vrg::io

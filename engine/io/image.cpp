@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/out_of_memory.hpp"
+#include "core/text.hpp"
+
 namespace vrg::io {
 
 ImageF ImageF::filled(uint32_t width, uint32_t height, int channels, float fill) {
@@ -10,7 +13,10 @@ ImageF ImageF::filled(uint32_t width, uint32_t height, int channels, float fill)
   img.width = width;
   img.height = height;
   img.channels = channels;
-  img.data.assign(size_t(width) * height * size_t(channels), fill);
+  const size_t values = size_t(width) * height * size_t(channels);
+  with_memory_context("for a " + extent_string(img.extent()) + " image of " + std::to_string(channels) +
+                          " float channels (" + human_bytes(values * sizeof(float)) + ")",
+                      [&] { img.data.assign(values, fill); });
   return img;
 }
 

@@ -64,7 +64,7 @@ uint8_t linear_to_srgb8(float linear) {
   return to8(encoded);
 }
 
-void write_png(const std::string& path, const ImageF& img) {
+std::string encode_png(const std::string& path, const ImageF& img) {
   if (!img.consistent()) throw std::logic_error("write_png: image data does not match its size and channels");
   if (img.width == 0 || img.height == 0)
     throw RuntimeFailure("cannot write '" + path + "': the image is empty (" + extent_string(img.extent()) + ")");
@@ -81,7 +81,9 @@ void write_png(const std::string& path, const ImageF& img) {
   if (!stbi_write_png_to_func(append_bytes, &bytes, int(img.width), int(img.height), img.channels, px.data(),
                               stride))
     throw RuntimeFailure("cannot write '" + path + "': PNG encoding failed (out of memory)");
-  write_bytes_atomically(path, bytes);
+  return bytes;
 }
+
+void write_png(const std::string& path, const ImageF& img) { write_bytes_atomically(path, encode_png(path, img)); }
 
 }  // namespace vrg::io

@@ -15,6 +15,8 @@ namespace vrg::io {
 // non-finite values -> 0. A constant image is all 255.
 // Written atomically (io/atomic_file.hpp); failures throw vrg::RuntimeFailure.
 void write_png(const std::string& path, const ImageF& img);
+// The bytes write_png writes, for an io::OutputBatch; `path` is only named in messages.
+std::string encode_png(const std::string& path, const ImageF& img);
 
 // The 8-bit sRGB code for a linear value, as write_png stores it. Exposed so callers and tests share one definition.
 uint8_t linear_to_srgb8(float linear);

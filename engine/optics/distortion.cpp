@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/diagnostics.hpp"
+#include "core/text.hpp"
 #include "optics/display.hpp"
 #include "optics/stereo.hpp"
 
@@ -90,7 +91,7 @@ LensWarp lens_warp(const DisplayProfile& p) {
     throw InputError(p.path + ": unknown distortion model '" + d.model + "'; models: polynomial, panotools, none");
   }
   if (!(w.radius_scale_mm > 0))
-    throw InputError(p.path + ": the distortion's radius scale is " + std::to_string(w.radius_scale_mm) +
+    throw InputError(p.path + ": the distortion's radius scale is " + short_number(w.radius_scale_mm) +
                      " mm; it must be positive (lens_to_panel_mm for polynomial, the panel and lens separation for "
                      "panotools)");
   return w;
@@ -151,7 +152,7 @@ double warp_slope(const LensWarp& w, double r) {
 }
 
 double unwarp_radius(const LensWarp& w, double r_s, double tol) {
-  if (!(r_s >= 0)) throw InputError("unwarp_radius: the warped radius " + std::to_string(r_s) + " is negative");
+  if (!(r_s >= 0)) throw InputError("unwarp_radius: the warped radius " + short_number(r_s) + " is negative");
   // Bracket the root: r·g(r) is 0 at r = 0 and, for a lens that does not fold (section 5), grows past r_s.
   double lo = 0, hi = std::max(1.0, r_s);
   for (int i = 0; residual(w, hi, r_s) < 0; ++i) {
@@ -211,7 +212,7 @@ InverseFit fit_inverse(const LensWarp& w, double r_s_max, int terms) {
   InverseFit fit{{}, 0};
   if (w.model == DistortionModel::none) return fit;  // the identity is its own inverse
   if (!(r_s_max > 0) || terms < 1)
-    throw InputError("fit_inverse: needs r_s_max > 0 and at least one term, got r_s_max " + std::to_string(r_s_max) +
+    throw InputError("fit_inverse: needs r_s_max > 0 and at least one term, got r_s_max " + short_number(r_s_max) +
                      ", terms " + std::to_string(terms));
   // Section 5: Cardboard fits r = r_s(1 + q1 r_s² + ...) by least squares. Panotools' inverse starts at slope 1/d
   // (d = g(0)) and has every power, so its form is r_s(1/d + q1 r_s + ...); see the header.

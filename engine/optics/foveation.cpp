@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/diagnostics.hpp"
+#include "core/text.hpp"
 #include "optics/display.hpp"
 
 namespace vrg::optics {
@@ -16,12 +17,7 @@ constexpr double snap_px = 1e-9;  // below any real geometry, above the rounding
 
 double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 
-std::string number(double v) {
-  std::string s = std::to_string(v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
+std::string number(double v) { return short_number(v); }
 
 [[noreturn]] void fail(const std::string& what) { throw InputError("foveation: " + what); }
 

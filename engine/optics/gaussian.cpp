@@ -15,7 +15,10 @@ std::vector<double> gaussian_half_kernel(double sigma_px, int radius_px) {
   }
   double sum = 0.0;
   for (int d = 0; d <= radius_px; ++d) {
-    w[d] = std::exp(-double(d) * d / (2.0 * sigma_px * sigma_px));
+    // (d/σ)² rather than d²/σ²: for a tiny σ, σ² underflows to 0 and 0/0 would make every weight NaN, while d/σ
+    // only grows to infinity, so the kernel tends to the identity as σ → 0, as it should.
+    const double z = double(d) / sigma_px;
+    w[d] = std::exp(-0.5 * z * z);
     sum += d == 0 ? w[d] : 2.0 * w[d];
   }
   for (double& x : w) x /= sum;

@@ -257,7 +257,7 @@ PassType distort_pass() {
   };
   s.check = [](const ShapeQuery& q) {
     std::vector<std::string> errors;
-    if (!q.profile) errors.push_back("a distort pass needs a headset profile ('display:')");
+    if (q.lacks_profile()) errors.push_back("a distort pass needs a headset profile ('display:')");
     if (q.profile && on_distortion_target(q.params) && q.inputs.count("left")) {
       const Extent want = optics::distortion_target(*q.profile, optics::lens_warp(*q.profile), optics::Eye::left).size;
       const Extent got = q.inputs.at("left").size;

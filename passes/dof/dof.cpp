@@ -255,7 +255,7 @@ PassType dof_pass() {
   };
   s.check = [](const ShapeQuery& q) {
     std::vector<std::string> errors;
-    if (!q.profile) errors.push_back("a dof pass needs a display profile ('display:') for its pixel size and distance");
+    if (q.lacks_profile()) errors.push_back("a dof pass needs a display profile ('display:') for its pixel size and distance");
     return errors;
   };
   s.scratch = [](const ShapeQuery& q) {

@@ -86,7 +86,7 @@ PassType foveated_raster_pass() {
     return OutputShape{slot == "view_depth" ? Format::r32f : Format::rgba16f, true, display_of(q), true};
   };
   s.check = [](const ShapeQuery& q) {
-    if (!q.has_scene) return std::vector<std::string>{"a foveated_raster pass needs a 'scene:' section in the graph"};
+    if (q.lacks_scene()) return std::vector<std::string>{"a foveated_raster pass needs a 'scene:' section in the graph"};
     return plan_errors(q, display_of(q), "foveated_raster");
   };
   s.scratch = [](const ShapeQuery& q) {

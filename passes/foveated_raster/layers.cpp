@@ -57,7 +57,8 @@ std::optional<optics::FoveationPlan> plan_if_valid(const ShapeQuery& q, Extent d
 }
 
 std::vector<std::string> plan_errors(const ShapeQuery& q, Extent display, const std::string& pass_type) {
-  if (!q.profile) return {"a " + pass_type + " pass needs a display profile ('display:')"};
+  if (q.lacks_profile()) return {"a " + pass_type + " pass needs a display profile ('display:')"};
+  if (!q.profile) return {};  // it failed to load, and said why
   try {
     foveated_layers(q.params, *q.profile, display);
   } catch (const InputError& e) {

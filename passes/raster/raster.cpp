@@ -60,7 +60,7 @@ PassType raster_pass() {
   };
   s.check = [](const ShapeQuery& q) {
     std::vector<std::string> errors;
-    if (!q.has_scene) errors.push_back("a raster pass needs a 'scene:' section in the graph (for example preset: ee267)");
+    if (q.lacks_scene()) errors.push_back("a raster pass needs a 'scene:' section in the graph (for example preset: ee267)");
     if (q.params.choice("target") == "distortion" && q.params.has("size"))
       errors.push_back("give either 'size' or 'target: distortion' (which sets the size), not both");
     return errors;

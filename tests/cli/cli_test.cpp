@@ -301,7 +301,7 @@ TEST_CASE("foveabench rejects bad arguments with exit 2") {
     const char* message;
   } cases[] = {
       {"--m abc --no-measure", "--m abc: 'abc' is not a number"},
-      {"--m -0.01 --no-measure", "m must be >= 0"},
+      {"--m -0.01 --no-measure", "m must be a finite number >= 0, got -0.01"},
       {"--m-range 0.05:0.01:0.01 --no-measure", "needs FIRST <= LAST and STEP > 0"},
       {"--m-range 0.01-0.05 --no-measure", "expected FIRST:LAST:STEP"},
       {"--m 0.02 --gaze 400 --no-measure", "--gaze 400: expected X,Y"},

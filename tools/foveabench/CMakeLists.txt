@@ -4,3 +4,4 @@ add_executable(foveabench
   report.cpp
 )
 target_link_libraries(foveabench PRIVATE vrg_executor vrg_passes vrg_io CLI11::CLI11)
+install(TARGETS foveabench)

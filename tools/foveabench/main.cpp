@@ -1,18 +1,25 @@
 // foveabench: the pixel savings of foveated rendering against the acuity slope m, analytic (the layer planner)
 // and measured (real layered rendering against a full-resolution render of the same frame, frames alternated).
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
 
 #include "core/diagnostics.hpp"
-#include "io/atomic_file.hpp"
+#include "core/printable.hpp"
+#include "core/text.hpp"
+#include "io/output_batch.hpp"
 #include "measure.hpp"
 #include "report.hpp"
 
 using namespace vrg;
 
 namespace {
+
+// Each m is a row, and when measured a render of many frames: far more than any plot needs is an error, not an
+// allocation without bound.
+constexpr size_t kMaxMValues = 1000;
 
 std::vector<double> parse_list(const std::string& text) {
   std::vector<double> out;
@@ -29,6 +36,8 @@ std::vector<double> parse_list(const std::string& text) {
     if (used != item.size() || item.empty()) throw InputError("--m " + text + ": '" + item + "' is not a number");
     out.push_back(v);
   }
+  if (out.size() > kMaxMValues)
+    throw InputError("--m gives " + std::to_string(out.size()) + " values; at most " + std::to_string(kMaxMValues));
   return out;
 }
 
@@ -39,6 +48,10 @@ std::vector<double> parse_range(const std::string& text) {
   if (!(ss >> a >> c1 >> b >> c2 >> step) || c1 != ':' || c2 != ':' || !ss.eof())
     throw InputError("--m-range " + text + ": expected FIRST:LAST:STEP, for example 0.005:0.05:0.0025");
   if (step <= 0 || b < a) throw InputError("--m-range " + text + ": needs FIRST <= LAST and STEP > 0");
+  const double count = std::floor((b - a) / step + 1e-9) + 1;  // in double: 0:1:1e-300 must not overflow an int
+  if (count > double(kMaxMValues))
+    throw InputError("--m-range " + text + " gives " + short_number(count) + " values of m; at most " +
+                     std::to_string(kMaxMValues) + " (use a larger STEP)");
   std::vector<double> out;
   for (int i = 0; a + i * step <= b + 1e-9 * step; ++i) out.push_back(a + i * step);
   return out;
@@ -72,14 +85,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "foveabench: error: %s\nRun 'foveabench --help' for usage.\n", e.what());
+    std::fprintf(stderr, "foveabench: error: %s\nRun 'foveabench --help' for usage.\n", printable(e.what()).c_str());
     return 2;
   }
   try {
     o.measure = !no_measure;
+    io::check_distinct_outputs({{"--csv", o.csv}, {"--json", o.json}, {"--plot", o.plot}});
     o.m_values = m_list.empty() ? parse_range(m_range) : parse_list(m_list);
     for (double m : o.m_values)
-      if (!(m >= 0)) throw InputError("m must be >= 0, got " + std::to_string(m));
+      if (!(m >= 0) || !std::isfinite(m)) throw InputError("m must be a finite number >= 0, got " + short_number(m));
     if (!gaze.empty()) {
       const std::vector<double> g = parse_list(gaze);
       if (g.size() != 2) throw InputError("--gaze " + gaze + ": expected X,Y");
@@ -104,9 +118,11 @@ int main(int argc, char** argv) {
       rows.push_back(std::move(r));
     }
     fovea::print_table(o, rows, device);
-    if (!o.csv.empty()) io::write_bytes_atomically(o.csv, fovea::csv(rows));
-    if (!o.json.empty()) io::write_bytes_atomically(o.json, fovea::json(o, rows, device));
-    if (!o.plot.empty()) fovea::write_plot(o.plot, o, rows);
+    io::OutputBatch files;  // written together or not at all
+    if (!o.csv.empty()) files.add(o.csv, fovea::csv(rows));
+    if (!o.json.empty()) files.add(o.json, fovea::json(o, rows, device));
+    if (!o.plot.empty()) files.add(o.plot, fovea::plot(o, rows));
+    files.commit();
     if (ctx && ctx->validation_errors() > 0) {
       std::fprintf(stderr, "foveabench: error: %d Vulkan validation errors\n", ctx->validation_errors());
       return 1;
@@ -115,10 +131,13 @@ int main(int argc, char** argv) {
     std::fputs(e.diagnostics().format().c_str(), stderr);
     return 2;
   } catch (const RuntimeFailure& e) {
-    std::fprintf(stderr, "foveabench: error: %s\n", e.what());
+    std::fprintf(stderr, "foveabench: error: %s\n", printable(e.what()).c_str());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "foveabench: error: out of memory\n");
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "foveabench: internal error: %s\n", e.what());
+    std::fprintf(stderr, "foveabench: internal error: %s\n", printable(e.what()).c_str());
     return 1;
   }
   return 0;

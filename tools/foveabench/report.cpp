@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/text.hpp"
+#include "core/json_text.hpp"
 #include "io/svg_plot.hpp"
 
 namespace vrg::fovea {
@@ -36,6 +37,14 @@ std::string sizes(const Row& r, bool render) {
   return join(out, "/");
 }
 
+// A printf cell; "-" where there is nothing to measure (NaN: no periphery when the fovea covers the image).
+std::string cell(const char* format, double v, const char* nothing = "-") {
+  if (std::isnan(v)) return nothing;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
 }  // namespace
 
 void print_table(const Options& o, const std::vector<Row>& rows, const std::string& device) {
@@ -49,14 +58,15 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
                 "fovea max", "PSNR dB", "mean abs", "post ms", "fovea max", "PSNR dB");
   std::printf("\n");
   for (const Row& r : rows) {
-    std::printf("%-8.4f %-16s %-18s %-24s %-22s %8.2f", r.m, list(factors(r), 2).c_str(), list(bounds(r), 1).c_str(),
+    // m in significant digits: a fixed 4 decimals would print a small m such as 1e-6 as 0.0000.
+    std::printf("%-8s %-16s %-18s %-24s %-22s %8.2f", short_number(r.m, 4).c_str(), list(factors(r), 2).c_str(), list(bounds(r), 1).c_str(),
                 sizes(r, false).c_str(), sizes(r, true).c_str(), r.plan.savings);
     if (r.measured) {
       const Measurement& x = *r.measured;
-      std::printf(" %9.2f %9.2f %6.1f %8.2f %7.2f %9.2g %8.2f %9.2g", x.full_ms, x.foveated_ms,
+      std::printf(" %9.2f %9.2f %6.1f %8.2f %7.2f %9.2g %8s %9s", x.full_ms, x.foveated_ms,
                   100 * x.composite_ms / x.foveated_ms, r.speedup(), r.speedup() / r.plan.savings, x.fovea_max_abs,
-                  x.periphery_psnr_db, x.periphery_mean_abs);
-      std::printf(" | %8.2f %9.2g %8.2f", x.post_ms, x.post_fovea_max_abs, x.post_psnr_db);
+                  cell("%.2f", x.periphery_psnr_db).c_str(), cell("%.2g", x.periphery_mean_abs).c_str());
+      std::printf(" | %8.2f %9.2g %8s", x.post_ms, x.post_fovea_max_abs, cell("%.2f", x.post_psnr_db).c_str());
     }
     std::printf("\n");
   }
@@ -67,14 +77,15 @@ std::string csv(const std::vector<Row>& rows) {
                     "composite_ms,measured_speedup,measured_over_analytic,fovea_max_abs,periphery_psnr_db,"
                     "periphery_mean_abs,post_ms,post_fovea_max_abs,post_periphery_psnr_db,post_periphery_mean_abs\n";
   for (const Row& r : rows) {
-    out += fixed(r.m, 6) + "," + std::to_string(r.plan.layers.size()) + "," + list(factors(r), 3) + "," +
+    out += short_number(r.m, 9) + "," + std::to_string(r.plan.layers.size()) + "," + list(factors(r), 3) + "," +
            list(bounds(r), 3) + "," + sizes(r, false) + "," + sizes(r, true) + "," + fixed(r.plan.savings, 4);
     if (r.measured) {
       const Measurement& x = *r.measured;
       out += "," + fixed(x.full_ms, 3) + "," + fixed(x.foveated_ms, 3) + "," + fixed(x.composite_ms, 3) + "," +
              fixed(r.speedup(), 4) + "," + fixed(r.speedup() / r.plan.savings, 4) + "," + fixed(x.fovea_max_abs, 6) +
-             "," + fixed(x.periphery_psnr_db, 3) + "," + fixed(x.periphery_mean_abs, 6) + "," + fixed(x.post_ms, 3) + "," +
-             fixed(x.post_fovea_max_abs, 6) + "," + fixed(x.post_psnr_db, 3) + "," + fixed(x.post_mean_abs, 6);
+             "," + cell("%.3f", x.periphery_psnr_db, "") + "," + cell("%.6f", x.periphery_mean_abs, "") + "," +
+             fixed(x.post_ms, 3) + "," + fixed(x.post_fovea_max_abs, 6) + "," + cell("%.3f", x.post_psnr_db, "") + "," +
+             cell("%.6f", x.post_mean_abs, "");
     } else {
       out += ",,,,,,,,,,,,";
     }
@@ -117,10 +128,10 @@ std::string json(const Options& o, const std::vector<Row>& rows, const std::stri
     }
     j["rows"].push_back(jr);
   }
-  return j.dump(2) + "\n";
+  return json_text(j) + "\n";
 }
 
-void write_plot(const std::string& path, const Options& o, const std::vector<Row>& rows) {
+std::string plot(const Options& o, const std::vector<Row>& rows) {
   io::Plot p;
   p.title = "Foveation savings against the acuity slope m (" + o.display + ", " + std::to_string(o.layers) + " layers)";
   p.x_label = "m (MAR slope, degrees per cycle per degree)";
@@ -137,7 +148,7 @@ void write_plot(const std::string& path, const Options& o, const std::vector<Row
   }
   p.series.push_back(analytic);
   if (!measured.x.empty()) p.series.push_back(measured);
-  io::write_plot_svg(path, p);
+  return io::plot_svg(p);
 }
 
 }  // namespace vrg::fovea

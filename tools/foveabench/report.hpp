@@ -11,6 +11,6 @@ namespace vrg::fovea {
 void print_table(const Options& o, const std::vector<Row>& rows, const std::string& device);
 std::string csv(const std::vector<Row>& rows);
 std::string json(const Options& o, const std::vector<Row>& rows, const std::string& device);
-void write_plot(const std::string& path, const Options& o, const std::vector<Row>& rows);
+std::string plot(const Options& o, const std::vector<Row>& rows);  // SVG
 
 }  // namespace vrg::fovea

@@ -9,4 +9,4 @@ add_executable(vrgraph
   cmd_tradeoff.cpp
 )
 target_link_libraries(vrgraph PRIVATE vrg_executor vrg_passes vrg_io CLI11::CLI11)
-target_compile_definitions(vrgraph PRIVATE VRGRAPH_CONFIG_DIR="${VRGRAPH_CONFIG_DIR}")
+install(TARGETS vrgraph)

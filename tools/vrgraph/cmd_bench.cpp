@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "core/json_text.hpp"
+#include "core/printable.hpp"
 #include "core/stats.hpp"
 #include "gpu/context.hpp"
 #include "graph/compiler.hpp"
@@ -132,10 +134,10 @@ int cmd_bench(const RunArgs& args) {
     j["copy_reference"]["size"] = {ref.width, ref.height};
     j["copy_reference"]["format"] = "rgba16f";
     j["copy_reference"]["bandwidth_gb_s"] = gb_per_s(copy_bytes, cp.median);
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", json_text(j).c_str());
     return finish_with_validation(0, ctx.validation_errors());
   }
-  std::printf("%s on %s, %d frames after %d warm-up\n", s.plan.graph_path.c_str(), ctx.description().c_str(),
+  std::printf("%s on %s, %d frames after %d warm-up\n", printable(s.plan.graph_path).c_str(), ctx.description().c_str(),
               args.frames, args.warmup);
   std::printf("%-16s %-10s %9s %9s %9s %9s %12s %8s %7s\n", "pass", "type", "median", "p95", "min", "max",
               "pixels", "GB/s", "x copy");

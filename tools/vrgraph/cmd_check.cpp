@@ -1,14 +1,16 @@
 #include <cstdio>
 
 #include "commands.hpp"
+#include "core/json_text.hpp"
+#include "core/printable.hpp"
 #include "graph/report.hpp"
 
 namespace vrg::tool {
 
 int cmd_check(const GraphArgs& args, bool json) {
   const GraphSession s = open_graph(args, false);
-  if (json) std::printf("%s\n", graph::plan_json(s.plan).dump(2).c_str());
-  else std::printf("%s", graph::plan_text(s.plan).c_str());
+  if (json) std::printf("%s\n", json_text(graph::plan_json(s.plan)).c_str());
+  else std::printf("%s", printable_text(graph::plan_text(s.plan)).c_str());
   return 0;
 }
 

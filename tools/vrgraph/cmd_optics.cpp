@@ -3,11 +3,14 @@
 
 #include <filesystem>
 #include <cstdio>
+#include <map>
 #include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "core/diagnostics.hpp"
+#include "core/json_text.hpp"
+#include "core/printable.hpp"
 #include "core/text.hpp"
 #include "core/yaml_util.hpp"
 #include "optics/display.hpp"
@@ -26,6 +29,7 @@ constexpr double kNearMm = 100.0;
 
 std::vector<ProfileOverride> parse_sets(const std::vector<std::string>& sets, Diagnostics& diag) {
   std::vector<ProfileOverride> out;
+  std::map<std::string, std::string> first_set;  // KEY -> the --set that gave it
   for (const std::string& text : sets) {
     const SourceLoc loc{"--set " + text, 0, 0};
     const size_t eq = text.find('=');
@@ -35,7 +39,13 @@ std::vector<ProfileOverride> parse_sets(const std::vector<std::string>& sets, Di
       diag.error(loc, "expected --set display.KEY=VALUE (or KEY=VALUE)");
       continue;
     }
-    out.push_back({key, parse_yaml_value(text.substr(eq + 1)), loc});
+    if (auto [it, fresh] = first_set.emplace(key, text); !fresh) {
+      diag.error(loc, "'" + key + "' is set twice: by --set " + it->second + " and by --set " + text);
+      continue;
+    }
+    const int errors_before = diag.error_count();
+    const YAML::Node value = parse_yaml_value(text.substr(eq + 1), loc, diag);
+    if (diag.error_count() == errors_before) out.push_back({key, value, loc});
   }
   return out;
 }
@@ -125,11 +135,12 @@ int cmd_optics(const std::string& profile, const std::vector<std::string>& sets,
                                          {"right", {render_right->width, render_right->height}}};
       j["render_target_fov_deg"] = {{"left", fov_json(*target_left)}, {"right", fov_json(*target_right)}};
     }
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", json_text(j).c_str());
     return 0;
   }
   // Relative to the working folder where that is shorter: the README shows what a user in the checkout sees.
-  std::printf("profile:            %s (%s)\n", p->name.c_str(), std::filesystem::proximate(p->path).string().c_str());
+  std::printf("profile:            %s (%s)\n", printable(p->name).c_str(),
+              printable(std::filesystem::proximate(p->path).string()).c_str());
   std::printf("kind:               %s\n", display_kind_name(p->kind));
   std::printf("resolution:         %s (per eye %s)\n", extent_string({p->width_px, p->height_px}).c_str(),
               extent_string(eye_res).c_str());

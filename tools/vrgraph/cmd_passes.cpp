@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "core/json_text.hpp"
 #include "core/text.hpp"
 #include "graph/pass_schema.hpp"
 #include "passes/builtin.hpp"
@@ -72,7 +73,7 @@ int cmd_passes(bool json, bool markdown) {
                                 {"description", p.description}});
       j.push_back(jt);
     }
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", json_text(j).c_str());
     return 0;
   }
   for (const graph::PassType& t : all) {

@@ -5,10 +5,15 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "core/json_text.hpp"
+#include "core/out_of_memory.hpp"
+#include "core/printable.hpp"
 #include "core/spelling.hpp"
+#include "core/text.hpp"
 #include "gpu/context.hpp"
 #include "graph/executor.hpp"
 #include "io/exr.hpp"
+#include "io/output_batch.hpp"
 #include "io/png.hpp"
 
 namespace vrg::tool {
@@ -18,10 +23,11 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Where each graph output goes: --output NAME=FILE, or OUT_DIR/NAME.exr.
+// Where each graph output goes: --output NAME=FILE, or OUT_DIR/NAME.exr. Checked before anything runs: no output
+// bound twice, no file written twice (a --preview PNG included), and an --out-dir that can be a folder.
 std::map<std::string, std::string> output_paths(const RunArgs& args, const graph::Plan& plan) {
   Diagnostics diag;
-  std::map<std::string, std::string> paths;
+  std::map<std::string, std::string> paths, binding_of;  // output -> file; output -> the --output that bound it
   for (const std::string& b : args.outputs) {
     auto [name, file] = split_binding(b, "--output");
     const SourceLoc loc{"--output " + b, 0, 0};
@@ -29,19 +35,52 @@ std::map<std::string, std::string> output_paths(const RunArgs& args, const graph
       diag.error(loc, "the graph has no output named '" + name + "'" + did_you_mean(name, plan.outputs));
     else if (!ends_with(file, ".exr") && !ends_with(file, ".png"))
       diag.error(loc, "output file '" + file + "' must end in .exr (half RGBA, float Z) or .png (8-bit sRGB preview)");
+    else if (binding_of.count(name))
+      diag.error(loc, "output '" + name + "' is bound twice: by " + binding_of[name] + " and by --output " + b);
     else
-      paths[name] = file;
+      paths[name] = file, binding_of[name] = "--output " + b;
+  }
+  if (args.outputs.empty()) {
+    if (args.out_dir.empty()) diag.error({"--out-dir", 0, 0}, "the folder name is empty");
+    else if (std::filesystem::exists(args.out_dir) && !std::filesystem::is_directory(args.out_dir))
+      diag.error({"--out-dir " + args.out_dir, 0, 0}, "'" + args.out_dir + "' exists and is not a folder");
+    for (const std::string& o : plan.outputs) {
+      paths[o] = (std::filesystem::path(args.out_dir) / (o + ".exr")).string();
+      binding_of[o] = "the output '" + o + "' in --out-dir";
+    }
+  }
+  std::map<std::string, std::string> writer_of;  // file, as the OS resolves it -> what writes it
+  for (const auto& [name, file] : paths) {
+    std::vector<std::string> files{file};
+    if (args.preview && ends_with(file, ".exr")) files.push_back(file.substr(0, file.size() - 4) + ".png");
+    for (const std::string& f : files) {
+      const std::string who = (f == file ? "" : "the preview of ") + binding_of[name];
+      if (auto [it, fresh] = writer_of.emplace(io::resolved_output_path(f), who); !fresh)
+        diag.error({"--output", 0, 0}, "'" + f + "' would be written twice: by " + it->second + " and by " + who);
+    }
   }
   if (diag.has_errors()) throw InputError(diag);
-  if (!paths.empty()) return paths;
-  for (const std::string& o : plan.outputs) paths[o] = (std::filesystem::path(args.out_dir) / (o + ".exr")).string();
-  if (!std::filesystem::exists(args.out_dir)) {
+  return paths;
+}
+
+// --out-dir is created only once there is something to put in it, and removed again when nothing could be.
+struct OutDir {
+  std::string path;
+  bool created = false;
+  explicit OutDir(const RunArgs& args) {
+    if (!args.outputs.empty() || std::filesystem::exists(args.out_dir)) return;
     std::error_code ec;
     std::filesystem::create_directories(args.out_dir, ec);
     if (ec) throw RuntimeFailure("cannot create output folder '" + args.out_dir + "': " + ec.message());
+    path = args.out_dir;
+    created = true;
   }
-  return paths;
-}
+  void keep() { created = false; }
+  ~OutDir() {
+    std::error_code ec;
+    if (created) std::filesystem::remove(path, ec);  // only removes it while it is empty
+  }
+};
 
 void check_inputs_bound(const GraphSession& s) {
   Diagnostics diag;
@@ -58,7 +97,7 @@ void print_timings(const graph::Plan& plan, const graph::Executor& ex, const gra
     for (size_t i = 0; i < plan.passes.size(); ++i)
       j["passes"].push_back({{"name", plan.passes[i].name}, {"type", plan.passes[i].type}, {"ms", t.pass_ms[i]},
                              {"timed_by", ex.timed_by_wall_clock(int(i)) ? "wall clock" : "timestamps"}});
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", json_text(j).c_str());
     return;
   }
   std::printf("%-16s %-12s %10s\n", "pass", "type", "ms");
@@ -84,23 +123,30 @@ int cmd_run(const RunArgs& args) {
     if (args.frames >= 10 && (f + 1) % std::max(1, args.frames / 10) == 0)
       std::fprintf(stderr, "frame %d/%d\n", f + 1, args.frames);
   }
+  // Every output is encoded and written to its temporary first; only then are they all renamed into place.
+  OutDir out_dir(args);
+  io::OutputBatch batch;
+  std::vector<std::string> written;
   for (const auto& [name, path] : paths) {
-    const io::ImageF img = ex.read_output(name);
     const graph::PlannedResource& r = s.plan.resources[size_t(s.plan.find_resource(name))];
-    std::vector<std::string> written{path};
-    if (ends_with(path, ".png")) {
-      io::write_png(path, img);
-    } else {
-      io::write_exr(path, img);
-      if (args.preview) {
-        written.push_back(path.substr(0, path.size() - 4) + ".png");
-        io::write_png(written.back(), img);
+    const std::string size = extent_string(r.size), format(format_name(r.format));
+    with_memory_context("reading back and encoding output '" + name + "' (" + size + " " + format + ", " +
+                            human_bytes(r.bytes) + ")", [&] {
+      const io::ImageF img = ex.read_output(name);
+      const std::string png = ends_with(path, ".png") ? path : path.substr(0, path.size() - 4) + ".png";
+      if (path != png) {
+        batch.add(path, io::encode_exr(path, img));
+        written.push_back(path + " (" + size + " " + format + ")");
       }
-    }
-    for (const std::string& w : written)
-      std::fprintf(stderr, "wrote %s (%s %s)\n", w.c_str(), extent_string(r.size).c_str(),
-                   std::string(format_name(r.format)).c_str());
+      if (path == png || args.preview) {
+        batch.add(png, io::encode_png(png, img));
+        written.push_back(png + " (" + size + (img.channels == 1 ? " 8-bit depth preview)" : " 8-bit sRGB preview)"));
+      }
+    });
   }
+  batch.commit();
+  out_dir.keep();
+  for (const std::string& w : written) std::fprintf(stderr, "wrote %s\n", printable(w).c_str());
   if (args.timings) print_timings(s.plan, ex, last, args.json);
   return finish_with_validation(0, ctx.validation_errors());
 }

@@ -11,7 +11,8 @@
 #include "gpu/context.hpp"
 #include "graph/context.hpp"
 #include "graph/executor.hpp"
-#include "io/atomic_file.hpp"
+#include "core/printable.hpp"
+#include "io/output_batch.hpp"
 #include "io/image_error.hpp"
 #include "io/svg_plot.hpp"
 #include "passes/builtin.hpp"
@@ -65,14 +66,15 @@ io::ImageF run_setting(gpu::Context& ctx, const TradeoffArgs& a, const std::stri
 }  // namespace
 
 int cmd_tradeoff(const TradeoffArgs& a) {
+  io::check_distinct_outputs({{"--csv", a.csv}, {"--plot", a.plot}});
   gpu::Context ctx({a.device, false});
   std::fprintf(stderr, "device: %s\n", ctx.description().c_str());
   double ref_ms = 0;
-  std::fprintf(stderr, "reference: %s\n", a.reference.c_str());
+  std::fprintf(stderr, "reference: %s\n", printable(a.reference).c_str());
   const io::ImageF ref = run_setting(ctx, a, a.reference, ref_ms);
   std::vector<Result> rows{{a.reference + " (reference)", ref_ms, 0, 0, INFINITY}};
   for (const std::string& setting : a.settings) {
-    std::fprintf(stderr, "setting: %s\n", setting.c_str());
+    std::fprintf(stderr, "setting: %s\n", printable(setting).c_str());
     Result r{setting};
     const io::ImageF img = run_setting(ctx, a, setting, r.ms);
     if (!(img.extent() == ref.extent()) || img.channels != ref.channels)
@@ -81,14 +83,14 @@ int cmd_tradeoff(const TradeoffArgs& a) {
     r.max_abs = e.max_abs, r.mean_abs = e.mean_abs, r.psnr_db = e.psnr_db;
     rows.push_back(r);
   }
-  std::printf("%s, pass '%s', %d frames, on %s\n", a.graph.graph.c_str(), a.pass.c_str(), a.frames,
+  std::printf("%s, pass '%s', %d frames, on %s\n", printable(a.graph.graph).c_str(), printable(a.pass).c_str(), a.frames,
               ctx.description().c_str());
   std::printf("%-44s %10s %8s %10s %10s %9s\n", "setting", "ms", "x ref", "max abs", "mean abs", "PSNR dB");
   std::string csv = "setting,ms,time_ratio,max_abs,mean_abs,psnr_db\n";
   io::Plot plot{"Error against time: pass '" + a.pass + "'", "time (ms)", "mean abs error", true, {}};
   io::PlotSeries series{"settings", {}, {}, false};
   for (const Result& r : rows) {
-    std::printf("%-44s %10.3f %8.3f %10.3g %10.3g %9.2f\n", r.setting.c_str(), r.ms, r.ms / ref_ms, r.max_abs,
+    std::printf("%-44s %10.3f %8.3f %10.3g %10.3g %9.2f\n", printable(r.setting).c_str(), r.ms, r.ms / ref_ms, r.max_abs,
                 r.mean_abs, r.psnr_db);
     csv += "\"" + r.setting + "\"," + fixed(r.ms, 3) + "," + fixed(r.ms / ref_ms, 4) + "," + fixed(r.max_abs, 6) + "," +
            fixed(r.mean_abs, 7) + "," + (std::isinf(r.psnr_db) ? std::string("inf") : fixed(r.psnr_db, 3)) + "\n";
@@ -98,8 +100,10 @@ int cmd_tradeoff(const TradeoffArgs& a) {
     }
   }
   plot.series.push_back(series);
-  if (!a.csv.empty()) io::write_bytes_atomically(a.csv, csv);
-  if (!a.plot.empty()) io::write_plot_svg(a.plot, plot);
+  io::OutputBatch files;  // written together or not at all
+  if (!a.csv.empty()) files.add(a.csv, csv);
+  if (!a.plot.empty()) files.add(a.plot, io::plot_svg(plot));
+  files.commit();
   return finish_with_validation(0, ctx.validation_errors());
 }
 

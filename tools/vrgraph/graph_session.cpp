@@ -1,5 +1,6 @@
 #include "graph_session.hpp"
 
+#include <map>
 #include <random>
 
 #include "core/spelling.hpp"
@@ -29,8 +30,14 @@ GraphSession open_graph(const GraphArgs& args, bool read_pixels) {
   graph::CompileOptions options = graph::graph_context(s.desc, passes::builtin_registry(), graph::default_config_dirs(), diag);
   std::vector<std::string> input_names;
   for (const graph::InputDesc& in : s.desc.inputs) input_names.push_back(in.name);
+  std::map<std::string, std::string> bound;  // input name -> the --input that bound it
   for (const std::string& binding : args.inputs) {
     auto [name, file] = split_binding(binding, "--input");
+    if (auto [it, fresh] = bound.emplace(name, binding); !fresh) {
+      diag.error({"--input " + binding, 0, 0}, "input '" + name + "' is bound twice: by --input " + it->second +
+                                                   " and by --input " + binding);
+      continue;
+    }
     const graph::InputDesc* in = nullptr;
     for (const graph::InputDesc& d : s.desc.inputs)
       if (d.name == name) in = &d;

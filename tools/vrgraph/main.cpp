@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "graph/context.hpp"
 #include "core/diagnostics.hpp"
+#include "core/printable.hpp"
 
 using namespace vrg;
 
@@ -105,7 +106,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "vrgraph: error: %s\nRun 'vrgraph --help' for usage.\n", e.what());
+    std::fprintf(stderr, "vrgraph: error: %s\nRun 'vrgraph --help' for usage.\n", printable(e.what()).c_str());
     return int(ExitCode::invalid_input);
   }
   try {
@@ -121,10 +122,13 @@ int main(int argc, char** argv) {
                  e.diagnostics().error_count() == 1 ? "" : "s");
     return int(ExitCode::invalid_input);
   } catch (const RuntimeFailure& e) {
-    std::fprintf(stderr, "vrgraph: error: %s\n", e.what());
+    std::fprintf(stderr, "vrgraph: error: %s\n", printable(e.what()).c_str());
+    return int(ExitCode::runtime_failure);
+  } catch (const std::bad_alloc&) {  // where no with_memory_context (core/out_of_memory.hpp) said what it was for
+    std::fprintf(stderr, "vrgraph: error: out of memory\n");
     return int(ExitCode::runtime_failure);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "vrgraph: internal error: %s\n", e.what());
+    std::fprintf(stderr, "vrgraph: internal error: %s\n", printable(e.what()).c_str());
     return int(ExitCode::runtime_failure);
   }
   return 0;
