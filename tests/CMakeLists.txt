@@ -3,6 +3,7 @@
 set(VRG_TEST_ENV "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;VRGRAPH_VALIDATION=1")
 
 add_executable(vrg_unit_tests
+  unit/bad_input_test.cpp
   unit/compiler_test.cpp
   unit/distortion_test.cpp
   unit/dof_optics_test.cpp
@@ -13,6 +14,7 @@ add_executable(vrg_unit_tests
   unit/io_test.cpp
   unit/loader_test.cpp
   unit/optics_test.cpp
+  unit/output_batch_test.cpp
   unit/profile_test.cpp
   unit/robustness_test.cpp
   unit/scene_test.cpp
@@ -38,10 +40,15 @@ add_executable(vrg_gpu_tests
 target_link_libraries(vrg_gpu_tests PRIVATE vrg_executor vrg_passes vrg_optics Catch2::Catch2WithMain)
 catch_discover_tests(vrg_gpu_tests TEST_PREFIX "gpu: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
 
-add_executable(vrg_cli_tests cli/cli_test.cpp)
+# Ends itself with a signal in the middle of writing an output (the signal cleanup test in cli/).
+add_executable(vrg_signal_probe support/signal_probe.cpp)
+target_link_libraries(vrg_signal_probe PRIVATE vrg_io)
+
+add_executable(vrg_cli_tests cli/cli_test.cpp cli/bad_input_test.cpp cli/run_tool.cpp)
 target_link_libraries(vrg_cli_tests PRIVATE vrg_io Catch2::Catch2WithMain)
 target_compile_definitions(vrg_cli_tests PRIVATE VRGRAPH_EXE="$<TARGET_FILE:vrgraph>"
                                                  FOVEABENCH_EXE="$<TARGET_FILE:foveabench>"
+                                                 SIGNAL_PROBE_EXE="$<TARGET_FILE:vrg_signal_probe>"
                                                  VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(vrg_cli_tests vrgraph foveabench)
+add_dependencies(vrg_cli_tests vrgraph foveabench vrg_signal_probe)
 catch_discover_tests(vrg_cli_tests TEST_PREFIX "cli: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")

@@ -69,6 +69,12 @@ void resolve_slots(Build& b, const PassDesc& d, const PassSchema& schema, Resolv
     }
 }
 
+const NamedRef* first_output(const GraphDesc& g, const std::string& name) {
+  for (const NamedRef& o : g.outputs)
+    if (o.name == name) return &o;
+  return nullptr;
+}
+
 std::vector<std::string> known_resources(const Build& b) {
   std::vector<std::string> out;
   for (const auto& [name, _] : b.inputs) out.push_back(name);
@@ -126,8 +132,11 @@ void resolve_passes(Build& b) {
     if (b.unresolved_outputs.count(o.name)) continue;
     if (!b.inputs.count(o.name) && !b.producer_of.count(o.name))
       b.diag.error(o.loc, "output '" + o.name + "' is not written by any pass" + did_you_mean(o.name, known_resources(b)));
-    else if (!b.outputs.insert(o.name).second)
-      b.diag.error(o.loc, "output '" + o.name + "' is listed twice");
+    else if (const NamedRef* first = first_output(b.graph, o.name); first != &o)
+      b.diag.error(o.loc, "output '" + o.name + "' is listed twice (first at line " + std::to_string(first->loc.line) +
+                              ", column " + std::to_string(first->loc.col) + ")");
+    else
+      b.outputs.insert(o.name);
   }
   for (const ResourceDesc& r : b.graph.resources)
     if (b.unresolved_outputs.count(r.name)) continue;

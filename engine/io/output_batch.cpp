@@ -83,6 +83,7 @@ void OutputBatch::commit() {
         if (!replaced[i].kept.empty()) ::rename(replaced[i].kept.c_str(), target.c_str());
         else if (!replaced[i].existed) ::unlink(target.c_str());
       }
+      files_.clear();  // the temporaries not yet renamed
       throw RuntimeFailure(std::string(e.what()) + (replaced.empty() ? "; no output was written"
                                                                       : "; the outputs written before it were undone"));
     }

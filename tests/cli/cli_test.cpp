@@ -1,9 +1,6 @@
 // vrgraph end to end: exit statuses, messages, outputs on disk (DESIGN.md, command-line contract).
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,43 +10,11 @@
 
 #include "../support/reference.hpp"
 #include "io/exr.hpp"
+#include "run_tool.hpp"
 
 namespace fs = std::filesystem;
 using namespace vrg;
-
-namespace {
-
-struct Result {
-  int status;
-  std::string out;  // stdout and stderr together
-};
-
-Result run_tool(const std::string& exe, const std::string& args) {
-  const std::string cmd = exe + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p);
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
-
-Result vrgraph(const std::string& args) { return run_tool(VRGRAPH_EXE, args); }
-Result foveabench(const std::string& args) { return run_tool(FOVEABENCH_EXE, args); }
-
-std::string src(const std::string& rel) { return std::string(VRGRAPH_SOURCE_DIR) + "/" + rel; }
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("vrgraph_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
-
-}  // namespace
+using namespace vrg::test;
 
 TEST_CASE("run blurs an input EXR end to end matching the CPU reference") {
   const fs::path dir = temp_dir("run");

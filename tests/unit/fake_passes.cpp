@@ -61,6 +61,19 @@ const PassRegistry& fake_registry() {
     PassType probe = make("probe", {{"src", Use::storage_read, kColor, "input"}}, {}, nullptr);
     probe.schema.side_effect = true;
     reg.add(probe);
+    // Two pass types that name two of their own images alike, which the compiler must refuse.
+    PassType clash = make("clash", {}, {{"tmp", Use::storage_write, kColor, "required output"}},
+                          [](const ShapeQuery&, const std::string&) { return OutputShape{Format::rgba16f, true, {8, 8}, true}; });
+    clash.schema.scratch = [](const ShapeQuery&) {
+      return std::vector<ScratchSpec>{{"tmp", {Format::rgba32f, {8, 8}}}};
+    };
+    reg.add(clash);
+    PassType twice = make("twice", {}, {{"dst", Use::storage_write, kColor, "output"}},
+                          [](const ShapeQuery&, const std::string&) { return OutputShape{Format::rgba16f, true, {8, 8}, true}; });
+    twice.schema.scratch = [](const ShapeQuery&) {
+      return std::vector<ScratchSpec>{{"state", {Format::rgba32f, {8, 8}}}, {"state", {Format::rgba32f, {8, 8}}, true}};
+    };
+    reg.add(twice);
     return reg;
   }();
   return r;

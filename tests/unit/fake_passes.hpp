@@ -15,6 +15,8 @@ namespace vrg::test {
 // sampler: in src (sampled read, any color or d32), out dst like src.
 // mix: in a, b (b same size as a), out dst like a.
 // probe: in src, no outputs, side effect (never culled).
+// clash: a required output slot 'tmp' and a scratch image 'tmp' (both PASS.tmp). twice: a scratch image and a
+// history both named 'state'.
 const graph::PassRegistry& fake_registry();
 
 // Compiles YAML text with the fake registry; the diagnostics are returned through `diag`.

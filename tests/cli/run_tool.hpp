@@ -1,0 +1,27 @@
+// What the CLI tests share: running a tool as a user would, with its exit status and its output.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace vrg::test {
+
+struct Result {
+  int status;       // the exit status (the shell gives 128 + N for a tool ended by signal N)
+  std::string out;  // stdout and stderr together
+};
+
+// Runs `exe args` through the shell (so args may hold redirections and quoting).
+Result run_tool(const std::string& exe, const std::string& args);
+Result vrgraph(const std::string& args);
+Result foveabench(const std::string& args);
+
+std::string src(const std::string& rel);  // a path in the source tree
+
+// A fresh, empty folder under the system's temporary folder, unique to this process.
+std::filesystem::path temp_dir(const std::string& name);
+
+void write_text(const std::filesystem::path& p, const std::string& text);
+std::string read_text(const std::filesystem::path& p);
+
+}  // namespace vrg::test
