@@ -44,11 +44,14 @@ catch_discover_tests(vrg_gpu_tests TEST_PREFIX "gpu: " PROPERTIES ENVIRONMENT "$
 add_executable(vrg_signal_probe support/signal_probe.cpp)
 target_link_libraries(vrg_signal_probe PRIVATE vrg_io)
 
-add_executable(vrg_cli_tests cli/cli_test.cpp cli/bad_input_test.cpp cli/run_tool.cpp)
+add_executable(vrg_cli_tests cli/cli_test.cpp cli/bad_input_test.cpp cli/install_test.cpp cli/readme_test.cpp
+                             cli/run_tool.cpp)
 target_link_libraries(vrg_cli_tests PRIVATE vrg_io Catch2::Catch2WithMain)
 target_compile_definitions(vrg_cli_tests PRIVATE VRGRAPH_EXE="$<TARGET_FILE:vrgraph>"
                                                  FOVEABENCH_EXE="$<TARGET_FILE:foveabench>"
                                                  SIGNAL_PROBE_EXE="$<TARGET_FILE:vrg_signal_probe>"
+                                                 CMAKE_COMMAND="${CMAKE_COMMAND}"
+                                                 VRGRAPH_BUILD_DIR="${PROJECT_BINARY_DIR}"
                                                  VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(vrg_cli_tests vrgraph foveabench vrg_signal_probe)
 catch_discover_tests(vrg_cli_tests TEST_PREFIX "cli: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
