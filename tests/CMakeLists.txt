@@ -10,13 +10,14 @@ add_executable(vrg_unit_tests
   unit/error_messages_test.cpp
   unit/fake_passes.cpp
   unit/foveation_test.cpp
+  unit/fuzz_exr_test.cpp
+  unit/fuzz_graph_test.cpp
   unit/frustum_cull_test.cpp
   unit/io_test.cpp
   unit/loader_test.cpp
   unit/optics_test.cpp
   unit/output_batch_test.cpp
   unit/profile_test.cpp
-  unit/robustness_test.cpp
   unit/scene_test.cpp
   unit/support_test.cpp
 )
@@ -55,3 +56,14 @@ target_compile_definitions(vrg_cli_tests PRIVATE VRGRAPH_EXE="$<TARGET_FILE:vrgr
                                                  VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(vrg_cli_tests vrgraph foveabench vrg_signal_probe)
 catch_discover_tests(vrg_cli_tests TEST_PREFIX "cli: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
+
+# The asan preset preloads this into every test (sanitizers/keep_loaded.cpp says why); it must not itself depend on
+# the sanitizer runtimes, since the shells and tools the tests start get it too.
+option(VRGRAPH_ASAN "Build for the asan preset (AddressSanitizer and UndefinedBehaviorSanitizer)" OFF)
+if(VRGRAPH_ASAN)
+  add_library(vrg_keep_loaded SHARED sanitizers/keep_loaded.cpp)
+  target_compile_options(vrg_keep_loaded PRIVATE -fno-sanitize=all)
+  target_link_options(vrg_keep_loaded PRIVATE -fno-sanitize=all)
+  set_target_properties(vrg_keep_loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_dependencies(vrg_unit_tests vrg_keep_loaded)
+endif()

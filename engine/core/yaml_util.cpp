@@ -1,9 +1,11 @@
 #include "core/yaml_util.hpp"
 
-#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <set>
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "core/read_file.hpp"
 #include "core/spelling.hpp"
@@ -16,19 +18,65 @@ SourceLoc loc_of(const YAML::Node& node, const std::string& file) {
   return {file, m.line + 1, m.column + 1};
 }
 
+namespace {
+
+// Where each document of a stream starts: the mark of its first event.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& m) override { open(m); }
+  void OnDocumentEnd() override { in_document_ = false; }
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { open(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { open(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { open(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    open(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    open(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void open(const YAML::Mark& m) {
+    if (!in_document_) starts.push_back(m);
+    in_document_ = true;
+  }
+  bool in_document_ = false;
+};
+
+}  // namespace
+
+// YAML::Load reads the first document and silently drops the rest, which the user meant to be read; YAML::LoadAll
+// would report it, but yaml-cpp 0.7 loops there forever, allocating, on a stray ',' (jbeder/yaml-cpp#1040, fixed
+// upstream by #1319). So: at most two documents' events, and a second one that starts where the first did is
+// text the parser cannot read at all.
+RestOfStream rest_of_stream(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts d;
+  if (!parser.HandleNextDocument(d) || !parser.HandleNextDocument(d) || d.starts.size() < 2) return {};
+  if (d.starts[1].pos <= d.starts[0].pos) return {RestOfStream::Kind::unreadable, d.starts[0], d.starts[0]};
+  return {RestOfStream::Kind::document, d.starts[1], d.starts[0]};
+}
+
 YAML::Node parse_yaml(const std::string& text, const std::string& file, Diagnostics& diag) {
   try {
-    // LoadAll, not Load: Load silently drops everything after a second '---', which the user meant to be read.
-    std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.empty()) return YAML::Node(YAML::NodeType::Null);
-    if (docs.size() > 1) {
-      const SourceLoc first = loc_of(docs[0], file), second = loc_of(docs[1], file);
-      diag.error(second.line > 0 ? second : SourceLoc{file, 0, 0},
-                 "a second YAML document (after '---'); the file must hold one, the one starting at line " +
-                     std::to_string(std::max(first.line, 1)));
+    YAML::Node root = YAML::Load(text);
+    const RestOfStream rest = rest_of_stream(text);
+    const SourceLoc at{file, rest.mark.line + 1, rest.mark.column + 1};
+    if (rest.kind == RestOfStream::Kind::document) {
+      diag.error(at, "a second YAML document (after '---'); the file must hold one, the one starting at line " +
+                         std::to_string(rest.first.line + 1));
       return YAML::Node(YAML::NodeType::Undefined);
     }
-    return docs[0];
+    if (rest.kind == RestOfStream::Kind::unreadable) {
+      const size_t pos = size_t(rest.mark.pos);
+      diag.error(at, "YAML syntax: unexpected '" + (pos < text.size() ? text.substr(pos, 1) : std::string()) + "'");
+      return YAML::Node(YAML::NodeType::Undefined);
+    }
+    return root;
   } catch (const YAML::ParserException& e) {
     diag.error({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
   } catch (const YAML::Exception& e) {
@@ -124,12 +172,11 @@ std::optional<long long> as_integer(const YAML::Node& n, const std::string& file
 
 YAML::Node parse_yaml_value(const std::string& text, const SourceLoc& loc, Diagnostics& diag) {
   try {
-    std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1) {
+    YAML::Node n = YAML::Load(text);
+    if (rest_of_stream(text).kind == RestOfStream::Kind::document) {
       diag.error(loc, "the value holds a second YAML document (after '---'); give one value");
       return YAML::Node(text);
     }
-    YAML::Node n = docs.empty() ? YAML::Node(YAML::NodeType::Null) : docs[0];
     if (n.IsNull() && !text.empty() && text != "~" && text != "null") return YAML::Node(text);
     return n;
   } catch (const YAML::Exception&) {

@@ -17,6 +17,14 @@ SourceLoc loc_of(const YAML::Node& node, const std::string& file);
 // and column and returns an undefined node.
 YAML::Node parse_yaml(const std::string& text, const std::string& file, Diagnostics& diag);
 
+// What follows the first YAML document of a text: nothing, a second document, or text that starts no document at all
+// (a stray ','); `mark` is where that starts, `first` where the first document does.
+struct RestOfStream {
+  enum class Kind { nothing, document, unreadable } kind = Kind::nothing;
+  YAML::Mark mark, first;
+};
+RestOfStream rest_of_stream(const std::string& text);
+
 // Reads a whole regular file of at most kMaxTextFileBytes (core/read_file.hpp); a missing, unreadable, oversized or
 // not regular file (a folder, FIFO or device) is reported against the path.
 std::optional<std::string> read_text_file(const std::string& path, Diagnostics& diag);

@@ -52,7 +52,7 @@ const std::string kDemo = [] {
 TEST_CASE("a device a FIFO and a folder are refused as a graph with exit 2, without reading them") {
   const fs::path dir = temp_dir("special");
   REQUIRE(::mkfifo((dir / "fifo.yaml").c_str(), 0600) == 0);
-  for (const std::string path : {std::string("/dev/zero"), (dir / "fifo.yaml").string()}) {
+  for (const std::string& path : {std::string("/dev/zero"), (dir / "fifo.yaml").string()}) {
     const Result r = vrgraph("check " + path);  // a plain read would never end
     INFO(r.out);
     CHECK(r.status == 2);

@@ -19,8 +19,8 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <cctype>
 #include <filesystem>
-#include <regex>
 #include <sstream>
 
 #include "run_tool.hpp"
@@ -54,8 +54,7 @@ void read_marks(Step& s) {
   if (hash == std::string::npos) return;
   const std::string marks = s.code.substr(hash);
   s.tail = marks.find("(the end)") != std::string::npos;
-  std::smatch m;
-  if (std::regex_search(marks, m, std::regex(R"(\(exit status (\d+)\))"))) s.exit_status = std::stoi(m[1]);
+  if (const size_t e = marks.find("(exit status "); e != std::string::npos) s.exit_status = std::atoi(marks.c_str() + e + 13);
 }
 
 std::vector<Step> readme_steps(const std::string& text) {
@@ -97,45 +96,56 @@ std::string squeezed(const std::string& s) {
   return out;
 }
 
-// A shown line as a pattern: "..." is any text, and in a timing table a decimal number is any decimal number.
-std::regex line_pattern(const std::string& shown, bool timings) {
-  static const std::regex special(R"([.^$|()\[\]{}*+?\\])");
-  static const std::regex decimal(R"(\d+\\\.\d+)");
-  std::string p;
-  const std::string s = squeezed(shown);
-  for (size_t i = 0; i < s.size();) {
-    if (s.compare(i, 3, "...") == 0) {
-      p += ".*";
-      i += 3;
-    } else {
-      p += std::regex_replace(std::string(1, s[i]), special, "\\$&");
-      ++i;
-    }
+// The length of a decimal number ("-12.5") starting at s[i], or 0.
+size_t decimal_at(const std::string& s, size_t i) {
+  size_t k = i + (i < s.size() && s[i] == '-');
+  const size_t digits = k;
+  while (k < s.size() && std::isdigit(static_cast<unsigned char>(s[k]))) ++k;
+  if (k == digits || k + 1 >= s.size() || s[k] != '.' || !std::isdigit(static_cast<unsigned char>(s[k + 1]))) return 0;
+  for (++k; k < s.size() && std::isdigit(static_cast<unsigned char>(s[k]));) ++k;
+  return k - i;
+}
+
+// Whether out[j..] matches shown[i..]: "..." is any text, and in a timing table a decimal number is any decimal number.
+bool line_matches(const std::string& shown, size_t i, const std::string& out, size_t j, bool timings) {
+  if (i == shown.size()) return j == out.size();
+  if (shown.compare(i, 3, "...") == 0) {
+    for (size_t k = j; k <= out.size(); ++k)
+      if (line_matches(shown, i + 3, out, k, timings)) return true;
+    return false;
   }
-  if (timings) p = std::regex_replace(p, decimal, R"(-?\d+\.\d+)");
-  return std::regex(p);
+  if (const size_t a = timings ? decimal_at(shown, i) : 0) {
+    const size_t b = decimal_at(out, j);
+    return b > 0 && line_matches(shown, i + a, out, j + b, timings);
+  }
+  return j < out.size() && shown[i] == out[j] && line_matches(shown, i + 1, out, j + 1, timings);
+}
+
+bool names_a_time(const std::string& line) {
+  std::stringstream ss(line);
+  for (std::string word; ss >> word;)
+    if (word == "ms" || word == "median") return true;
+  return false;
 }
 
 // Whole-output match of the shown lines, a "..." line standing for any number of lines.
 bool matches(const std::vector<std::string>& shown, const std::vector<std::string>& out) {
-  struct Line {
-    bool any_lines;
-    std::regex pattern;
-  };
-  std::vector<Line> pattern;
-  bool timings = false;
+  std::vector<std::string> s, o;
+  std::vector<bool> timings;
+  bool in_table = false;
   for (const std::string& l : shown) {
-    const std::string s = squeezed(l);
-    timings = timings || std::regex_search(s, std::regex(R"((^| )(ms|median)( |$))"));
-    pattern.push_back({s == "..." || s == " ...", line_pattern(s, timings)});
+    s.push_back(squeezed(l));
+    in_table = in_table || names_a_time(l);
+    timings.push_back(in_table);
   }
-  // match[i][j]: pattern[i..] matches out[j..]
-  std::vector<std::vector<char>> m(pattern.size() + 1, std::vector<char>(out.size() + 1, 0));
-  m[pattern.size()][out.size()] = 1;
-  for (size_t i = pattern.size(); i-- > 0;)
-    for (size_t j = out.size() + 1; j-- > 0;) {
-      if (pattern[i].any_lines) m[i][j] = m[i + 1][j] || (j < out.size() && m[i][j + 1]);
-      else m[i][j] = j < out.size() && std::regex_match(squeezed(out[j]), pattern[i].pattern) && m[i + 1][j + 1];
+  for (const std::string& l : out) o.push_back(squeezed(l));
+  // m[i][j]: s[i..] matches o[j..]
+  std::vector<std::vector<char>> m(s.size() + 1, std::vector<char>(o.size() + 1, 0));
+  m[s.size()][o.size()] = 1;
+  for (size_t i = s.size(); i-- > 0;)
+    for (size_t j = o.size() + 1; j-- > 0;) {
+      if (s[i] == "...") m[i][j] = m[i + 1][j] || (j < o.size() && m[i][j + 1]);
+      else m[i][j] = j < o.size() && m[i + 1][j + 1] && line_matches(s[i], 0, o[j], 0, timings[i]);
     }
   return m[0][0];
 }

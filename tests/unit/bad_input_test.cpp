@@ -155,8 +155,12 @@ TEST_CASE("only regular files are read and only up to the size limit") {
 TEST_CASE("a second YAML document is an error, in a graph file and in a --set value") {
   Diagnostics d;
   graph::parse_graph("vrgraph: 1\npasses: []\noutputs: []\n---\nvrgraph: 1\n", "g.yaml", d);
-  CHECK(d.format() == "g.yaml:5:1: error: a second YAML document (after '---'); the file must hold one, the one "
+  CHECK(d.format() == "g.yaml:4:1: error: a second YAML document (after '---'); the file must hold one, the one "
                       "starting at line 1\n");
+  // Text that starts no document at all: yaml-cpp's LoadAll would loop forever on it (jbeder/yaml-cpp#1040).
+  Diagnostics stray;
+  graph::parse_graph(", x", "g.yaml", stray);
+  CHECK(stray.format() == "g.yaml:1:1: error: YAML syntax: unexpected ','\n");
   const std::string demo = "vrgraph: 1\npasses:\n  - {name: p, type: pattern, out: {dst: a}, params: {size: [8, 8]}}\n"
                            "  - {name: b, type: gaussian, in: {src: a}, out: {dst: o}}\noutputs: [o]\n";
   CHECK(compile_errors(demo, {"b.sigma=1\n---\n2"}) ==
