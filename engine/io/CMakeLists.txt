@@ -2,6 +2,7 @@
 add_library(vrg_io STATIC
   atomic_file.cpp
   exr.cpp
+  exr_header.cpp
   image.cpp
   image_error.cpp
   output_batch.cpp

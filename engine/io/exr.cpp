@@ -22,6 +22,7 @@
 #include "core/diagnostics.hpp"
 #include "core/printable.hpp"  // names and library messages can carry bytes from a corrupt file
 #include "io/atomic_file.hpp"
+#include "io/exr_header.hpp"
 
 namespace vrg::io {
 
@@ -61,6 +62,7 @@ void check_input_file(const std::string& path) {
   if (!Imf::isOpenExrFile(path.c_str(), tiled, deep, multipart))
     input_error(path, ": not a readable OpenEXR file (truncated header, or unsupported version or flags)");
   if (deep) input_error(path, ": deep OpenEXR images are not supported");
+  if (const std::string problem = exr_header_problem(path); !problem.empty()) input_error(path, printable(problem));
 }
 
 // Runs f, turning whatever OpenEXR throws into the error kinds of the contract.

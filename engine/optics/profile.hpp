@@ -16,10 +16,14 @@ namespace vrg::optics {
 
 enum class DisplayKind { desktop, headset };
 
+// The distort pass evaluates four terms on the GPU: a fifth polynomial coefficient would be used by the CPU model
+// and silently dropped by the shader, so a profile may give no more.
+inline constexpr size_t kMaxDistortionCoefficients = 4;
+
 // Lens distortion as written in a headset profile (REFERENCE.md section 5); evaluated by a later module.
 struct DistortionSpec {
   std::string model = "none";             // polynomial | panotools | none
-  std::vector<double> coefficients;       // polynomial: k1, k2, ...; panotools: a, b, c, d
+  std::vector<double> coefficients;       // polynomial: k1 .. k4 at most; panotools: a, b, c, d
   std::array<double, 3> aberration{1, 1, 1};  // per-channel radius scale s_R, s_G, s_B
 };
 

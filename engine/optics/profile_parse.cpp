@@ -192,7 +192,14 @@ void read_distortion(const YAML::Node& n, const std::string& file, const Overrid
   const size_t count = *model == "panotools" ? 4 : 0;
   if (f.has("coefficients")) {
     auto any = [](double, const SourceLoc&) { return true; };
-    if (auto c = f.numbers("coefficients", count, any)) out.coefficients = *c;
+    if (auto c = f.numbers("coefficients", count, any)) {
+      if (c->size() > kMaxDistortionCoefficients)
+        f.error(f.loc("coefficients"), "distortion coefficients: the polynomial model takes at most " +
+                                           std::to_string(kMaxDistortionCoefficients) + " (k1..k4), got " +
+                                           std::to_string(c->size()));
+      else
+        out.coefficients = *c;
+    }
   } else if (*model != "none") {
     f.missing("coefficients", *model == "panotools" ? "[a, b, c, d]" : "[k1, k2, ...]");
   }

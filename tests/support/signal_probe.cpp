@@ -1,4 +1,4 @@
-// A test helper: writes an output the way the tools do and is ended by a signal in the middle, so the CLI tests can
+// A test program: writes an output the way the tools do and is ended by a signal in the middle, so the CLI tests can
 // check that no temporary is left behind and the old file is untouched (io/signal_cleanup.hpp).
 //   vrg_signal_probe atomic SIGNAL FILE   signal while write_file_atomically writes FILE (1 MiB written so far)
 //   vrg_signal_probe batch SIGNAL FILE    signal after an OutputBatch has written FILE and FILE.2, before commit

@@ -21,6 +21,7 @@
 #include "graph/names.hpp"
 #include "graph/overrides.hpp"
 #include "graph/report.hpp"
+#include "io/exr.hpp"
 #include "io/image.hpp"
 #include "optics/gaussian.hpp"
 #include "passes/builtin.hpp"
@@ -150,6 +151,24 @@ TEST_CASE("only regular files are read and only up to the size limit") {
   const std::string text = compile_errors("vrgraph: 1\ndisplay: /dev/zero\npasses:\n"
                                           "  - {name: p, type: pattern, out: {dst: a}}\noutputs: [a]\n");
   CHECK(text == "/dev/zero: error: cannot read file: it is not a regular file (a FIFO, socket or device)\n");
+}
+
+TEST_CASE("an EXR header attribute that claims more bytes than the file holds is refused before it is allocated") {
+  const fs::path dir = temp_dir("exr_header");
+  const std::string path = (dir / "a.exr").string();
+  io::write_exr(path, io::ImageF::filled(4, 4, 4, 0.5f));
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t size_at = bytes.find(std::string("channels\0chlist\0", 16)) + 16;  // the int32 after the type
+  REQUIRE(size_at > 16);
+  for (const int32_t claimed : {int32_t(0x7ffffff0), int32_t(-2147483647 - 1)}) {
+    std::string bad = bytes;
+    for (int k = 0; k < 4; ++k) bad[size_at + size_t(k)] = char((uint32_t(claimed) >> (8 * k)) & 0xff);  // little-endian
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bad;
+    CHECK_THROWS_WITH(io::read_exr_rgba(path), "input '" + path + "': corrupt or truncated OpenEXR file (header attribute "
+                                                   "'channels' claims " + std::to_string(claimed) +
+                                                   " bytes, beyond the end of the file)");
+  }
 }
 
 TEST_CASE("a second YAML document is an error, in a graph file and in a --set value") {

@@ -165,6 +165,8 @@ TEST_CASE("each profile error is reported at its line and column naming the fiel
        "p.yaml:7:21: error: unknown distortion model 'polinomial' (did you mean 'polynomial'?)"},
       {h + "distortion: {model: panotools, coefficients: [1, 0]}\n",
        "p.yaml:7:46: error: distortion.coefficients must be a list of 4 numbers, got 2 entries"},
+      {h + "distortion: {model: polynomial, coefficients: [0.1, 0.1, 0.1, 0.1, 0.1]}\n",  // the shader has four terms
+       "p.yaml:7:47: error: distortion coefficients: the polynomial model takes at most 4 (k1..k4), got 5"},
       {h + "distortion: {model: polynomial}\n",
        "p.yaml:7:13: error: missing field 'distortion.coefficients': [k1, k2, ...]"},
       {h + "distortion: {model: polynomial, coefficients: [0.4], aberation: [1, 1, 1]}\n",

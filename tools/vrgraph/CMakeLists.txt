@@ -7,6 +7,7 @@ add_executable(vrgraph
   cmd_passes.cpp
   cmd_optics.cpp
   cmd_tradeoff.cpp
+  out_dir.cpp
 )
 target_link_libraries(vrgraph PRIVATE vrg_executor vrg_passes vrg_io CLI11::CLI11)
 install(TARGETS vrgraph)

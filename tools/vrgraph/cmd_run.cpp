@@ -15,6 +15,7 @@
 #include "io/exr.hpp"
 #include "io/output_batch.hpp"
 #include "io/png.hpp"
+#include "out_dir.hpp"
 
 namespace vrg::tool {
 namespace {
@@ -63,25 +64,6 @@ std::map<std::string, std::string> output_paths(const RunArgs& args, const graph
   return paths;
 }
 
-// --out-dir is created only once there is something to put in it, and removed again when nothing could be.
-struct OutDir {
-  std::string path;
-  bool created = false;
-  explicit OutDir(const RunArgs& args) {
-    if (!args.outputs.empty() || std::filesystem::exists(args.out_dir)) return;
-    std::error_code ec;
-    std::filesystem::create_directories(args.out_dir, ec);
-    if (ec) throw RuntimeFailure("cannot create output folder '" + args.out_dir + "': " + ec.message());
-    path = args.out_dir;
-    created = true;
-  }
-  void keep() { created = false; }
-  ~OutDir() {
-    std::error_code ec;
-    if (created) std::filesystem::remove(path, ec);  // only removes it while it is empty
-  }
-};
-
 void check_inputs_bound(const GraphSession& s) {
   Diagnostics diag;
   for (const graph::PlannedResource& r : s.plan.resources)
@@ -124,7 +106,7 @@ int cmd_run(const RunArgs& args) {
       std::fprintf(stderr, "frame %d/%d\n", f + 1, args.frames);
   }
   // Every output is encoded and written to its temporary first; only then are they all renamed into place.
-  OutDir out_dir(args);
+  OutDir out_dir(args.out_dir, args.outputs.empty());
   io::OutputBatch batch;
   std::vector<std::string> written;
   for (const auto& [name, path] : paths) {
