@@ -8,12 +8,13 @@
 
 namespace vrg {
 
-// Graphs, profiles and other YAML or CSV inputs are small; anything larger is a mistake.
-inline constexpr size_t kMaxTextFileBytes = size_t(4) << 20;
+// Graphs, profiles and other YAML or CSV inputs are small (the largest shipped is 1.4 KiB); anything larger is a
+// mistake, and parsed by yaml-cpp it would take some 80 times its size in memory.
+inline constexpr size_t kMaxTextFileBytes = size_t(1) << 20;
 
 // The file's bytes, or nothing with `why` set to the reason: the OS's ("No such file or directory"),
 // "it is a folder, not a file", "it is not a regular file (a FIFO, socket or device)" or "it is larger than the
-// 4.0 MiB limit (5.2 MiB)".
+// 1.0 MiB limit (5.2 MiB)".
 std::optional<std::string> read_regular_file(const std::string& path, size_t max_bytes, std::string& why);
 
 }  // namespace vrg

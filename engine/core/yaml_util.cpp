@@ -9,6 +9,7 @@
 
 #include "core/read_file.hpp"
 #include "core/spelling.hpp"
+#include "core/text.hpp"
 
 namespace vrg {
 
@@ -81,6 +82,8 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file, Diagnost
     diag.error({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
   } catch (const YAML::Exception& e) {
     diag.error({file, 0, 0}, std::string("YAML: ") + e.what());
+  } catch (const std::bad_alloc&) {  // a node tree takes some 30 times the text's size
+    throw RuntimeFailure("out of memory reading " + file + " (" + human_bytes(text.size()) + " of YAML)");
   }
   return YAML::Node(YAML::NodeType::Undefined);
 }

@@ -134,6 +134,9 @@ TEST_CASE("ambiguous bindings are exit-2 errors naming both places") {
     CHECK(r.out.find(c.message) != std::string::npos);
   }
   CHECK(listing(dir).empty());
+  const Result o = vrgraph("optics rift_cv1 --set ipd_mm=60 --set display.ipd_mm=70");
+  CHECK(o.status == 2);
+  CHECK(o.out.find("'ipd_mm' is set twice: by --set ipd_mm=60 and by --set display.ipd_mm=70") != std::string::npos);
   const Result f = foveabench("--no-measure --m 0.02 --csv " + d + "t.out --json " + d + "t.out");
   CHECK(f.status == 2);
   CHECK(f.out.find("'" + d + "t.out' is also written by --csv " + d + "t.out") != std::string::npos);
@@ -186,6 +189,19 @@ TEST_CASE("foveabench bounds the m values it is asked for and prints what it can
 }
 
 #ifndef __SANITIZE_ADDRESS__  // AddressSanitizer cannot run under an address-space limit
+TEST_CASE("out of memory while reading a graph names the file") {
+  const fs::path dir = temp_dir("oom_yaml");
+  std::string yaml = "vrgraph: 1\npasses:\n";
+  while (yaml.size() < 1000000) yaml += "  - {name: p" + std::to_string(yaml.size()) + ", type: pattern, out: {dst: a}}\n";
+  write_text(dir / "big.yaml", yaml + "outputs: []\n");
+  const Result r = run_tool("ulimit -v 60000; " VRGRAPH_EXE, "check " + (dir / "big.yaml").string());
+  INFO(r.out);
+  CHECK(r.status == 1);
+  CHECK(r.out.find("vrgraph: error: out of memory reading " + (dir / "big.yaml").string() + " (976.") !=
+        std::string::npos);  // " (976.6 KiB of YAML)": the size is said in human units
+  CHECK(r.out.find(" KiB of YAML)") != std::string::npos);
+}
+
 TEST_CASE("out of device memory names the image it could not allocate") {
   const fs::path dir = temp_dir("oom");
   write_text(dir / "g.yaml", "vrgraph: 1\nresources: {a: {format: rgba32f}}\npasses:\n"

@@ -141,7 +141,7 @@ TEST_CASE("only regular files are read and only up to the size limit") {
   CHECK(why == "it is not a regular file (a FIFO, socket or device)");
   std::ofstream(dir / "big.yaml") << std::string(kMaxTextFileBytes + 1, '#');
   CHECK_FALSE(read_regular_file((dir / "big.yaml").string(), kMaxTextFileBytes, why));
-  CHECK(why == "it is larger than the 4.0 MiB limit (4.0 MiB)");
+  CHECK(why == "it is larger than the 1.0 MiB limit (1.0 MiB)");
   std::ofstream(dir / "ok.yaml") << "vrgraph: 1\n";
   CHECK(read_regular_file((dir / "ok.yaml").string(), kMaxTextFileBytes, why) == "vrgraph: 1\n");
   // Every reader goes through it: graphs and display profiles alike.
@@ -169,6 +169,12 @@ TEST_CASE("an EXR header attribute that claims more bytes than the file holds is
                                                    "'channels' claims " + std::to_string(claimed) +
                                                    " bytes, beyond the end of the file)");
   }
+  // Cut inside an attribute's type name, and an attribute name without its end.
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes.substr(0, size_at - 3);
+  CHECK_THROWS_WITH(io::read_exr_rgba(path), "input '" + path + "': corrupt or truncated OpenEXR file (a header is cut short)");
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes.substr(0, 8) + std::string(300, 'x') + bytes.substr(8);
+  CHECK_THROWS_WITH(io::read_exr_rgba(path), "input '" + path + "': corrupt or truncated OpenEXR file (a header attribute's "
+                                                 "name is longer than 255 characters)");
 }
 
 TEST_CASE("a second YAML document is an error, in a graph file and in a --set value") {

@@ -81,6 +81,17 @@ TEST_CASE("a rename that fails during commit undoes the renames before it") {
   CHECK(listing(dir) == std::vector<std::string>{"a.exr", "c.exr"});  // no temporary, no kept old file
 }
 
+TEST_CASE("a first rename that fails leaves every target as it was and says no output was written") {
+  const fs::path dir = temp_dir("first");
+  io::OutputBatch batch;
+  batch.add((dir / "a.exr").string(), "new a");
+  batch.add((dir / "b.exr").string(), "new b");
+  fs::create_directories(dir / "a.exr" / "inside");
+  CHECK_THROWS_WITH(batch.commit(), Catch::EndsWith("; no output was written"));
+  CHECK_FALSE(fs::exists(dir / "b.exr"));
+  CHECK(listing(dir) == std::vector<std::string>{"a.exr"});
+}
+
 TEST_CASE("outputs that name one file are an input error naming both options") {
   CHECK_NOTHROW(io::check_distinct_outputs({{"--csv", "a.csv"}, {"--json", "a.json"}, {"--plot", ""}}));
   try {
