@@ -4,6 +4,7 @@ set(VRG_TEST_ENV "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;V
 
 add_executable(vrg_unit_tests
   unit/barrier_alias_test.cpp
+  unit/bad_input_test.cpp
   unit/compiler_test.cpp
   unit/distortion_test.cpp
   unit/docs_test.cpp
@@ -13,13 +14,15 @@ add_executable(vrg_unit_tests
   unit/foveation_gaze_test.cpp
   unit/foveation_test.cpp
   unit/imports_test.cpp
+  unit/fuzz_exr_test.cpp
+  unit/fuzz_graph_test.cpp
   unit/frustum_cull_test.cpp
   unit/io_test.cpp
   unit/live_inputs_test.cpp
   unit/loader_test.cpp
   unit/optics_test.cpp
+  unit/output_batch_test.cpp
   unit/profile_test.cpp
-  unit/robustness_test.cpp
   unit/scene_test.cpp
   unit/support_test.cpp
 )
@@ -55,6 +58,7 @@ add_executable(vrg_gpu_tests
   gpu/foveate_test.cpp
   gpu/foveation_test.cpp
   gpu/live_test.cpp
+  gpu/param_range_test.cpp
   gpu/passes_test.cpp
   gpu/raster_test.cpp
   gpu/timewarp_test.cpp
@@ -63,11 +67,30 @@ target_link_libraries(vrg_gpu_tests PRIVATE vrg_executor vrg_passes vrg_optics C
 target_compile_definitions(vrg_gpu_tests PRIVATE VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(vrg_gpu_tests TEST_PREFIX "gpu: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
 
-add_executable(vrg_cli_tests cli/cli_support.cpp cli/cli_test.cpp cli/hmdview_test.cpp cli/live_test.cpp cli/track_test.cpp)
+# Ends itself with a signal in the middle of writing an output (the signal cleanup test in cli/).
+add_executable(vrg_signal_probe support/signal_probe.cpp)
+target_link_libraries(vrg_signal_probe PRIVATE vrg_io)
+
+add_executable(vrg_cli_tests cli/cli_test.cpp cli/bad_input_test.cpp cli/hmdview_test.cpp cli/install_test.cpp
+                             cli/live_test.cpp cli/readme_test.cpp cli/run_tool.cpp cli/track_test.cpp)
 target_link_libraries(vrg_cli_tests PRIVATE vrg_io Catch2::Catch2WithMain)
 target_compile_definitions(vrg_cli_tests PRIVATE VRGRAPH_EXE="$<TARGET_FILE:vrgraph>"
                                                  HMDVIEW_EXE="$<TARGET_FILE:hmdview>"
                                                  FOVEABENCH_EXE="$<TARGET_FILE:foveabench>"
+                                                 SIGNAL_PROBE_EXE="$<TARGET_FILE:vrg_signal_probe>"
+                                                 CMAKE_COMMAND="${CMAKE_COMMAND}"
+                                                 VRGRAPH_BUILD_DIR="${PROJECT_BINARY_DIR}"
                                                  VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(vrg_cli_tests vrgraph foveabench hmdview)
+add_dependencies(vrg_cli_tests vrgraph foveabench hmdview vrg_signal_probe)
 catch_discover_tests(vrg_cli_tests TEST_PREFIX "cli: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
+
+# The asan preset preloads this into every test (sanitizers/keep_loaded.cpp says why); it must not itself depend on
+# the sanitizer runtimes, since the shells and tools the tests start get it too.
+option(VRGRAPH_ASAN "Build for the asan preset (AddressSanitizer and UndefinedBehaviorSanitizer)" OFF)
+if(VRGRAPH_ASAN)
+  add_library(vrg_keep_loaded SHARED sanitizers/keep_loaded.cpp)
+  target_compile_options(vrg_keep_loaded PRIVATE -fno-sanitize=all)
+  target_link_options(vrg_keep_loaded PRIVATE -fno-sanitize=all)
+  set_target_properties(vrg_keep_loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_dependencies(vrg_unit_tests vrg_keep_loaded)
+endif()

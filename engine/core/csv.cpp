@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/printable.hpp"
 #include "core/text.hpp"
 
 namespace vrg {
@@ -68,7 +69,7 @@ std::vector<CsvRow> parse_csv_numbers(const std::string& text, const std::string
       bool known = false;
       for (const auto& l : layouts) known |= l == names;
       if (!known) {
-        diag.error({file, line_no, 1}, "header '" + layout_text(names) + "' is not " + layouts_text(layouts));
+        diag.error({file, line_no, 1}, "header '" + printable(layout_text(names)) + "' is not " + layouts_text(layouts));
         return {};
       }
       columns = names.size();
@@ -94,7 +95,7 @@ std::vector<CsvRow> parse_csv_numbers(const std::string& text, const std::string
       const char* end = f.text.data() + f.text.size();
       auto [p, ec] = std::from_chars(f.text.data(), end, v);
       if (f.text.empty() || ec != std::errc() || p != end || !std::isfinite(v)) {
-        diag.error({file, line_no, f.col}, "expected a finite number, got '" + f.text + "'");
+        diag.error({file, line_no, f.col}, "expected a finite number, got '" + printable(f.text) + "'");
         ok = false;
         continue;
       }

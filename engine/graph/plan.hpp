@@ -164,6 +164,9 @@ struct CompileOptions {
   Extent assumed_input_size{1920, 1080};      // for inputs whose size is not known yet (check without --input)
   std::map<std::string, ImportDesc> imports;   // graph outputs written into the caller's images
   bool readback_every_frame = false;           // outputs copied out at the end of every frame
+  // The profile or scene the graph names failed to load (graph_context reported why): passes that need it do not
+  // repeat that they have none.
+  bool display_failed = false, scene_failed = false;
 };
 
 }  // namespace vrg::graph

@@ -75,10 +75,14 @@ std::string plan_text(const Plan& plan) {
   out += "\nculled:\n";
   if (plan.culled.empty()) out += "  (none)\n";
   for (const CulledPass& c : plan.culled) out += "  " + c.name + " (" + c.type + ", " + loc_string(c.loc) + "): " + c.reason + "\n";
-  size_t res_w = 18, format_w = 9;  // columns widen for long names, keeping a space after each
+  const auto size_text = [](const PlannedResource& r) {
+    return r.buffer ? std::to_string(r.bytes) + " B" : extent_string(r.size);
+  };
+  size_t res_w = 18, size_w = 11, format_w = 9;  // as above: long names, sizes and formats keep their columns apart
   for (const PlannedResource& r : plan.resources)
-    res_w = std::max(res_w, r.name.size() + 1), format_w = std::max(format_w, format_name(r.format).size() + 1);
-  out += "\nresources:\n  " + pad("name", res_w) + pad("kind", 11) + pad("format", format_w) + pad("size", 11) +
+    res_w = std::max(res_w, r.name.size() + 2), size_w = std::max(size_w, size_text(r).size() + 2),
+    format_w = std::max(format_w, format_name(r.format).size() + 1);
+  out += "\nresources:\n  " + pad("name", res_w) + pad("kind", 11) + pad("format", format_w) + pad("size", size_w) +
          pad("steps", 8) + pad("memory", 22) + "size from\n";
   for (const PlannedResource& r : plan.resources) {
     const std::string steps = r.first_step < 0 ? "unused" : std::to_string(r.first_step) + "-" + std::to_string(r.last_step);
@@ -86,9 +90,8 @@ std::string plan_text(const Plan& plan) {
                             : r.kind == ResourceKind::imported ? std::string("the caller's")
                                                                : "own (" + human_bytes(r.bytes) + ")";
     out += "  " + pad(r.name, res_w) + pad(std::string(resource_kind_name(r.kind)), 11) +
-           pad(r.buffer ? "buffer" : std::string(format_name(r.format)), format_w) +
-           pad(r.buffer ? std::to_string(r.bytes) + " B" : extent_string(r.size), 11) + pad(steps, 8) + pad(mem, 22) +
-           r.size_source + "\n";
+           pad(r.buffer ? "buffer" : std::string(format_name(r.format)), format_w) + pad(size_text(r), size_w) +
+           pad(steps, 8) + pad(mem, 22) + r.size_source + "\n";
   }
   out += "\nmemory blocks (transient images with disjoint lifetimes share one):\n";
   if (plan.blocks.empty()) out += "  (none)\n";

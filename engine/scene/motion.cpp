@@ -7,7 +7,7 @@
 
 #include "core/csv.hpp"
 #include "core/diagnostics.hpp"
-#include "core/yaml_util.hpp"
+#include "core/read_file.hpp"
 
 namespace vrg::scene {
 namespace {
@@ -42,10 +42,17 @@ void check_increasing(const std::vector<CsvRow>& rows, const std::string& file, 
                                               "): times must increase strictly");
 }
 
+// A path file is a recording of sorts, larger than a graph: an hour of poses at 60 Hz is some 15 MiB.
+constexpr size_t kMaxPathFileBytes = size_t(64) << 20;
+
 std::string text_of(const std::string& path) {
-  Diagnostics diag;
-  auto text = read_text_file(path, diag);
-  if (!text) throw InputError(diag);
+  std::string why;
+  auto text = read_regular_file(path, kMaxPathFileBytes, why);
+  if (!text) {
+    Diagnostics diag;
+    diag.error({path, 0, 0}, "cannot read file: " + why);
+    throw InputError(diag);
+  }
   return *text;
 }
 

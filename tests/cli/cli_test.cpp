@@ -9,12 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/reference.hpp"
-#include "cli_support.hpp"
 #include "io/exr.hpp"
+#include "run_tool.hpp"
 
 namespace fs = std::filesystem;
 using namespace vrg;
-
 using namespace vrg::test;
 
 TEST_CASE("run blurs an input EXR end to end matching the CPU reference") {
@@ -267,7 +266,7 @@ TEST_CASE("foveabench rejects bad arguments with exit 2") {
     const char* message;
   } cases[] = {
       {"--m abc --no-measure", "--m abc: 'abc' is not a number"},
-      {"--m -0.01 --no-measure", "m must be >= 0"},
+      {"--m -0.01 --no-measure", "m must be a finite number >= 0, got -0.01"},
       {"--m-range 0.05:0.01:0.01 --no-measure", "needs FIRST <= LAST and STEP > 0"},
       {"--m-range 0.01-0.05 --no-measure", "expected FIRST:LAST:STEP"},
       {"--m 0.02 --gaze 400 --no-measure", "--gaze 400: expected X,Y"},

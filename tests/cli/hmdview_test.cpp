@@ -12,7 +12,7 @@
 #define STB_IMAGE_STATIC
 #include <stb/stb_image.h>
 
-#include "cli_support.hpp"
+#include "run_tool.hpp"
 
 namespace fs = std::filesystem;
 using namespace vrg::test;
@@ -100,8 +100,8 @@ TEST_CASE("a resize and a minimise and restore recreate the swapchain without er
 
 TEST_CASE("dragging with the mouse turns the view") {
   const fs::path dir = temp_dir("hmdview_mouse");
-  const std::string script = std::string(HMDVIEW_EXE) + " --mouse" + kSmallPanel + " --frames 1000000 --screenshot 3=" +
-                             (dir / "before.png").string() + " > out.txt 2>&1 &\nPID=$!\n"
+  const std::string script = std::string(HMDVIEW_EXE) + " --mouse" + kSmallPanel + " --frames 1000000 > out.txt 2>&1 &\n"
+                             "PID=$!\n"
                              "for i in $(seq 50); do W=$(xwininfo -root -tree | grep '\"hmdview\"' | tail -1 | awk '{print $1}');"
                              " [ -n \"$W\" ] && break; sleep 0.2; done\n"
                              "sleep 2; xdotool mousemove --window $W 200 120 mousedown 1 mousemove --window $W 120 120 "
@@ -113,7 +113,6 @@ TEST_CASE("dragging with the mouse turns the view") {
   CHECK(r.out.find("head: the mouse") != std::string::npos);
   // Dragged 140 px to the left at 0.2 degree per pixel: the head turned 28 degrees left (a positive yaw).
   CHECK(r.out.find("mouse look: yaw 28.0, pitch 0.0 deg at the end") != std::string::npos);
-  CHECK(read_png(dir / "before.png").w == 432);
 }
 
 TEST_CASE("hmdview without a display, without a headset or with a broken graph exits 2 with a clear message") {

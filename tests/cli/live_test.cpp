@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "cli_support.hpp"
+#include "run_tool.hpp"
 #include <nlohmann/json.hpp>
 
 #include "io/exr.hpp"

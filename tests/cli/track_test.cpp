@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli_support.hpp"
+#include "run_tool.hpp"
 
 namespace fs = std::filesystem;
 using namespace vrg::test;

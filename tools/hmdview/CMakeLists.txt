@@ -8,3 +8,4 @@ add_executable(hmdview
   window.cpp
 )
 target_link_libraries(hmdview PRIVATE vrg_tool_common glfw CLI11::CLI11)
+install(TARGETS hmdview)

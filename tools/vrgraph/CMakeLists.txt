@@ -8,6 +8,7 @@ add_executable(vrgraph
   cmd_optics.cpp
   cmd_tradeoff.cpp
   cmd_track.cpp
+  out_dir.cpp
 )
 target_link_libraries(vrgraph PRIVATE vrg_tool_common CLI11::CLI11)
-target_compile_definitions(vrgraph PRIVATE VRGRAPH_CONFIG_DIR="${VRGRAPH_CONFIG_DIR}")
+install(TARGETS vrgraph)

@@ -24,7 +24,7 @@ std::vector<ThroughputResult> measure_throughput(gpu::Context& ctx, const graph:
   // Every configuration runs the same frames of the motion, block by block, so each sees the same views.
   for (int done = 0; done < frames; done += block)
     for (size_t c = 0; c < out.size(); ++c) {
-      long long index = std::max(0, done - 1);
+      long long index = std::max(0, done - out[c].in_flight);
       auto count_recorded = [&](const std::vector<graph::CompletedFrame>& frames_done) {
         for (const graph::CompletedFrame& f : frames_done) {
           recorded[c] += f.timing.recorded;
@@ -35,11 +35,14 @@ std::vector<ThroughputResult> measure_throughput(gpu::Context& ctx, const graph:
       ex.set_frames_in_flight(out[c].in_flight);
       ex.set_recording(out[c].recording);
       Clock::time_point last{};
-      const int count = std::min(block, frames - done) + 1;  // the block's first frame only starts the clock
+      // The first frames of a block only fill the pipeline (with n in flight, the first n submissions return at
+      // once): the periods counted start once it is full.
+      const int fill = out[c].in_flight;
+      const int count = std::min(block, frames - done) + fill;
       for (int k = 0; k < count; ++k) {
         count_recorded(ex.submit(source.frame(index++)));
         const Clock::time_point now = Clock::now();
-        if (k > 0) periods[c].push_back(std::chrono::duration<double, std::milli>(now - last).count());
+        if (k >= fill) periods[c].push_back(std::chrono::duration<double, std::milli>(now - last).count());
         last = now;
       }
       count_recorded(ex.finish());

@@ -8,6 +8,8 @@
 
 #include "bench_throughput.hpp"
 #include "commands.hpp"
+#include "core/json_text.hpp"
+#include "core/printable.hpp"
 #include "tracker_input.hpp"
 #include "core/stats.hpp"
 #include "gpu/context.hpp"
@@ -102,7 +104,8 @@ int cmd_bench(const RunArgs& args) {
       std::fprintf(stderr, "frame %d/%d\n", f - args.warmup + 1, args.frames);
   }
   const Summary frame = summarize(frame_ms), cp = summarize(copy_ms);
-  std::fprintf(stderr, "frames in flight: 1 to %d, %d frames each\n", args.frames_in_flight, args.frames);
+  if (args.frames >= 20)  // a long run says what it does next
+    std::fprintf(stderr, "frames in flight: 1 to %d, %d frames each\n", args.frames_in_flight, args.frames);
   std::vector<graph::Recording> recordings;
   if (args.recording != "every-frame") recordings.push_back(graph::Recording::when_changed);
   if (args.recording != "when-changed") recordings.push_back(graph::Recording::every_frame);
@@ -157,10 +160,10 @@ int cmd_bench(const RunArgs& args) {
       jl["recorded_share"] = r.recorded;
       j["frames_in_flight"].push_back(jl);
     }
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", json_text(j).c_str());
     return finish_with_validation(0, ctx.validation_errors());
   }
-  std::printf("%s on %s, %d frames after %d warm-up\n", s.plan.graph_path.c_str(), ctx.description().c_str(),
+  std::printf("%s on %s, %d frames after %d warm-up\n", printable(s.plan.graph_path).c_str(), ctx.description().c_str(),
               args.frames, args.warmup);
   std::printf("%-16s %-10s %9s %9s %9s %9s %12s %8s %7s\n", "pass", "type", "median", "p95", "min", "max",
               "pixels", "GB/s", "x copy");

@@ -1,16 +1,23 @@
 #include <cstdio>
+#include <functional>
 #include <filesystem>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "core/json_text.hpp"
+#include "core/out_of_memory.hpp"
+#include "core/printable.hpp"
 #include "tracker_input.hpp"
 #include "core/spelling.hpp"
+#include "core/text.hpp"
 #include "gpu/context.hpp"
 #include "graph/executor.hpp"
 #include "io/exr.hpp"
+#include "io/output_batch.hpp"
 #include "io/png.hpp"
+#include "out_dir.hpp"
 
 namespace vrg::tool {
 namespace {
@@ -19,10 +26,11 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Where each graph output goes: --output NAME=FILE, or OUT_DIR/NAME.exr.
+// Where each graph output goes: --output NAME=FILE, or OUT_DIR/NAME.exr. Checked before anything runs: no output
+// bound twice, no file written twice (a --preview PNG included), and an --out-dir that can be a folder.
 std::map<std::string, std::string> output_paths(const RunArgs& args, const graph::Plan& plan) {
   Diagnostics diag;
-  std::map<std::string, std::string> paths;
+  std::map<std::string, std::string> paths, binding_of;  // output -> file; output -> the --output that bound it
   for (const std::string& b : args.outputs) {
     auto [name, file] = split_binding(b, "--output");
     const SourceLoc loc{"--output " + b, 0, 0};
@@ -30,17 +38,31 @@ std::map<std::string, std::string> output_paths(const RunArgs& args, const graph
       diag.error(loc, "the graph has no output named '" + name + "'" + did_you_mean(name, plan.outputs));
     else if (!ends_with(file, ".exr") && !ends_with(file, ".png"))
       diag.error(loc, "output file '" + file + "' must end in .exr (half RGBA, float Z) or .png (8-bit sRGB preview)");
+    else if (binding_of.count(name))
+      diag.error(loc, "output '" + name + "' is bound twice: by " + binding_of[name] + " and by --output " + b);
     else
-      paths[name] = file;
+      paths[name] = file, binding_of[name] = "--output " + b;
+  }
+  if (args.outputs.empty()) {
+    if (args.out_dir.empty()) diag.error({"--out-dir", 0, 0}, "the folder name is empty");
+    else if (std::filesystem::exists(args.out_dir) && !std::filesystem::is_directory(args.out_dir))
+      diag.error({"--out-dir " + args.out_dir, 0, 0}, "'" + args.out_dir + "' exists and is not a folder");
+    for (const std::string& o : plan.outputs) {
+      paths[o] = (std::filesystem::path(args.out_dir) / (o + ".exr")).string();
+      binding_of[o] = "the output '" + o + "' in --out-dir";
+    }
+  }
+  std::map<std::string, std::string> writer_of;  // file, as the OS resolves it -> what writes it
+  for (const auto& [name, file] : paths) {
+    std::vector<std::string> files{file};
+    if (args.preview && ends_with(file, ".exr")) files.push_back(file.substr(0, file.size() - 4) + ".png");
+    for (const std::string& f : files) {
+      const std::string who = (f == file ? "" : "the preview of ") + binding_of[name];
+      if (auto [it, fresh] = writer_of.emplace(io::resolved_output_path(f), who); !fresh)
+        diag.error({"--output", 0, 0}, "'" + f + "' would be written twice: by " + it->second + " and by " + who);
+    }
   }
   if (diag.has_errors()) throw InputError(diag);
-  if (!paths.empty()) return paths;
-  for (const std::string& o : plan.outputs) paths[o] = (std::filesystem::path(args.out_dir) / (o + ".exr")).string();
-  if (!std::filesystem::exists(args.out_dir)) {
-    std::error_code ec;
-    std::filesystem::create_directories(args.out_dir, ec);
-    if (ec) throw RuntimeFailure("cannot create output folder '" + args.out_dir + "': " + ec.message());
-  }
   return paths;
 }
 
@@ -59,7 +81,7 @@ void print_timings(const graph::Plan& plan, const graph::Executor& ex, const gra
     for (size_t i = 0; i < plan.passes.size(); ++i)
       j["passes"].push_back({{"name", plan.passes[i].name}, {"type", plan.passes[i].type}, {"ms", t.pass_ms[i]},
                              {"timed_by", ex.timed_by_wall_clock(int(i)) ? "wall clock" : "timestamps"}});
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", json_text(j).c_str());
     return;
   }
   std::printf("%-16s %-12s %10s\n", "pass", "type", "ms");
@@ -77,23 +99,24 @@ std::string numbered(const std::string& path, long long frame) {
   return path.substr(0, dot) + digits + path.substr(dot);
 }
 
-// Writes one output (and its PNG preview beside an EXR when asked), and says so.
-void write_output(const std::string& path, const io::ImageF& img, const graph::PlannedResource& r, bool preview,
-                  bool quiet) {
-  std::vector<std::string> written{path};
-  if (ends_with(path, ".png")) {
-    io::write_png(path, img);
-  } else {
-    io::write_exr(path, img);
-    if (preview) {
-      written.push_back(path.substr(0, path.size() - 4) + ".png");
-      io::write_png(written.back(), img);
+// Encodes one output (and its PNG preview beside an EXR when asked) into `batch`, and what it will say it wrote.
+void add_output(io::OutputBatch& batch, std::vector<std::string>& written, const std::string& path,
+                const std::string& name, const graph::PlannedResource& r, bool preview,
+                const std::function<io::ImageF()>& read) {
+  const std::string size = extent_string(r.size), format(format_name(r.format));
+  with_memory_context("reading back and encoding output '" + name + "' (" + size + " " + format + ", " +
+                          human_bytes(r.bytes) + ")", [&] {
+    const io::ImageF img = read();
+    const std::string png = ends_with(path, ".png") ? path : path.substr(0, path.size() - 4) + ".png";
+    if (path != png) {
+      batch.add(path, io::encode_exr(path, img));
+      written.push_back(path + " (" + size + " " + format + ")");
     }
-  }
-  if (quiet) return;
-  for (const std::string& w : written)
-    std::fprintf(stderr, "wrote %s (%s %s)\n", w.c_str(), extent_string(r.size).c_str(),
-                 std::string(format_name(r.format)).c_str());
+    if (path == png || preview) {
+      batch.add(png, io::encode_png(png, img));
+      written.push_back(png + " (" + size + (img.channels == 1 ? " 8-bit depth preview)" : " 8-bit sRGB preview)"));
+    }
+  });
 }
 
 graph::Recording parse_recording(const std::string& name) {
@@ -122,13 +145,22 @@ int cmd_run(const RunArgs& args) {
   ex.upload_inputs(s.input_images);
   graph::FrameTiming last;
   long long written_frames = 0;
+  // Outputs go in as a batch: every file is encoded and written to its temporary first, then all are renamed into
+  // place. With --every-frame each frame's files are one batch.
+  OutDir out_dir(args.out_dir, args.outputs.empty());
+  io::OutputBatch batch;
+  std::vector<std::string> written;
   auto take = [&](std::vector<graph::CompletedFrame> done) {
     for (graph::CompletedFrame& f : done) {
       last = f.timing;
       if (!args.every_frame) continue;
+      io::OutputBatch frame_batch;
+      std::vector<std::string> frame_written;
       for (const auto& [name, path] : paths)
-        write_output(numbered(path, f.timing.frame), f.outputs.at(name),
-                     s.plan.resources[size_t(s.plan.find_resource(name))], args.preview, true);
+        add_output(frame_batch, frame_written, numbered(path, f.timing.frame), name,
+                   s.plan.resources[size_t(s.plan.find_resource(name))], args.preview,
+                   [&, n = name] { return f.outputs.at(n); });
+      frame_batch.commit();
       ++written_frames;
     }
   };
@@ -140,12 +172,16 @@ int cmd_run(const RunArgs& args) {
   take(ex.finish());
   if (args.every_frame) {
     for (const auto& [name, path] : paths)
-      std::fprintf(stderr, "wrote %lld frames of %s as %s ... %s\n", written_frames, name.c_str(),
-                   numbered(path, 0).c_str(), numbered(path, args.frames - 1).c_str());
+      written.push_back(std::to_string(written_frames) + " frames of " + name + " as " + numbered(path, 0) + " ... " +
+                        numbered(path, args.frames - 1));
   } else {
     for (const auto& [name, path] : paths)
-      write_output(path, ex.read_output(name), s.plan.resources[size_t(s.plan.find_resource(name))], args.preview, false);
+      add_output(batch, written, path, name, s.plan.resources[size_t(s.plan.find_resource(name))], args.preview,
+                 [&, n = name] { return ex.read_output(n); });
   }
+  batch.commit();
+  out_dir.keep();
+  for (const std::string& w : written) std::fprintf(stderr, "wrote %s\n", printable(w).c_str());
   if (args.timings) print_timings(s.plan, ex, last, args.json);
   return finish_with_validation(0, ctx.validation_errors());
 }
