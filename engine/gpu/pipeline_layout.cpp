@@ -100,26 +100,27 @@ void DescriptorBinding::write_sampled_image(uint32_t binding, const Image& image
               {sampler, image.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
 }
 
-void DescriptorBinding::write_buffer(uint32_t binding, const Buffer& buffer, VkDescriptorType type) {
-  VkDescriptorBufferInfo info{buffer.handle(), 0, buffer.size()};
+namespace {
+void write_buffer_range(VkDevice dev, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                        VkDescriptorBufferInfo info) {
   VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  w.dstSet = set_;
+  w.dstSet = set;
   w.dstBinding = binding;
   w.descriptorCount = 1;
   w.descriptorType = type;
   w.pBufferInfo = &info;
-  vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
+  vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+}
+}  // namespace
+
+void DescriptorBinding::write_buffer(uint32_t binding, const Buffer& buffer, VkDescriptorType type) {
+  write_buffer_range(ctx_.device(), set_, binding, type, {buffer.handle(), 0, buffer.size()});
 }
 
 void DescriptorBinding::write_uniform_ring(uint32_t binding, const UniformRing& ring) {
-  VkDescriptorBufferInfo info{ring.buffer().handle(), 0, ring.region_bytes()};
-  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  w.dstSet = set_;
-  w.dstBinding = binding;
-  w.descriptorCount = 1;
-  w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
-  w.pBufferInfo = &info;
-  vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
+  // One slot's region; the bind's dynamic offset picks which.
+  write_buffer_range(ctx_.device(), set_, binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+                     {ring.buffer().handle(), 0, ring.region_bytes()});
   std::erase_if(rings_, [binding](const auto& r) { return r.first == binding; });
   rings_.emplace_back(binding, &ring);
   std::sort(rings_.begin(), rings_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
