@@ -1,6 +1,17 @@
 # unit: no Vulkan device. gpu: lavapipe with validation (VK_ICD_FILENAMES and VRGRAPH_VALIDATION come from the
 # test preset and are set again here so a plain ctest run is pinned the same way). cli: the tools end to end.
-set(VRG_TEST_ENV "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;VRGRAPH_VALIDATION=1")
+# VRGRAPH_TEST_DEVICE=gpu (the gpu preset) runs the GPU and CLI tests on the machine's GPU instead: nothing pins the
+# loader to lavapipe, the GPU tests open --device gpu and the tools pick the GPU with --device auto. The tests that
+# are about lavapipe itself (tests/gpu/context_test.cpp) still open it by name.
+set(VRGRAPH_TEST_DEVICE "cpu" CACHE STRING "Device the GPU and CLI tests run on: cpu (lavapipe) or gpu")
+set_property(CACHE VRGRAPH_TEST_DEVICE PROPERTY STRINGS cpu gpu)
+if(VRGRAPH_TEST_DEVICE STREQUAL "cpu")
+  set(VRG_TEST_ENV "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;VRGRAPH_VALIDATION=1")
+elseif(VRGRAPH_TEST_DEVICE STREQUAL "gpu")
+  set(VRG_TEST_ENV "VRGRAPH_VALIDATION=1")
+else()
+  message(FATAL_ERROR "VRGRAPH_TEST_DEVICE must be cpu or gpu, not '${VRGRAPH_TEST_DEVICE}'")
+endif()
 
 add_executable(vrg_unit_tests
   unit/barrier_alias_test.cpp
@@ -64,7 +75,8 @@ add_executable(vrg_gpu_tests
   gpu/timewarp_test.cpp
 )
 target_link_libraries(vrg_gpu_tests PRIVATE vrg_executor vrg_passes vrg_optics Catch2::Catch2WithMain)
-target_compile_definitions(vrg_gpu_tests PRIVATE VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(vrg_gpu_tests PRIVATE VRGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                 VRGRAPH_TEST_DEVICE="${VRGRAPH_TEST_DEVICE}")
 catch_discover_tests(vrg_gpu_tests TEST_PREFIX "gpu: " PROPERTIES ENVIRONMENT "${VRG_TEST_ENV}")
 
 # Ends itself with a signal in the middle of writing an output (the signal cleanup test in cli/).

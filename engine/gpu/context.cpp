@@ -249,10 +249,17 @@ std::string Context::description() const {
          ", Vulkan " + api_version_string(properties_.apiVersion) + (driver_info_.empty() ? "" : ", " + driver_info_);
 }
 
-std::optional<uint32_t> Context::try_find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags required) const {
-  for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
-    if ((type_bits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & required) == required) return i;
+std::optional<uint32_t> Context::try_find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags required,
+                                                      VkMemoryPropertyFlags excluded) const {
+  for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i) {
+    const VkMemoryPropertyFlags flags = memory_.memoryTypes[i].propertyFlags;
+    if ((type_bits & (1u << i)) && (flags & required) == required && (flags & excluded) == 0) return i;
+  }
   return std::nullopt;
+}
+
+bool Context::device_local_is_host_visible() const {
+  return !try_find_memory_type(~0u, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
 }
 
 uint32_t Context::find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags required) const {

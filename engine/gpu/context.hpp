@@ -88,7 +88,12 @@ class Context {
 
   // The first memory type allowed by `type_bits` that has all of `required`; throws vrg::RuntimeFailure if none.
   uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags required) const;
-  std::optional<uint32_t> try_find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags required) const;
+  // The same, also lacking every property in `excluded`; nullopt if none.
+  std::optional<uint32_t> try_find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags required,
+                                               VkMemoryPropertyFlags excluded = 0) const;
+  // True where every device-local memory type is also host-visible (integrated GPUs, CPU devices): there, data the
+  // host writes once needs no staging copy.
+  bool device_local_is_host_visible() const;
 
   // VK_EXT_debug_utils names and labels; no-ops when the extension is absent.
   void set_name(VkObjectType type, uint64_t handle, std::string_view name) const;

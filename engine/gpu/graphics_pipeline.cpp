@@ -1,5 +1,7 @@
 #include "gpu/graphics_pipeline.hpp"
 
+#include <optional>
+
 #include "gpu/check.hpp"
 #include "gpu/context.hpp"
 #include "gpu/resources.hpp"
@@ -12,13 +14,17 @@ GraphicsPipeline::GraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& des
            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, desc.push_constant_bytes, std::string(name)) {
   const VkDevice dev = ctx.device();
   const std::string label(name);
-  const ShaderModule vs(ctx, desc.vertex_shader, label), fs(ctx, desc.fragment_shader, label);
+  const bool fragment = !desc.fragment_shader.empty();
+  const ShaderModule vs(ctx, desc.vertex_shader, label);
+  std::optional<ShaderModule> fs;
+  if (fragment) fs.emplace(ctx, desc.fragment_shader, label);
   const Specialization specialization(desc.spec);
   VkPipelineShaderStageCreateInfo st[2]{};
-  for (int i = 0; i < 2; ++i) {
+  const uint32_t stages = fragment ? 2 : 1;
+  for (uint32_t i = 0; i < stages; ++i) {
     st[i].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     st[i].stage = i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
-    st[i].module = i == 0 ? vs.handle() : fs.handle();
+    st[i].module = i == 0 ? vs.handle() : fs->handle();
     st[i].pName = "main";
     st[i].pSpecializationInfo = specialization.info();
   }
@@ -42,10 +48,10 @@ GraphicsPipeline::GraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& des
   ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   ds.depthTestEnable = desc.depth_format != VK_FORMAT_UNDEFINED;
-  ds.depthWriteEnable = ds.depthTestEnable;
+  ds.depthWriteEnable = ds.depthTestEnable && desc.depth_write;
   ds.depthCompareOp = desc.depth_compare;
   std::vector<VkPipelineColorBlendAttachmentState> blend(desc.color_formats.size());
-  for (auto& b : blend) b.colorWriteMask = 0xF;
+  for (auto& b : blend) b.colorWriteMask = fragment ? 0xF : 0;  // without a fragment shader colors are undefined
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cb.attachmentCount = uint32_t(blend.size());
   cb.pAttachments = blend.data();
@@ -59,7 +65,7 @@ GraphicsPipeline::GraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& des
   ri.depthAttachmentFormat = desc.depth_format;
   VkGraphicsPipelineCreateInfo gi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   gi.pNext = &ri;
-  gi.stageCount = 2;
+  gi.stageCount = stages;
   gi.pStages = st;
   gi.pVertexInputState = &vi;
   gi.pInputAssemblyState = &ia;
@@ -86,6 +92,11 @@ void GraphicsPipeline::bind(VkCommandBuffer cmd, uint32_t width, uint32_t height
   vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
+void GraphicsPipeline::bind(VkCommandBuffer cmd, VkRect2D area, uint32_t width, uint32_t height, int slot) const {
+  bind(cmd, width, height, slot);
+  vkCmdSetScissor(cmd, 0, 1, &area);
+}
+
 void GraphicsPipeline::begin(VkCommandBuffer cmd, uint32_t width, uint32_t height, uint32_t color_count,
                              const VkRenderingAttachmentInfo* colors, const VkRenderingAttachmentInfo* depth,
                              int slot) const {
@@ -102,8 +113,7 @@ void GraphicsPipeline::begin(VkCommandBuffer cmd, VkRect2D area, uint32_t width,
   ri.pColorAttachments = colors;
   ri.pDepthAttachment = depth;
   vkCmdBeginRendering(cmd, &ri);
-  bind(cmd, width, height, slot);
-  vkCmdSetScissor(cmd, 0, 1, &area);
+  bind(cmd, area, width, height, slot);
 }
 
 void GraphicsPipeline::bind_mesh(VkCommandBuffer cmd, const Buffer& vertices, const Buffer& indices) {

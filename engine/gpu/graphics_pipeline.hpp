@@ -18,12 +18,14 @@ class Buffer;
 class Image;
 
 struct GraphicsPipelineDesc {
+  // No fragment shader: a depth-only pipeline (a depth prepass), which writes no color attachment.
   std::string vertex_shader, fragment_shader;
   uint32_t vertex_stride = 0;
   std::vector<VkVertexInputAttributeDescription> attributes;  // binding 0
   std::vector<VkFormat> color_formats;
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
   VkCompareOp depth_compare = VK_COMPARE_OP_GREATER;
+  bool depth_write = true;
   std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};  // set 0, bindings 0..n-1, both stages
   uint32_t push_constant_bytes = 0;
   std::vector<SpecConstant> spec;  // given to both stages
@@ -44,6 +46,8 @@ class GraphicsPipeline {
   // Binds the pipeline and its descriptor set (uniform rings at frame slot `slot`), and sets a viewport and
   // scissor over [0, width) x [0, height).
   void bind(VkCommandBuffer cmd, uint32_t width, uint32_t height, int slot = 0) const;
+  // The same with the scissor over `area` only (a second pipeline inside a render begun over `area`).
+  void bind(VkCommandBuffer cmd, VkRect2D area, uint32_t width, uint32_t height, int slot = 0) const;
   // Begins dynamic rendering over [0, width) x [0, height) into the attachments, then binds as bind() does.
   void begin(VkCommandBuffer cmd, uint32_t width, uint32_t height, uint32_t color_count,
              const VkRenderingAttachmentInfo* colors, const VkRenderingAttachmentInfo* depth, int slot = 0) const;

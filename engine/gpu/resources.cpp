@@ -1,5 +1,7 @@
 #include "gpu/resources.hpp"
 
+#include <cstring>
+#include <optional>
 #include <utility>
 
 #include "core/diagnostics.hpp"
@@ -86,20 +88,65 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, std::s
     VkMemoryRequirements req{};
     vkGetBufferMemoryRequirements(ctx.device(), buffer_, &req);
     const VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-    uint32_t type = 0;
-    if (where == BufferMemory::device_local) {
-      type = ctx.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    } else {
-      const auto cached = ctx.try_find_memory_type(req.memoryTypeBits, host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
-      type = cached ? *cached : ctx.find_memory_type(req.memoryTypeBits, host);
+    std::optional<uint32_t> type;
+    switch (where) {
+      case BufferMemory::device_local:
+        type = ctx.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        break;
+      case BufferMemory::readback:
+        type = ctx.try_find_memory_type(req.memoryTypeBits, host | VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
+        break;
+      case BufferMemory::upload:
+        type = ctx.try_find_memory_type(req.memoryTypeBits, host | VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        if (!type) type = ctx.try_find_memory_type(req.memoryTypeBits, host, VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
+        break;
     }
-    memory_ = allocate(ctx, req.size, type, n + " memory");
+    if (!type) type = ctx.find_memory_type(req.memoryTypeBits, host);
+    memory_ = allocate(ctx, req.size, *type, n + " memory");
     VK_CHECK(vkBindBufferMemory(ctx.device(), buffer_, memory_, 0));
-    if (where == BufferMemory::host_mapped) VK_CHECK(vkMapMemory(ctx.device(), memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
+    if (where != BufferMemory::device_local) VK_CHECK(vkMapMemory(ctx.device(), memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
   } catch (...) {
     release();
     throw;
   }
+}
+
+Buffer Buffer::with_data(Context& ctx, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage,
+                         std::string_view name, Staging staging) {
+  // Staging pays only where device-local memory is not what the host can map: on a discrete GPU vertex fetches
+  // and uniform reads from host memory cross the bus every frame.
+  if (staging == Staging::automatic && (ctx.is_cpu() || ctx.device_local_is_host_visible())) {
+    Buffer b(ctx, size, usage, name, BufferMemory::upload);
+    std::memcpy(b.mapped(), bytes, size_t(size));
+    return b;
+  }
+  Buffer source(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, std::string(name) + " staging", BufferMemory::upload);
+  std::memcpy(source.mapped(), bytes, size_t(size));
+  Buffer b(ctx, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, name, BufferMemory::device_local);
+  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+    const VkBufferCopy region{0, 0, size};
+    vkCmdCopyBuffer(cmd, source.handle(), b.handle(), 1, &region);
+    // Later submissions on this queue read it at any stage; the barrier orders them after the copy.
+    buffer_barrier(cmd, b, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
+  });
+  return b;
+}
+
+void buffer_barrier(VkCommandBuffer cmd, const Buffer& buffer, VkPipelineStageFlags2 src_stages,
+                    VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access) {
+  VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+  b.srcStageMask = src_stages;
+  b.srcAccessMask = src_access;
+  b.dstStageMask = dst_stages;
+  b.dstAccessMask = dst_access;
+  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.buffer = buffer.handle();
+  b.size = VK_WHOLE_SIZE;
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.bufferMemoryBarrierCount = 1;
+  dep.pBufferMemoryBarriers = &b;
+  vkCmdPipelineBarrier2(cmd, &dep);
 }
 
 Buffer::~Buffer() { release(); }

@@ -17,15 +17,31 @@ namespace vrg::gpu {
 
 class Context;
 
-// A buffer. By default host-visible and host-coherent, persistently mapped: staging, uniforms, readback
-// (host-cached memory is preferred where the device has it, because reading back uncached memory is very slow on
-// discrete GPUs). `device_local`: memory only the device touches (a tile list written by a shader), not mapped.
-enum class BufferMemory { host_mapped, device_local };
+// A buffer's memory, by who writes it and who reads it.
+//   readback: host-visible, host-coherent, persistently mapped, host-cached where the device has it (reading
+//     uncached memory back is very slow on discrete GPUs): staging for downloads, readback.
+//   upload: host-visible, host-coherent, persistently mapped, written by the host every frame and read by the
+//     device (uniform rings): device-local host-visible memory where the device has it (the BAR window of a
+//     discrete GPU), plain host memory otherwise; never host-cached, which a discrete GPU reads across the bus.
+//   device_local: memory only the device touches (a tile list written by a shader), not mapped.
+// Static data the host writes once (meshes, weights) goes through Buffer::with_data, which picks for itself.
+enum class BufferMemory { readback, upload, device_local };
+
+// How Buffer::with_data fills a buffer. automatic: as the device wants it (below). staged: always through a staging
+// copy into device-local memory, the discrete-GPU path, which a test exercises on any device.
+enum class Staging { automatic, staged };
 
 class Buffer {
  public:
   Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, std::string_view name,
-         BufferMemory memory = BufferMemory::host_mapped);
+         BufferMemory memory = BufferMemory::readback);
+  // A buffer holding `bytes` (at least one byte), read by the device for its whole life. On a discrete GPU it is
+  // device-local and filled through a staging buffer and a copy this call waits for; on a CPU device or one whose
+  // device-local memory is host-visible (integrated GPUs, lavapipe) it is mapped memory written directly.
+  static Buffer with_data(Context& ctx, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage,
+                          std::string_view name, Staging staging = Staging::automatic);
+  // Where with_data placed it: true when the host writes through a mapping, false when it was staged.
+  bool host_visible() const { return mapped_ != nullptr; }
   ~Buffer();
   Buffer(Buffer&& other) noexcept;
   Buffer& operator=(Buffer&& other) noexcept;
@@ -44,6 +60,11 @@ class Buffer {
   void* mapped_ = nullptr;
   VkDeviceSize size_ = 0;
 };
+
+// Records a barrier over the whole of `buffer`: what `src_stages` wrote (`src_access`) made available to and
+// visible from `dst_stages` (`dst_access`).
+void buffer_barrier(VkCommandBuffer cmd, const Buffer& buffer, VkPipelineStageFlags2 src_stages,
+                    VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access);
 
 // A 2D image: one mip level, one layer, one sample, optimal tiling, created in VK_IMAGE_LAYOUT_UNDEFINED. Not bound
 // to memory until bind() or allocate_own_memory(). Throws vrg::InputError for an empty extent or one beyond the

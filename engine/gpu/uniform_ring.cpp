@@ -14,7 +14,7 @@ UniformRing::UniformRing(Context& ctx, VkDeviceSize bytes_per_slot, int slots, s
     : slots_(slots),
       region_(bytes_per_slot),
       stride_(aligned(bytes_per_slot, ctx.min_uniform_offset_alignment())),
-      buffer_(ctx, stride_ * VkDeviceSize(slots), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, name) {
+      buffer_(ctx, stride_ * VkDeviceSize(slots), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, name, BufferMemory::upload) {
   std::memset(buffer_.mapped(), 0, size_t(stride_ * VkDeviceSize(slots)));
 }
 

@@ -5,7 +5,6 @@
 // in a compute shader), `lut` (a per-channel sample map built once, interpolated per pixel) and `mesh` (a grid whose
 // vertices carry each channel's sample position, computed on the CPU and drawn by the raster pipeline).
 #include <algorithm>
-#include <cstring>
 #include <memory>
 #include <optional>
 
@@ -170,10 +169,10 @@ class DistortKernel final : public PassKernel {
         }
     }
     index_count_ = uint32_t(indices.size() / 2);  // per eye
-    vertices_.emplace(k.gpu, vertices.size() * sizeof(MeshVertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, k.name("mesh vertices"));
-    std::memcpy(vertices_->mapped(), vertices.data(), vertices.size() * sizeof(MeshVertex));
-    indices_.emplace(k.gpu, indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, k.name("mesh indices"));
-    std::memcpy(indices_->mapped(), indices.data(), indices.size() * sizeof(uint32_t));
+    vertices_ = gpu::Buffer::with_data(k.gpu, vertices.data(), vertices.size() * sizeof(MeshVertex),
+                                       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, k.name("mesh vertices"));
+    indices_ = gpu::Buffer::with_data(k.gpu, indices.data(), indices.size() * sizeof(uint32_t),
+                                      VK_BUFFER_USAGE_INDEX_BUFFER_BIT, k.name("mesh indices"));
 
     sampler_.emplace(k.gpu, k.name("eye sampler"));  // texelFetch: the shader filters, as the analytic one does
     gpu::GraphicsPipelineDesc d;

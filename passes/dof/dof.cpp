@@ -11,7 +11,6 @@
 // headset the magnified pixel on the virtual image).
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <memory>
 #include <optional>
 
@@ -133,14 +132,14 @@ class DofKernel final : public PassKernel {
     dilate_->bind_storage_image(0, k.image("tiles"));
     dilate_->bind_storage_image(1, k.image("near_tiles"));
     dilate_->bind_storage_buffer(2, k.buffer("tile_list"));
-    spiral_.emplace(k.gpu, 1024 * 16, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, k.name("spiral"));
     std::vector<float> offsets(4096, 0.0f);
     for (int i = 0; i < u.taps; ++i) {
       const double a = 2.399963229728653 * i, r = std::sqrt((i + 0.5) / u.taps);  // golden angle π(3 − √5)
       offsets[size_t(4 * i)] = float(r * std::cos(a));
       offsets[size_t(4 * i + 1)] = float(r * std::sin(a));
     }
-    std::memcpy(spiral_->mapped(), offsets.data(), offsets.size() * sizeof(float));
+    spiral_ = gpu::Buffer::with_data(k.gpu, offsets.data(), offsets.size() * sizeof(float),
+                                     VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, k.name("spiral"));
     const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     // At half resolution the gather reads the half-size images, in half-size pixels: a tile is 8x8 of them.
     const Format gathered = half_ ? Format::rgba16f : color_format;

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "gpu/compute_kernel.hpp"
+#include "gpu/context.hpp"
 #include "graph/pass_kernel.hpp"
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
@@ -41,9 +42,10 @@ class FoveatedRasterKernel final : public PassKernel {
     std::vector<std::pair<EyeCamera, Extent>> views;
     for (const optics::LayerPlan& l : plan_.layers) views.push_back({layer_camera(full_, l), l.render_px});
     const auto meshes = scene_meshes(k.gpu, s, views, k.name("layers"));
+    const bool prepass = use_depth_prepass(k.pass.params, s, k.gpu.is_cpu());
     for (size_t i = 0; i < plan_.layers.size(); ++i)
       renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, s, meshes, full_.depth, k.slots, view_depth_,
-                                                              k.name(color_name(i))));
+                                                              prepass, k.name(color_name(i))));
     const double blend = k.pass.params.number("blend_px");
     const auto full_size = [this](size_t i) { return full_density(i); };
     composite_.emplace(k, plan_, blend, color_name, full_size);
@@ -134,7 +136,8 @@ PassType foveated_raster_pass() {
   s.params = foveation_params();
   s.params.push_back({"blend_px", ParamType::number, "px", 0, 1024, ParamValue{16.0}, "",
                       "width of the blend band inside each inner layer's boundary"});
-  for (const ParamSpec& p : {eye_param(), shading_param(), depth_param("depth mapping of every layer"), target_param()})
+  for (const ParamSpec& p : {eye_param(), shading_param(), depth_param("depth mapping of every layer"), target_param(),
+                             depth_prepass_param()})
     s.params.push_back(p);
   s.output_shape = [](const ShapeQuery& q, const std::string& slot) {
     return OutputShape{slot == "view_depth" ? Format::r32f : Format::rgba16f, true, display_of(q), true};

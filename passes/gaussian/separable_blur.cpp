@@ -1,7 +1,6 @@
 #include "passes/gaussian/separable_blur.hpp"
 
 #include <cstdlib>
-#include <cstring>
 
 #include "passes/common.hpp"
 
@@ -10,7 +9,6 @@ namespace vrg::passes {
 SeparableBlur::SeparableBlur(const graph::KernelContext& k, const std::vector<double>& w, const std::string& src,
                              const std::string& tmp, const std::string& dst, const std::string& label)
     : radius_(int(w.size()) - 1), blocked_(radius_ <= kMaxBlockedRadius) {
-  weights_.emplace(k.gpu, 1024 * 16, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, k.name("weights" + label));
   std::vector<float> packed(4096, 0.0f);
   if (blocked_) {
     // The blocked shader reads tap[t] = w(|t - radius|) from the x of vec4 t, t = 0..2·radius.
@@ -18,7 +16,8 @@ SeparableBlur::SeparableBlur(const graph::KernelContext& k, const std::vector<do
   } else {
     for (size_t d = 0; d < w.size(); ++d) packed[d] = float(w[d]);
   }
-  std::memcpy(weights_->mapped(), packed.data(), packed.size() * sizeof(float));
+  weights_ = gpu::Buffer::with_data(k.gpu, packed.data(), packed.size() * sizeof(float),
+                                    VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, k.name("weights" + label));
 
   const std::string kind = blocked_ ? "gaussian_blocked" : "gaussian_generic";
   const std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,

@@ -53,6 +53,10 @@ EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, double x0, doub
   return c;
 }
 
+namespace {
+constexpr int kDepthPrepassMinOctaves = 8;  // not yet measured on a GPU: docs/shading.md
+}  // namespace
+
 scene::Scene pass_scene(const graph::PlannedPass& pass, const graph::Plan& plan) {
   scene::Scene s = *plan.scene;
   if (pass.params.has("shading")) s.shading = parse_shading(pass.params.choice("shading"));
@@ -82,6 +86,22 @@ graph::ParamSpec shading_param() {
 graph::ParamSpec depth_param(const std::string& description) {
   return {"depth", graph::ParamType::choice, "", 0, 0, graph::ParamValue{std::string("reversed")}, "", description,
           optics::depth_mode_names()};
+}
+
+graph::ParamSpec depth_prepass_param() {
+  return {"depth_prepass", graph::ParamType::choice, "", 0, 0, graph::ParamValue{std::string("auto")}, "",
+          "draw depth alone first, then shade each pixel once: auto (on where the scene's fragments are costly), on, "
+          "off",
+          {"auto", "on", "off"}};
+}
+
+bool use_depth_prepass(const graph::ParamSet& params, const scene::Scene& scene, bool cpu_device) {
+  const std::string choice = params.has("depth_prepass") ? params.choice("depth_prepass") : "auto";
+  if (choice != "auto") return choice == "on";
+  if (cpu_device) return false;
+  // On a GPU: Gouraud shades in the vertex shader, so its fragments cost nothing to repeat; otherwise the
+  // procedural texture's octaves are the fragment cost (docs/shading.md, "Depth prepass").
+  return scene.shading != scene::Shading::gouraud && scene.shading_cost >= kDepthPrepassMinOctaves;
 }
 
 graph::ParamSpec target_param(const std::string& description) {

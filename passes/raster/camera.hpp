@@ -55,6 +55,11 @@ EyeCamera pass_camera(const graph::PlannedPass& pass, const graph::Plan& plan, c
 graph::ParamSpec eye_param(const std::string& description = "mono, left or right eye");
 graph::ParamSpec shading_param();
 graph::ParamSpec depth_param(const std::string& description);
+// `depth_prepass`: auto (default), on or off. use_depth_prepass resolves auto for a scene on a device: on where
+// shading each pixel once repays drawing the geometry twice. On a CPU device it never does (lavapipe already
+// rejects hidden fragments before shading them; docs/shading.md has the measurements), so auto is off there.
+graph::ParamSpec depth_prepass_param();
+bool use_depth_prepass(const graph::ParamSet& params, const scene::Scene& scene, bool cpu_device);
 
 // The `target` parameter (viewport | distortion) of the passes that draw or read an eye image: `description`
 // says what it means for the pass, the default is the drawing passes'.

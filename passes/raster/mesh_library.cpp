@@ -1,7 +1,6 @@
 #include "passes/raster/mesh_library.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <stdexcept>
 
 #include <glm/glm.hpp>
@@ -45,12 +44,13 @@ MeshLibrary::MeshLibrary(gpu::Context& ctx, std::vector<int> levels, bool backdr
   };
   for (int level : levels_) ranges_.push_back(add(scene::tessellate_teapot(level)));
   if (backdrop) backdrop_ = add(backdrop_mesh());
-  const size_t vbytes = std::max<size_t>(1, vertex_data.size() * sizeof(glm::vec3));
-  const size_t ibytes = std::max<size_t>(4, index_data.size() * sizeof(uint32_t));
-  vertices_.emplace(ctx, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, name + ": teapot vertices");
-  indices_.emplace(ctx, ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, name + ": teapot indices");
-  if (!vertex_data.empty()) std::memcpy(vertices_->mapped(), vertex_data.data(), vertex_data.size() * sizeof(glm::vec3));
-  if (!index_data.empty()) std::memcpy(indices_->mapped(), index_data.data(), index_data.size() * sizeof(uint32_t));
+  // Vulkan buffers cannot be empty: a library with nothing in it still holds one (unused) vertex and index.
+  if (vertex_data.empty()) vertex_data.assign(2, glm::vec3(0));
+  if (index_data.empty()) index_data.assign(1, 0u);
+  vertices_ = gpu::Buffer::with_data(ctx, vertex_data.data(), vertex_data.size() * sizeof(glm::vec3),
+                                     VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, name + ": teapot vertices");
+  indices_ = gpu::Buffer::with_data(ctx, index_data.data(), index_data.size() * sizeof(uint32_t),
+                                    VK_BUFFER_USAGE_INDEX_BUFFER_BIT, name + ": teapot indices");
 }
 
 int MeshLibrary::level_at_least(int level) const {

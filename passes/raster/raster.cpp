@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "gpu/context.hpp"
 #include "graph/pass_kernel.hpp"
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
@@ -24,8 +25,9 @@ class RasterKernel final : public PassKernel {
     const scene::Scene s = pass_scene(k.pass, k.plan);
     camera_ = pass_camera(k.pass, k.plan, s);
     size_ = k.resource("color").size;
+    const bool prepass = use_depth_prepass(k.pass.params, s, k.gpu.is_cpu());
     renderer_.emplace(k.gpu, s, scene_meshes(k.gpu, s, {{camera_, size_}}, k.name("raster")), camera_.depth, k.slots,
-                      k.connected("view_depth"), k.name("raster"));
+                      k.connected("view_depth"), prepass, k.name("raster"));
   }
   void update(FrameUpdate& u) override {
     const EyeCamera cam = u.inputs.head ? with_head_pose(camera_, *u.inputs.head) : camera_;
@@ -64,6 +66,7 @@ PassType raster_pass() {
        "render resolution; the eye's frustum is the same at any size"},
       depth_param("depth mapping: reversed (default), standard, or reversed_infinite (far plane at infinity)"),
       target_param(),
+      depth_prepass_param(),
   };
   s.output_shape = [](const ShapeQuery& q, const std::string& slot) {
     const Format f = slot == "depth" ? Format::d32 : slot == "view_depth" ? Format::r32f : Format::rgba16f;

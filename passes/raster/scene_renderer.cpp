@@ -73,7 +73,8 @@ std::shared_ptr<const MeshLibrary> scene_meshes(gpu::Context& ctx, const scene::
 }
 
 SceneRenderer::SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, std::shared_ptr<const MeshLibrary> meshes,
-                             optics::DepthMode depth, int slots, bool view_depth, const std::string& name)
+                             optics::DepthMode depth, int slots, bool view_depth, bool depth_prepass,
+                             const std::string& name)
     : scene_(scene), meshes_(std::move(meshes)), depth_(depth), far_mm_(scene.camera.far_mm), view_depth_(view_depth),
       recorded_(slots) {
   uniforms_.emplace(ctx, sizeof(FrameUniforms), slots, name + ": frame uniforms");
@@ -89,6 +90,16 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, std::
   d.bindings = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC};
   d.push_constant_bytes = sizeof(int32_t);
   d.spec = {{0, int32_t(scene_.shading)}};
+  if (depth_prepass) {
+    gpu::GraphicsPipelineDesc p = d;
+    p.fragment_shader.clear();
+    p.spec.push_back({1, 1});  // DEPTH_ONLY
+    prepass_.emplace(ctx, p, name + ": depth prepass");
+    prepass_->bind_uniform_ring(0, *uniforms_);
+    // The prepass left the nearest depth of every pixel: shade exactly the fragments that produced it.
+    d.depth_compare = VK_COMPARE_OP_EQUAL;
+    d.depth_write = false;
+  }
   pipeline_.emplace(ctx, d, name);
   pipeline_->bind_uniform_ring(0, *uniforms_);
 }
@@ -159,13 +170,23 @@ void SceneRenderer::record(VkCommandBuffer cmd, int slot, const gpu::Image& colo
   depth.clearValue.depthStencil = {reversed ? 0.0f : 1.0f, 0};
   if (r.size.width == 0 || r.size.height == 0) return;  // an empty layer this frame: nothing to draw
   const RenderArea area = r.area.empty() ? RenderArea{0, 0, r.size.width, r.size.height} : r.area;
-  pipeline_->begin(cmd, {{area.x, area.y}, {area.width, area.height}}, r.size.width, r.size.height,
-                   view_depth_ ? 2 : 1, color, &depth, slot);
+  const VkRect2D rect{{area.x, area.y}, {area.width, area.height}};
+  auto draw_all = [&](const gpu::GraphicsPipeline& p) {
+    for (const SceneDraw& d : r.draws) {
+      const int32_t object = d.object;
+      p.push(cmd, &object);
+      vkCmdDrawIndexed(cmd, d.mesh.index_count, 1, d.mesh.first_index, d.mesh.vertex_offset, 0);
+    }
+  };
+  const gpu::GraphicsPipeline& first = prepass_ ? *prepass_ : *pipeline_;
+  first.begin(cmd, rect, r.size.width, r.size.height, view_depth_ ? 2 : 1, color, &depth, slot);
   gpu::GraphicsPipeline::bind_mesh(cmd, meshes_->vertices(), meshes_->indices());
-  for (const SceneDraw& d : r.draws) {
-    const int32_t object = d.object;
-    pipeline_->push(cmd, &object);
-    vkCmdDrawIndexed(cmd, d.mesh.index_count, 1, d.mesh.first_index, d.mesh.vertex_offset, 0);
+  draw_all(first);
+  if (prepass_) {
+    // Same render pass instance: the depth written above is what the equal test reads, with no barrier needed
+    // (depth attachment accesses in rasterization order).
+    pipeline_->bind(cmd, rect, r.size.width, r.size.height, slot);
+    draw_all(*pipeline_);
   }
   vkCmdEndRendering(cmd);
 }

@@ -55,8 +55,10 @@ struct RenderArea {
 
 class SceneRenderer {
  public:
+  // `depth_prepass`: draw depth alone first, then shade only the fragments whose depth equals it, so each pixel is
+  // shaded once however many surfaces cover it (docs/shading.md).
   SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, std::shared_ptr<const MeshLibrary> meshes,
-                optics::DepthMode depth, int slots, bool view_depth, const std::string& name);
+                optics::DepthMode depth, int slots, bool view_depth, bool depth_prepass, const std::string& name);
   // The frame's camera and render size (at most the attachments' size) into slot `slot`; true when what the slot
   // records changed (its draw list, size or area). With an area only that part is drawn, and `cull`, the camera
   // of the part, skips the objects outside it.
@@ -81,7 +83,7 @@ class SceneRenderer {
   bool view_depth_;
   graph::PerSlot<Recorded> recorded_;
   std::optional<gpu::UniformRing> uniforms_;
-  std::optional<gpu::GraphicsPipeline> pipeline_;
+  std::optional<gpu::GraphicsPipeline> prepass_, pipeline_;
 };
 
 }  // namespace vrg::passes

@@ -27,14 +27,6 @@ Result foveabench(const std::string& args) { return run_tool(FOVEABENCH_EXE, arg
 
 std::string src(const std::string& rel) { return std::string(VRGRAPH_SOURCE_DIR) + "/" + rel; }
 
-std::filesystem::path temp_dir(const std::string& name) {
-  const std::filesystem::path d =
-      std::filesystem::temp_directory_path() / ("vrgraph_cli_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
-
 void write_text(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 std::string read_text(const std::filesystem::path& p) {

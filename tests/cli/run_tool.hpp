@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <string>
 
+#include "../support/temp_dir.hpp"  // temp_dir
+
 namespace vrg::test {
 
 struct Result {
@@ -18,8 +20,6 @@ Result foveabench(const std::string& args);
 
 std::string src(const std::string& rel);  // a path in the source tree
 
-// A fresh, empty folder under the system's temporary folder, unique to this process.
-std::filesystem::path temp_dir(const std::string& name);
 
 void write_text(const std::filesystem::path& p, const std::string& text);
 std::string read_text(const std::filesystem::path& p);

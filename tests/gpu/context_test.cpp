@@ -202,18 +202,8 @@ TEST_CASE("a validated lavapipe context clears an aliased image and reads it bac
     region.imageExtent = {extent.width, extent.height, 1};
     vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.handle(), 1, &region);
 
-    VkBufferMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-    to_host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    to_host.srcQueueFamilyIndex = to_host.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    to_host.buffer = readback.handle();
-    to_host.size = VK_WHOLE_SIZE;
-    VkDependencyInfo host_dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    host_dep.bufferMemoryBarrierCount = 1;
-    host_dep.pBufferMemoryBarriers = &to_host;
-    vkCmdPipelineBarrier2(cmd, &host_dep);
+    buffer_barrier(cmd, readback, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
   });
 
   const float* texels = static_cast<const float*>(readback.mapped());
@@ -224,6 +214,29 @@ TEST_CASE("a validated lavapipe context clears an aliased image and reads it bac
   CHECK(wrong == 0);
   CHECK(ctx.validation_errors() == 0);
   CHECK(ctx.validation_warnings() == 0);
+}
+
+TEST_CASE("static buffers hold their data whether written through a mapping or staged", "[gpu][context]") {
+  Context ctx(lavapipe_options());
+  // 1000 distinct words, an odd count so no copy is accidentally a multiple of a block.
+  std::vector<uint32_t> data(1000);
+  for (size_t i = 0; i < data.size(); ++i) data[i] = uint32_t(i * 2654435761u);
+  const VkDeviceSize bytes = data.size() * sizeof(uint32_t);
+  for (Staging staging : {Staging::automatic, Staging::staged}) {
+    INFO((staging == Staging::staged ? "staged" : "automatic"));
+    Buffer b = Buffer::with_data(ctx, data.data(), bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "static", staging);
+    // lavapipe's memory is all host-visible: automatic maps it, staged must not.
+    CHECK(b.host_visible() == (staging == Staging::automatic));
+    Buffer readback(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, "static readback");
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+      const VkBufferCopy region{0, 0, bytes};
+      vkCmdCopyBuffer(cmd, b.handle(), readback.handle(), 1, &region);
+      buffer_barrier(cmd, readback, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    });
+    CHECK(std::memcmp(readback.mapped(), data.data(), size_t(bytes)) == 0);
+  }
+  CHECK(ctx.validation_errors() == 0);
 }
 
 TEST_CASE("resources are move-only owners", "[gpu][context]") {

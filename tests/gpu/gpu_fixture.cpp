@@ -19,8 +19,9 @@ namespace vrg::test {
 
 gpu::Context& test_context() {
   static gpu::Context ctx([] {
-    setenv("VK_ICD_FILENAMES", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", 0);
-    return gpu::ContextOptions{"cpu", true};
+    const std::string device = VRGRAPH_TEST_DEVICE;  // cpu, or gpu in the gpu preset (tests/CMakeLists.txt)
+    if (device == "cpu") setenv("VK_ICD_FILENAMES", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", 0);
+    return gpu::ContextOptions{device, true};
   }());
   return ctx;
 }
@@ -44,14 +45,6 @@ std::map<std::string, io::ImageF> run_graph(const std::string& yaml, const std::
   }
   REQUIRE(ctx.validation_errors() == errors_before);
   return out;
-}
-
-std::string temp_dir(const std::string& name) {
-  const std::filesystem::path d =
-      std::filesystem::temp_directory_path() / ("vrgraph_gpu_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
 }
 
 io::ImageF random_image(uint32_t w, uint32_t h, int channels, unsigned seed) {

@@ -7,6 +7,7 @@
 
 #include "gpu/context.hpp"
 #include "io/image.hpp"
+#include "../support/temp_dir.hpp"  // temp_dir
 
 namespace vrg::test {
 
@@ -18,8 +19,6 @@ gpu::Context& test_context();
 std::map<std::string, io::ImageF> run_graph(const std::string& yaml, const std::map<std::string, io::ImageF>& inputs = {},
                                             int frames = 1, const std::vector<std::string>& sets = {});
 
-// An empty folder for a test's files, under the system's temporary folder.
-std::string temp_dir(const std::string& name);
 
 // Random values k/1024 in [0, 1]: exactly representable in half and float, so inputs carry no rounding.
 io::ImageF random_image(uint32_t w, uint32_t h, int channels, unsigned seed);

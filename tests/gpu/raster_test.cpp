@@ -7,6 +7,7 @@
 
 #include "../support/cpu_raster.hpp"
 #include "gpu_fixture.hpp"
+#include "gpu/context.hpp"
 #include "graph/context.hpp"
 #include "optics/profile.hpp"
 #include "passes/raster/camera.hpp"
@@ -19,11 +20,12 @@ namespace {
 
 constexpr int W = 192, H = 108, kLevel = 8;
 
-std::string raster_graph(const std::string& preset, const std::string& eye, const std::string& shading) {
+std::string raster_graph(const std::string& preset, const std::string& eye, const std::string& shading,
+                         const std::string& prepass = "auto") {
   return "vrgraph: 1\ndisplay: desktop_1080p_600mm\nscene: {preset: " + preset + ", tessellation: " +
          std::to_string(kLevel) + "}\npasses:\n  - {name: r, type: raster, out: {color: color, view_depth: z}, "
-         "params: {eye: " + eye + ", shading: " + shading + ", size: [" + std::to_string(W) + ", " +
-         std::to_string(H) + "]}}\noutputs: [color, z]\n";
+         "params: {eye: " + eye + ", shading: " + shading + ", depth_prepass: " + prepass + ", size: [" +
+         std::to_string(W) + ", " + std::to_string(H) + "]}}\noutputs: [color, z]\n";
 }
 
 struct Reference {
@@ -124,10 +126,13 @@ TEST_CASE("Blinn-Phong colors match the CPU formula for Phong Gouraud and flat s
   // rgba16f rounding steps (2^-11 relative each); measured max 9.4e-4 (Phong), 9.1e-4 (Gouraud), 9.5e-4 (flat),
   // median 3.5e-4.
   // The rest is float32 arithmetic and interpolation, which a shininess of 120 amplifies in highlights.
-  for (const std::string shading : {"phong", "gouraud", "flat"}) {
+  // With the depth prepass on, each pixel is shaded once, by the surface nearest the eye, and a two-sided surface
+  // seen from behind (the teapot's inside) still shades the side facing the eye: the same reference holds.
+  for (const auto& [shading, prepass] : {std::pair{"phong", "off"}, std::pair{"gouraud", "off"}, std::pair{"flat", "off"},
+                                         std::pair{"phong", "on"}, std::pair{"gouraud", "on"}, std::pair{"flat", "on"}}) {
     // The single preset: one teapot large on screen, so many pixels lie inside one triangle. With several objects
     // each is rasterized and the nearest kept.
-    const auto out = test::run_graph(raster_graph("single", "mono", shading));
+    const auto out = test::run_graph(raster_graph("single", "mono", shading, prepass));
     const Reference base = reference("single", optics::Eye::mono, 0);
     std::vector<double> errors;
     size_t samples = 0;
@@ -168,7 +173,7 @@ TEST_CASE("Blinn-Phong colors match the CPU formula for Phong Gouraud and flat s
     }
     REQUIRE(samples > 200);
     std::sort(errors.begin(), errors.end());
-    INFO(shading << ": " << samples << " interior pixels, median relative error " << errors[errors.size() / 2]
+    INFO(shading << ", depth prepass " << prepass << ": " << samples << " interior pixels, median relative error " << errors[errors.size() / 2]
                  << ", 99th percentile " << errors[errors.size() * 99 / 100] << ", max " << errors.back());
     CHECK(errors[errors.size() / 2] < 1e-3);
     CHECK(errors.back() <= 2e-3);
@@ -184,4 +189,49 @@ TEST_CASE("IPD 0 renders identical left and right eyes and a nonzero IPD does no
   CHECK(zero.at("a").data == zero.at("b").data);
   const auto normal = test::run_graph(g);
   CHECK(normal.at("a").data != normal.at("b").data);
+}
+
+TEST_CASE("the depth prepass keeps the nearest surface of a scene with overlapping teapots and a backdrop") {
+  // Where two surfaces cover a pixel the equal test after the prepass keeps the nearest, as the plain depth test
+  // does; both eyes, every depth mapping, and a foveated render whose layers each have their own prepass. The one
+  // difference is a tie: two surfaces with the same depth-buffer value at a pixel both pass the equal test and the
+  // later one drawn wins, where the plain test keeps the earlier. Such pixels are rare and both surfaces lie at the
+  // same depth to the depth buffer's precision, checked here by their linear view depths.
+  for (const std::string depth : {"reversed", "standard", "reversed_infinite"}) {
+    auto graph = [&](const std::string& prepass) {
+      return "vrgraph: 1\ndisplay: desktop_1080p_600mm\nscene: {preset: ee267, tessellation: 6, backdrop: true, "
+             "shading_cost: 2}\npasses:\n"
+             "  - {name: l, type: raster, out: {color: a, view_depth: za}, params: {eye: left, size: [160, 90], depth: " +
+             depth + ", depth_prepass: " + prepass + "}}\n"
+             "  - {name: f, type: foveated_raster, out: {dst: b, view_depth: zb}, params: {eye: right, layers: 3, "
+             "m: 0.0275, depth: " + depth + ", depth_prepass: " + prepass + "}}\n"
+             "outputs: [a, za, b, zb]\n";
+    };
+    const std::vector<std::string> panel{"display.resolution=[640,360]"};
+    // The prepass is a pipeline of its own per renderer: one for the raster pass, one per layer (3 on this panel).
+    gpu::Context& ctx = test::test_context();
+    const auto before = ctx.creation_counts().pipelines;
+    const auto on = test::run_graph(graph("on"), {}, 1, panel);
+    const auto with_prepass = ctx.creation_counts().pipelines - before;
+    const auto off = test::run_graph(graph("off"), {}, 1, panel);
+    const auto without = ctx.creation_counts().pipelines - before - with_prepass;
+    INFO("depth " << depth);
+    CHECK(with_prepass - without == 4);
+    for (const auto& [color, z] : {std::pair{"a", "za"}, std::pair{"b", "zb"}}) {
+      const io::ImageF &c_on = on.at(color), &c_off = off.at(color), &z_on = on.at(z), &z_off = off.at(z);
+      size_t differ = 0;
+      double worst_tie = 0;
+      for (size_t p = 0; p < z_on.data.size(); ++p) {
+        bool same = z_on.data[p] == z_off.data[p];
+        for (size_t c = 0; c < 4; ++c) same = same && c_on.data[4 * p + c] == c_off.data[4 * p + c];
+        if (same) continue;
+        ++differ;
+        worst_tie = std::max(worst_tie, std::fabs(double(z_on.data[p]) - z_off.data[p]) / z_off.data[p]);
+      }
+      INFO(color << ": " << differ << " of " << z_on.data.size() << " pixels differ, view depths within "
+                 << worst_tie << " relative");
+      CHECK(differ * 10000 <= z_on.data.size());  // at most 1 in 10^4
+      CHECK(worst_tie <= 1e-6);                   // a few float32 steps: the same depth-buffer value
+    }
+  }
 }

@@ -1,12 +1,15 @@
-// A fresh scratch folder per test, removed afterwards.
+// Scratch folders for tests, removed afterwards: TempDir, one per scope, and temp_dir(name), a named one that lasts
+// until the test process exits (each test runs in a process of its own under ctest).
 #pragma once
 
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <iterator>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -30,5 +33,26 @@ struct TempDir {
     return size_t(std::distance(std::filesystem::directory_iterator(path), std::filesystem::directory_iterator()));
   }
 };
+
+// A fresh folder named after `name` and this process, removed at exit by the process that made it (a forked child
+// exiting does not remove its parent's folders).
+inline std::filesystem::path temp_dir(const std::string& name) {
+  struct Registry {
+    pid_t owner = ::getpid();
+    std::vector<std::filesystem::path> paths;
+    ~Registry() {
+      if (::getpid() != owner) return;
+      std::error_code ec;
+      for (const auto& p : paths) std::filesystem::remove_all(p, ec);
+    }
+  };
+  static Registry registry;
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / ("vrg_test_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  registry.paths.push_back(d);
+  return d;
+}
 
 }  // namespace vrg::test

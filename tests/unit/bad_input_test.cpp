@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/temp_dir.hpp"
 #include "core/json_text.hpp"
 #include "core/out_of_memory.hpp"
 #include "core/printable.hpp"
@@ -29,6 +30,8 @@
 using namespace vrg;
 namespace fs = std::filesystem;
 
+using vrg::test::temp_dir;
+
 namespace {
 
 std::string compile_errors(const std::string& yaml, const std::vector<std::string>& sets = {}) {
@@ -42,13 +45,6 @@ std::string fake_errors(const std::string& yaml) {
   Diagnostics d;
   CHECK_FALSE(test::compile_text(yaml, d));
   return d.format();
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("vrg_bad_input_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
 }
 
 }  // namespace

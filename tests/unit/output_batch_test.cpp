@@ -6,20 +6,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "../support/temp_dir.hpp"
 #include "core/diagnostics.hpp"
 #include "io/output_batch.hpp"
 
 namespace fs = std::filesystem;
 using namespace vrg;
 
-namespace {
+using vrg::test::temp_dir;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("vrg_batch_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+namespace {
 
 std::string read(const fs::path& p) {
   std::ifstream in(p);
