@@ -54,7 +54,8 @@ void insert_conversion(Build& b, PlannedImport& imp, const PassType& present) {
   dst.loc = graph_image.loc;
   dst.producer = pass_index;
   dst.bytes = dst.size.pixels() * uint64_t(format_bytes_per_pixel(dst.format));
-  plan.resources.push_back(dst);
+  const SourceLoc loc = graph_image.loc;
+  plan.resources.push_back(dst);  // graph_image dangles from here on: the vector may have moved
   imp.resource = int(plan.resources.size()) - 1;
   imp.converted_by = pass_index;
 
@@ -62,7 +63,7 @@ void insert_conversion(Build& b, PlannedImport& imp, const PassType& present) {
   pp.name = imp.output + ":present";
   pp.type = present.schema.type;
   pp.pass_type = &present;
-  pp.loc = graph_image.loc;
+  pp.loc = loc;
   for (const ParamSpec& spec : present.schema.params)
     if (spec.default_value) pp.params.set(spec.name, *spec.default_value);
   pp.inputs["src"] = src;
