@@ -9,24 +9,25 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0) uniform writeonly image2D lut;  // rgba32f, 2N x 2N
 layout(set = 0, binding = 1, std140) uniform Frame { int index; } frame;
-#define DISTORT_LUT_BUILD
+layout(constant_id = 0) const int LUT_N = 32;  // grid points per side
 #include "distort.glsl"
 
 void main() {
   if (frame.index != 0) return;  // computed once: the history keeps it
   const ivec2 t = ivec2(gl_GlobalInvocationID.xy);
-  if (t.x >= 2 * pc.n || t.y >= pc.n) return;
-  const int eye = t.x / pc.n;
-  const ivec2 g = ivec2(t.x % pc.n, t.y);
-  const vec2 local = vec2(g) / float(pc.n - 1) * pc.viewport_px;  // grid points span the viewport edges
-  const vec2 centre = eye == 1 ? pc.centre_right_px : pc.centre_left_px;
-  const vec4 to_image = eye == 1 ? pc.to_image_right : pc.to_image_left;
+  if (t.x >= 2 * LUT_N || t.y >= LUT_N) return;
+  const int eye = t.x / LUT_N;
+  const ivec2 g = ivec2(t.x % LUT_N, t.y);
+  const vec2 local = vec2(g) / float(LUT_N - 1) * VIEWPORT_PX;  // grid points span the viewport edges
+  const vec2 centre = centre_px(eye);
+  const vec4 field = to_image(eye);
   const vec2 d = local - centre;
-  const float k = warp_factor(length(d) * pc.px_to_r);
-  // Stored in rendered-image pixels.
-  const vec2 r = (centre + d * (k * pc.channel_scale.x) - to_image.xy) * to_image.zw;
-  const vec2 gr = (centre + d * (k * pc.channel_scale.y) - to_image.xy) * to_image.zw;
-  const vec2 b = (centre + d * (k * pc.channel_scale.z) - to_image.xy) * to_image.zw;
+  const float k = warp_factor(length(d) * PX_TO_R);
+  // Stored in rendered-image pixels. `precise` keeps the order of operations written here: with the numbers as
+  // specialization constants the compiler would otherwise reassociate them and round differently.
+  precise const vec2 r = (centre + d * (k * CHANNEL_SCALE.x) - field.xy) * field.zw;
+  precise const vec2 gr = (centre + d * (k * CHANNEL_SCALE.y) - field.xy) * field.zw;
+  precise const vec2 b = (centre + d * (k * CHANNEL_SCALE.z) - field.xy) * field.zw;
   imageStore(lut, t, vec4(r, gr));
-  imageStore(lut, t + ivec2(0, pc.n), vec4(b, 0.0, 0.0));
+  imageStore(lut, t + ivec2(0, LUT_N), vec4(b, 0.0, 0.0));
 }

@@ -5,9 +5,15 @@
 // BLOCK is a compile-time constant so the accumulators and a sliding window of BLOCK input texels stay in
 // registers (the inner loops unroll): each tap t costs one image load, one weight load and BLOCK multiply-adds.
 // RADIUS is a specialization constant. Clamp-to-edge addressing.
+// The vertical pass runs one row of 64 invocations per workgroup: with 8x8 workgroups each group's stores and loads
+// spread over 32 to 48 rows, and the pass cost 2.5 copies instead of 1.4 (docs/platform.md).
 #include "common.glsl"
 #define BLOCK 4
+#if AXIS_X
 layout(local_size_x = 8, local_size_y = 8) in;
+#else
+layout(local_size_x = 64, local_size_y = 1) in;
+#endif
 layout(constant_id = 0) const int RADIUS = 8;
 layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D src;
 layout(set = 0, binding = 1) uniform writeonly image2D dst;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,9 +18,17 @@ class Buffer;
 class Image;
 class UniformRing;
 
+// A 32-bit specialization constant: an int or bool as is, a float by its bits (of_float). Values fixed for a
+// pipeline belong here rather than in push constants: lavapipe reads a push constant or uniform again for every
+// 8 invocations, while a specialization constant is folded into the code (docs/platform.md).
 struct SpecConstant {
   uint32_t id;
   int32_t value;
+  static SpecConstant of_float(uint32_t id, float v) {
+    int32_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    return {id, bits};
+  }
 };
 
 // A shader module from the build-time SPIR-V table, kept only while its pipeline is created (Vulkan allows

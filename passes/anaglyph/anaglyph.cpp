@@ -1,5 +1,5 @@
 // `anaglyph`: merges a left and a right eye image into one red-cyan image (docs/anaglyph.md), in linear RGB,
-// clamped to [0, 1]. The matrices are engine/optics's; this pass only moves them into push constants.
+// clamped to [0, 1]. The matrices are engine/optics's; this pass makes them specialization constants.
 #include <memory>
 #include <optional>
 
@@ -20,29 +20,24 @@ class AnaglyphKernel final : public PassKernel {
   void prepare(const KernelContext& k) override {
     const optics::AnaglyphMatrices m =
         optics::anaglyph_matrices(optics::parse_anaglyph_method(k.pass.params.choice("method")));
+    // shaders/anaglyph.comp: the left matrix's rows at ids 0-8, the right's at 9-17.
+    std::vector<gpu::SpecConstant> spec;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
-        push_.left[i][j] = float(m.left[size_t(i)][size_t(j)]);
-        push_.right[i][j] = float(m.right[size_t(i)][size_t(j)]);
+        spec.push_back(gpu::SpecConstant::of_float(uint32_t(3 * i + j), float(m.left[size_t(i)][size_t(j)])));
+        spec.push_back(gpu::SpecConstant::of_float(uint32_t(9 + 3 * i + j), float(m.right[size_t(i)][size_t(j)])));
       }
     // Both eyes have one format (the schema checks it), so one shader variant reads both.
     kernel_.emplace(k.gpu, shader_for("anaglyph", k.resource("left").format),
-                    std::vector<VkDescriptorType>(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE), uint32_t(sizeof push_),
-                    std::vector<gpu::SpecConstant>{}, k.name("anaglyph"));
+                    std::vector<VkDescriptorType>(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE), 0u, spec, k.name("anaglyph"));
     kernel_->bind_storage_image(0, k.image("left"));
     kernel_->bind_storage_image(1, k.image("right"));
     kernel_->bind_storage_image(2, k.image("dst"));
     size_ = k.resource("dst").size;
   }
-  void record(const StepRecording& r) const {
-    kernel_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
-  }
+  void record(const StepRecording& r) const { kernel_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8)); }
 
  private:
-  struct {
-    float left[3][4];
-    float right[3][4];
-  } push_{};
   Extent size_{};
   std::optional<gpu::ComputeKernel> kernel_;
 };

@@ -30,16 +30,11 @@ namespace {
 using namespace graph;
 
 
-struct DistortPush {  // shaders/distort.comp
-  float k[4];
-  float channel_scale[4];
-  float to_image[2][4];  // per eye: the rendered field's origin in viewport pixels, rendered pixels per viewport pixel
-  float centre_px[2][2];
-  float viewport_px[2];
-  float px_to_r;
-  int32_t model;
+// The warp's numbers as shaders/distort.glsl's specialization constants (ids 10-32), fixed for the pipeline.
+struct WarpConstants {
+  std::vector<gpu::SpecConstant> spec;
+  void add(uint32_t id, double v) { spec.push_back(gpu::SpecConstant::of_float(id, float(v))); }
 };
-static_assert(sizeof(DistortPush) == 96);
 
 // Where each eye's rendered image lies in its viewport (shaders/distort.comp's to_image): the viewport itself, or
 // the wider field of a raster pass with `target: distortion`.
@@ -67,27 +62,30 @@ class DistortKernel final : public PassKernel {
   void prepare(const KernelContext& k) override {
     const optics::DisplayProfile& profile = *k.plan.display_profile;
     const optics::LensWarp w = optics::lens_warp(profile);
-    DistortPush& u = push_;
-    u.model = int32_t(w.model);
-    for (size_t i = 0; i < 4; ++i) u.k[i] = i < w.k.size() ? float(w.k[i]) : 0.0f;
-    for (size_t c = 0; c < 3; ++c) u.channel_scale[c] = float(w.channel_scale[c]);
+    WarpConstants c;
+    for (uint32_t i = 0; i < 4; ++i) c.add(10 + i, i < w.k.size() ? w.k[i] : 0.0);
+    for (uint32_t i = 0; i < 3; ++i) c.add(14 + i, w.channel_scale[i]);
     // The eye's viewport on the panel: the eye image itself, unless it was rendered for the distortion target.
     const bool target = on_distortion_target(k.pass.params);
     const Extent viewport = target ? optics::eye_resolution(profile) : k.resource("left").size;
-    u.viewport_px[0] = float(viewport.width), u.viewport_px[1] = float(viewport.height);
-    for (int e = 0; e < 2; ++e) {
-      const glm::dvec2 c = optics::lens_center_uv(profile, eye_of(e));
-      centre_[e] = {c.x * viewport.width, c.y * viewport.height};
-      field_[e] = eye_field(profile, w, e, target);
-      u.centre_px[e][0] = float(centre_[e].x), u.centre_px[e][1] = float(centre_[e].y);
-      u.to_image[e][0] = float(field_[e].origin.x), u.to_image[e][1] = float(field_[e].origin.y);
-      u.to_image[e][2] = float(field_[e].scale.x), u.to_image[e][3] = float(field_[e].scale.y);
-    }
     // One rendered pixel per panel pixel: a panel pixel is width_mm / width_px wide, the model's unit is its
     // radius scale in mm.
     const double panel_pitch_mm = profile.width_mm / (2.0 * viewport.width);
-    u.px_to_r = float(panel_pitch_mm / w.radius_scale_mm);
+    const float px_to_r = float(panel_pitch_mm / w.radius_scale_mm);
+    c.add(17, px_to_r);
+    c.spec.push_back({18, int32_t(w.model)});
+    c.add(19, viewport.width), c.add(20, viewport.height);
+    for (int e = 0; e < 2; ++e) {
+      const glm::dvec2 lc = optics::lens_center_uv(profile, eye_of(e));
+      centre_[e] = {lc.x * viewport.width, lc.y * viewport.height};
+      field_[e] = eye_field(profile, w, e, target);
+      const uint32_t f = 21 + 4 * uint32_t(e), m = 29 + 2 * uint32_t(e);
+      c.add(f, float(field_[e].origin.x)), c.add(f + 1, float(field_[e].origin.y));
+      c.add(f + 2, float(field_[e].scale.x)), c.add(f + 3, float(field_[e].scale.y));
+      c.add(m, float(centre_[e].x)), c.add(m + 1, float(centre_[e].y));
+    }
     size_ = k.resource("dst").size;
+    viewport_ = viewport;
     // The rendered images' frusta, for the timewarp's reprojection (their angles do not depend on near).
     std::array<optics::Frustum, 2> frusta;
     for (int e = 0; e < 2; ++e)
@@ -95,28 +93,36 @@ class DistortKernel final : public PassKernel {
     timewarp_.emplace(k.gpu, k.slots, frusta, k.pass.params.flag("timewarp"), k.name("timewarp"));
     const gpu::SpecConstant timewarp_spec{5, timewarp_->enabled() ? 1 : 0};
     if (k.pass.params.choice("method") == "mesh") {
-      prepare_mesh(k, w, viewport, u.px_to_r, timewarp_spec);
+      prepare_mesh(k, w, viewport, px_to_r, timewarp_spec);
       return;
     }
-    lut_ = k.pass.params.choice("method") == "lut";
+    const bool lut = k.pass.params.choice("method") == "lut";
     const int32_t n = int32_t(k.pass.params.integer("lut_size"));
     const auto storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    std::vector<VkDescriptorType> bindings(lut_ ? 4 : 3, storage);
+    std::vector<VkDescriptorType> bindings(lut ? 3 : 2, storage);
     bindings.push_back(VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC);  // shaders/timewarp.glsl
-    std::vector<gpu::SpecConstant> spec{timewarp_spec};
-    if (lut_) spec.push_back({0, n});
-    kernel_.emplace(k.gpu, shader_for(lut_ ? "distort_lut" : "distort", k.resource("left").format), bindings,
-                    uint32_t(sizeof u), spec, k.name("distort"));
-    kernel_->bind_storage_image(0, k.image("left"));
-    kernel_->bind_storage_image(1, k.image("right"));
-    kernel_->bind_storage_image(2, k.image("dst"));
-    kernel_->bind_uniform_ring(lut_ ? 4 : 3, timewarp_->ring());
-    if (lut_) {
-      kernel_->bind_storage_image(3, k.image("lut"));
-      lut_push_ = {u, n};
+    std::vector<gpu::SpecConstant> spec = c.spec;
+    spec.push_back(timewarp_spec);
+    if (lut) spec.push_back({0, n});
+    // One kernel per eye, each reading its own image (shaders/distort.comp: EYE, id 33).
+    for (int e = 0; e < 2; ++e) {
+      std::vector<gpu::SpecConstant> eye_spec = spec;
+      eye_spec.push_back({33, e});
+      const std::string slot = e == 0 ? "left" : "right";
+      eyes_[e].emplace(k.gpu, shader_for(lut ? "distort_lut" : "distort", k.resource(slot).format), bindings, 0u,
+                       eye_spec, k.name("distort " + slot));
+      eyes_[e]->bind_storage_image(0, k.image(slot));
+      eyes_[e]->bind_storage_image(1, k.image("dst"));
+      if (lut) eyes_[e]->bind_storage_image(2, k.image("lut"));
+      eyes_[e]->bind_uniform_ring(lut ? 3 : 2, timewarp_->ring());
+    }
+    if (lut) {
+      lut_n_ = n;
       frame_.emplace(k.gpu, 16, k.slots, k.name("frame"));
+      std::vector<gpu::SpecConstant> build_spec = c.spec;
+      build_spec.push_back({0, n});
       build_.emplace(k.gpu, "distort_lut", std::vector<VkDescriptorType>{storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC},
-                     uint32_t(sizeof lut_push_), std::vector<gpu::SpecConstant>{}, k.name("lut"));
+                     0u, build_spec, k.name("lut"));
       build_->bind_storage_image(0, k.image("lut"));
       build_->bind_uniform_ring(1, *frame_);
     }
@@ -134,12 +140,13 @@ class DistortKernel final : public PassKernel {
 
   // Step "lut": the sample map, on the first frame only (shaders/distort_lut.comp; kept in a history image).
   void record_lut(const StepRecording& r) const {
-    build_->dispatch(r.cmd, groups(uint32_t(2 * lut_push_.n), 8), groups(uint32_t(lut_push_.n), 8), &lut_push_, r.slot);
+    build_->dispatch(r.cmd, groups(uint32_t(2 * lut_n_), 8), groups(uint32_t(lut_n_), 8), nullptr, r.slot);
   }
-  // Step "warp": the panel image.
-  void record_warp(const StepRecording& r) const {
-    if (mesh_) return record_mesh(r.k, r.cmd, r.slot);
-    kernel_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8), &push_, r.slot);
+  // Step "warp" (mesh): the panel image, both eyes.
+  void record_warp(const StepRecording& r) const { record_mesh(r.k, r.cmd, r.slot); }
+  // Steps "left" and "right" (analytic, lut): that eye's half of the panel.
+  void record_eye(const StepRecording& r, int e) const {
+    eyes_[e]->dispatch(r.cmd, groups(viewport_.width, 8), groups(viewport_.height, 8), nullptr, r.slot);
   }
 
  private:
@@ -212,18 +219,12 @@ class DistortKernel final : public PassKernel {
     float panel_px[2];
     int32_t eye;
   };
-  struct LutPush {  // shaders/distort_lut.comp
-    DistortPush warp;
-    int32_t n;
-  };
-  DistortPush push_{};
-  LutPush lut_push_{};
   glm::dvec2 centre_[2];
   EyeField field_[2];
-  Extent size_{};
-  bool lut_ = false;
+  Extent size_{}, viewport_{};
+  int32_t lut_n_ = 0;
   std::optional<gpu::Sampler> sampler_;  // before the pipeline whose descriptors name it
-  std::optional<gpu::ComputeKernel> kernel_, build_;
+  std::optional<gpu::ComputeKernel> eyes_[2], build_;
   std::optional<gpu::UniformRing> frame_;
   std::optional<Timewarp> timewarp_;
   std::optional<gpu::Buffer> vertices_, indices_;
@@ -262,12 +263,12 @@ PassType distort_pass() {
   };
   s.steps = [](const ShapeQuery& q) {
     std::vector<StepSpec> steps;
-    const StepRecordFn warp_fn = records<DistortKernel>([](DistortKernel& k, const StepRecording& r) { k.record_warp(r); });
     // With timewarp the warp is a late step: its hook runs again with the newest pose just before it is submitted.
     const bool timewarp = q.params.flag("timewarp");
     const StepUpdateFn late_fn =
         timewarp ? updates<DistortKernel>([](DistortKernel& k, FrameUpdate& u) { k.late_update(u); }) : nullptr;
     if (q.params.choice("method") == "mesh") {
+      const StepRecordFn warp_fn = records<DistortKernel>([](DistortKernel& k, const StepRecording& r) { k.record_warp(r); });
       StepSpec draw{"warp", {{"left", Use::sampled_read}, {"right", Use::sampled_read}, {"dst", Use::color_attachment}},
                     true, warp_fn, late_fn, timewarp};
       return std::vector<StepSpec>{draw};
@@ -276,10 +277,15 @@ PassType distort_pass() {
     if (lut)
       steps.push_back({"lut", {{"lut", Use::storage_read_write}}, false,
                        records<DistortKernel>([](DistortKernel& k, const StepRecording& r) { k.record_lut(r); })});
-    StepSpec warp{"warp", {{"left", Use::storage_read}, {"right", Use::storage_read}, {"dst", Use::storage_write}},
-                  false, warp_fn, late_fn, timewarp};
-    if (lut) warp.uses.push_back({"lut", Use::storage_read});
-    steps.push_back(warp);
+    // One step per eye, each writing its half of the panel.
+    for (int e = 0; e < 2; ++e) {
+      const std::string slot = e == 0 ? "left" : "right";
+      StepSpec warp{slot, {{slot, Use::storage_read}, {"dst", Use::storage_write}}, false,
+                    records<DistortKernel>([e](DistortKernel& k, const StepRecording& r) { k.record_eye(r, e); }),
+                    late_fn, timewarp};
+      if (lut) warp.uses.push_back({"lut", Use::storage_read});
+      steps.push_back(warp);
+    }
     return steps;
   };
   s.output_shape = [](const ShapeQuery& q, const std::string&) {

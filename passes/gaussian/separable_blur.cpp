@@ -44,7 +44,7 @@ void SeparableBlur::record(VkCommandBuffer cmd, int step, vrg::Extent size) cons
   if (step == 0)
     horizontal_->dispatch(cmd, groups(groups(size.width, per), 8), groups(size.height, 8), p);
   else
-    vertical_->dispatch(cmd, groups(size.width, 8), groups(groups(size.height, per), 8), p);
+    vertical_->dispatch(cmd, groups(size.width, blocked_ ? 64 : 8), groups(groups(size.height, per), blocked_ ? 1 : 8), p);
 }
 
 }  // namespace vrg::passes

@@ -19,7 +19,7 @@ class SeparableBlur {
  public:
   static constexpr int kMaxBlockedRadius = 32;
   static constexpr int kMaxRadius = 4095;  // the weights buffer holds 4096 taps
-  static constexpr uint32_t kBlock = 4;    // BLOCK in shaders/gaussian_blocked.comp
+  static constexpr uint32_t kBlock = 4;    // BLOCK in shaders/gaussian_blocked.comp (vertical workgroups: 64x1)
 
   // `half_kernel`: w(0..radius), from engine/optics/gaussian. The three names are bindings of the pass.
   SeparableBlur(const graph::KernelContext& k, const std::vector<double>& half_kernel, const std::string& src,
