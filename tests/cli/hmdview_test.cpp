@@ -21,6 +21,11 @@ namespace {
 
 const std::string kReplay = " --tracker replay:" + src("configs/tracking/rift_dk2_synthetic.txt");
 const std::string kSmallPanel = " --set display.resolution=[432,240]";
+// Waits (up to a minute: a loaded machine can be slow to start) for hmdview's window and for its first
+// once-a-second progress line in out.txt, so the events that follow reach a window that is already presenting.
+const std::string kWaitForFrames =
+    "for i in $(seq 300); do W=$(xwininfo -root -tree | grep '\"hmdview\"' | tail -1 | awk '{print $1}');"
+    " [ -n \"$W\" ] && grep -q ' fps ' out.txt && break; sleep 0.2; done\n";
 
 // Runs a shell script under a virtual X server (the way the README says to try hmdview without a desktop).
 Result under_xvfb(const fs::path& dir, const std::string& script) {
@@ -84,9 +89,8 @@ TEST_CASE("a resize and a minimise and restore recreate the swapchain without er
   const std::string script = "LC_ALL=C twm -f twmrc >twm.log 2>&1 &\nsleep 1\n" + std::string(HMDVIEW_EXE) + kReplay +
                              kSmallPanel + " --as-fast-as-possible --frames 1000000 > out.txt 2>&1 &\n"
                              "PID=$!\n"
-                             "for i in $(seq 50); do W=$(xwininfo -root -tree | grep '\"hmdview\"' | tail -1 | awk '{print $1}');"
-                             " [ -n \"$W\" ] && break; sleep 0.2; done\n"
-                             "sleep 2; xdotool windowsize $W 640 360; sleep 2\n"
+                             + kWaitForFrames +
+                             "sleep 1; xdotool windowsize $W 640 360; sleep 2\n"
                              "xdotool windowminimize $W; sleep 2; xdotool windowmap $W; sleep 2\n"
                              "xdotool key --window $W Escape; wait $PID; echo \"hmdview exit $?\"; cat out.txt\n"
                              "kill %1\n";
@@ -102,9 +106,8 @@ TEST_CASE("dragging with the mouse turns the view") {
   const fs::path dir = temp_dir("hmdview_mouse");
   const std::string script = std::string(HMDVIEW_EXE) + " --mouse" + kSmallPanel + " --frames 1000000 > out.txt 2>&1 &\n"
                              "PID=$!\n"
-                             "for i in $(seq 50); do W=$(xwininfo -root -tree | grep '\"hmdview\"' | tail -1 | awk '{print $1}');"
-                             " [ -n \"$W\" ] && break; sleep 0.2; done\n"
-                             "sleep 2; xdotool mousemove --window $W 200 120 mousedown 1 mousemove --window $W 120 120 "
+                             + kWaitForFrames +
+                             "sleep 1; xdotool mousemove --window $W 200 120 mousedown 1 mousemove --window $W 120 120 "
                              "mousemove --window $W 60 120 mouseup 1; sleep 2\n"
                              "xdotool key --window $W Escape; wait $PID; echo \"hmdview exit $?\"; cat out.txt\n";
   const Result r = under_xvfb(dir, script);
