@@ -6,6 +6,12 @@
 // sharp foreground never takes in the blurred background behind it, while a blurred foreground spreads over a
 // sharp background. It is dispatched indirectly with one workgroup per tile of the list dof_dilate.comp built:
 // tiles whose neighbourhood is in focus (max CoC < 0.5 px) are never visited, they keep the copy dof_tiles.comp made.
+//
+// The disc walks its rows from edge to edge (not its bounding square: on lavapipe a tap outside the disc costs its
+// loads even though it adds nothing). With samples: spiral the pattern adapts to the tile: dof_dilate.comp lists a
+// tile whose disc has no more taps than the spiral for this pipeline with SPIRAL off (the exact disc), the others
+// for the one with SPIRAL on, so a pixel takes min(disc, spiral) taps, growing with the area of its circle of
+// confusion up to the spiral's count, and no tile costs more than the disc would.
 #include "common.glsl"
 #define FOCUS_BINDING 6
 #include "dof.glsl"
@@ -27,6 +33,7 @@ float weight(float c) { const float r = max(c, 0.5); return 1.0 / (3.14159265 * 
 // The sampling pattern is a specialization constant, not a branch per tap on a push constant, which lavapipe
 // would pay for on both sides (shaders/dof.glsl).
 layout(constant_id = 3) const bool SPIRAL = false;
+layout(constant_id = 4) const int TAPS = 0;  // spiral taps
 
 struct Gather {
   vec4 sum;
@@ -50,24 +57,37 @@ void tap(inout Gather g, ivec2 p, ivec2 o, ivec2 size, float reach, float inv0, 
   g.total += w;
 }
 
+// The last x of row y inside the disc of tap(): length(vec2(x, y)) <= reach + 0.5 (-1: the row is empty). The float
+// estimate is off by at most one, so it is settled with tap()'s own test.
+int row_half_width(int y, float reach) {
+  const float edge = reach + 0.5;
+  int w = int(sqrt(max(edge * edge - float(y * y), 0.0)));
+  if (length(vec2(w + 1, y)) <= edge) ++w;
+  if (length(vec2(w, y)) > edge) --w;
+  return w;
+}
+
 vec4 gather(ivec2 p, ivec2 size, float reach, vec4 centre) {
   const float inv_focus = inverse_focus();
   const float inv0 = imageLoad(inv_distances, p).r;
   const float c0 = coc_px(inv0, inv_focus);
   Gather g = Gather(centre * weight(c0), weight(c0));
   if (SPIRAL) {
-    for (int i = 0; i < pc.taps; ++i) tap(g, p, ivec2(round(spiral.unit_offset[i].xy * reach)), size, reach, inv0, c0, inv_focus);
-  } else {  // every pixel of the disc's bounding square, row by row
+    for (int i = 0; i < TAPS; ++i) tap(g, p, ivec2(round(spiral.unit_offset[i].xy * reach)), size, reach, inv0, c0, inv_focus);
+  } else {
     const int r = int(ceil(reach));
-    for (int y = -r; y <= r; ++y)
-      for (int x = -r; x <= r; ++x) tap(g, p, ivec2(x, y), size, reach, inv0, c0, inv_focus);
+    for (int y = -r; y <= r; ++y) {  // every pixel of the disc, row by row
+      const int w = min(row_half_width(y, reach), r);
+      for (int x = -w; x <= w; ++x) tap(g, p, ivec2(x, y), size, reach, inv0, c0, inv_focus);
+    }
   }
   return g.sum / g.total;
 }
 
 void main() {
   const ivec2 size = imageSize(dst);
-  const ivec2 t = workgroup_tile();
+  // The disc's tiles are list 0, the spiral's list 2 (shaders/dof_tiles.glsl).
+  const ivec2 t = workgroup_tile(SPIRAL ? 2u * list_words(imageSize(near_tiles)) : 0u);
   if (t.x < 0) return;  // a group of the last row past the end of the list
   const ivec2 p = t * TILE + ivec2(gl_LocalInvocationID.xy);
   if (any(greaterThanEqual(p, size))) return;

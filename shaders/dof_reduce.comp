@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Tile classification, second half: the largest circle of confusion of each 16x16 tile, from the 16 column maxima
-// dof_tiles.comp wrote. The first invocation also empties the list of tiles to gather (dof_dilate.comp fills it).
+// dof_tiles.comp wrote. The first invocation also empties the three tile lists (dof_dilate.comp fills them).
 #include "common.glsl"
 #define TILE_LIST_BINDING 2
 #include "dof_tiles.glsl"
@@ -11,13 +11,10 @@ layout(set = 0, binding = 1) uniform writeonly image2D tiles;
 
 void main() {
   const ivec2 t = ivec2(gl_GlobalInvocationID.xy);
-  if (t == ivec2(0)) {
-    tile_list.groups_x = 0;
-    tile_list.groups_y = 1;
-    tile_list.groups_z = 1;
-    tile_list.count = 0;
-  }
   const ivec2 size = imageSize(tiles);
+  if (t == ivec2(0)) {
+    for (uint k = 0u; k < 3u; ++k) reset_list(k * list_words(size));
+  }
   if (any(greaterThanEqual(t, size))) return;
   const int width = imageSize(columns).x;
   float worst = 0.0;

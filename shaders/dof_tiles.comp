@@ -3,21 +3,20 @@
 // Tile classification for the gather (docs/dof.md, Jimenez 2014), first half: each invocation walks a
 // 1x16 column of a 16x16 tile and writes the column's largest circle of confusion (dof_reduce.comp folds the 16
 // columns of a tile). Neighbouring lanes take neighbouring columns, so every load and store of a subgroup is one
-// contiguous row.
+// contiguous row, and a workgroup is one row of 64 columns (workgroups of 8x8 columns spread over 128 rows,
+// which lavapipe pays for, docs/platform.md).
 //
-// It also writes each pixel's inverse distance (mm⁻¹, 0 for far) as r32f, so the gather reads them with imageLoad
-// instead of a sampled fetch of the depth buffer per tap (on lavapipe a sampled fetch in a compute shader costs
-// several imageLoads). With COPY_INPUT it copies the color too: every pixel gets its sharp value here, and the
-// gather then overwrites only the tiles that blur, so a frame entirely in focus costs this one pass.
+// The sharp color is copied by a plain copy step of its own (the gather then overwrites the tiles that blur): on
+// lavapipe this loop with the copy in it cost 1.9 copies, the classification alone 0.24. With WRITE_DISTANCES (half
+// resolution) it writes every pixel's inverse distance (mm⁻¹, 0 for far) as r32f for the half-resolution steps; at
+// full resolution dof_distances.comp writes them only where the gather reads them.
 #include "common.glsl"
 #define FOCUS_BINDING 3
 #include "dof.glsl"
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = 64, local_size_y = 1) in;
 layout(set = 0, binding = 1) uniform writeonly image2D columns; // r32f, (width, tile rows)
+#ifdef WRITE_DISTANCES
 layout(set = 0, binding = 2) uniform writeonly image2D inv_distances;  // r32f, one texel per pixel
-#ifdef COPY_INPUT
-layout(set = 0, binding = 4, IN_FORMAT) uniform readonly image2D color;
-layout(set = 0, binding = 5) uniform writeonly image2D dst;
 #endif
 
 void main() {
@@ -30,10 +29,9 @@ void main() {
   for (int y = 0; y < rows; ++y) {
     const ivec2 p = ivec2(c.x, c.y * 16 + y);
     const float inv_z = inverse_distance_at(p, size);
-    imageStore(inv_distances, p, vec4(inv_z));
     worst = max(worst, coc_px(inv_z, inv_focus));
-#ifdef COPY_INPUT
-    imageStore(dst, p, imageLoad(color, p));
+#ifdef WRITE_DISTANCES
+    imageStore(inv_distances, p, vec4(inv_z));
 #endif
   }
   imageStore(columns, c, vec4(worst));

@@ -288,6 +288,12 @@ PassType distort_pass() {
     }
     return steps;
   };
+  // Every panel pixel reads its eye image once per color channel (three positions, lateral chromatic aberration)
+  // and is written once: two copies of the panel. Each eye's step writes half of it; the LUT is small.
+  s.floor_texels = [](const FloorQuery& q) {
+    if (q.step == "lut") return 0.0;
+    return 4.0 * double(q.pixels("dst")) / (q.step == "warp" ? 1.0 : 2.0);
+  };
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
     const Extent e = on_distortion_target(q.params) && q.profile ? optics::eye_resolution(*q.profile) : q.inputs.at("left").size;
     return OutputShape{Format::rgba16f, true, Extent{2 * e.width, e.height}, true};

@@ -36,14 +36,20 @@ using namespace graph;
 
 constexpr uint32_t kTile = 16;  // shaders/dof_tiles.comp
 
-struct DofPush {  // shaders/dof.glsl
-  float tan_frustum[4];
-  float inv_scale, inv_offset;
-  float pupil_mm, inv_focus, px_per_radian, max_radius_px;
-  int32_t unused[2];  // the focus pixel is per frame (FrameBlock)
-  int32_t taps;
+// shaders/dof.glsl's specialization constants: what a pipeline's circle of confusion needs.
+struct DofConstants {
+  bool linear = false, euclidean = false;
+  float tan_frustum[4]{};
+  float inv_scale = 1, inv_offset = 0;
+  float pupil_mm = 0, inv_focus = 0, px_per_radian = 1, max_radius_px = 0;
+  std::vector<gpu::SpecConstant> spec() const {
+    std::vector<gpu::SpecConstant> s{{1, linear ? 1 : 0}, {2, euclidean ? 1 : 0}};
+    const float values[] = {tan_frustum[0], tan_frustum[1], tan_frustum[2], tan_frustum[3], inv_scale,
+                            inv_offset,     pupil_mm,       inv_focus,      px_per_radian, max_radius_px};
+    for (uint32_t i = 0; i < 10; ++i) s.push_back(gpu::SpecConstant::of_float(10 + i, values[i]));
+    return s;
+  }
 };
-static_assert(sizeof(DofPush) == 52);
 
 struct FrameBlock {  // shaders/dof_focus.comp's Frame, one per frame slot
   int32_t index;
@@ -54,8 +60,30 @@ struct FrameBlock {  // shaders/dof_focus.comp's Frame, one per frame slot
 Extent tiles_of(Extent e) { return {groups(e.width, kTile), groups(e.height, kTile)}; }
 // The largest circle of confusion per 1x16 tile column (shaders/dof_tiles.comp).
 Extent columns_of(Extent e) { return {e.width, groups(e.height, kTile)}; }
-// shaders/dof_tiles.glsl: a VkDispatchIndirectCommand and the tile count (16 bytes), then one uint per tile.
-uint64_t tile_list_bytes(Extent e) { return 16 + 4 * uint64_t(tiles_of(e).pixels()); }
+// shaders/dof_tiles.glsl: three lists (the tiles to gather over the disc, the tiles whose distances the gathers
+// read, the tiles to gather over the spiral), each a VkDispatchIndirectCommand and the tile count (16 bytes), then
+// one uint per tile.
+uint64_t list_bytes(Extent e) { return 16 + 4 * uint64_t(tiles_of(e).pixels()); }
+uint64_t tile_list_bytes(Extent e) { return 3 * list_bytes(e); }
+
+// The disc's edge (reach + 0.5) from which it holds more than `taps` taps besides the centre (shaders/dof_dilate.comp:
+// below it a tile is gathered over the disc instead of the spiral). The taps test float32 distances, so these are
+// too.
+float disc_edge_beyond(int taps) {
+  std::vector<float> d;
+  for (int y = -17; y <= 17; ++y)
+    for (int x = -17; x <= 17; ++x)
+      if (x != 0 || y != 0) d.push_back(std::sqrt(float(x * x + y * y)));
+  std::sort(d.begin(), d.end());
+  // The disc of edge e holds every distance <= e: more than `taps` once e reaches d[taps].
+  return size_t(taps) < d.size() && d[size_t(taps)] <= 16.5f ? d[size_t(taps)] : 1e30f;
+}
+
+// What a spiral tap costs in disc taps (docs/dof.md, measured on lavapipe over a plane at one distance: 4.1 to
+// 4.3 ms per tap over a 1080p frame against 2.9 to 3.1 for the disc's row-by-row taps, whose neighbours share cache
+// lines). A tile takes the spiral only where its disc has more than this many times the spiral's taps, so a
+// spiral setting is never slower than the disc.
+constexpr double kSpiralTapCost = 1.5;
 
 class DofKernel final : public PassKernel {
  public:
@@ -63,20 +91,18 @@ class DofKernel final : public PassKernel {
     const ParamSet& p = k.pass.params;
     const Extent size = k.resource("color").size;
     const optics::PixelView view = optics::pixel_view(*k.plan.display_profile);
-    DofPush& u = push_;
-    const bool linear = k.resource("depth").format == Format::r32f;
+    DofConstants u;
+    u.linear = k.resource("depth").format == Format::r32f;
     const scene::Scene* s = k.plan.scene.get();
     const double near_mm = p.has("near_mm") ? p.number("near_mm") : s ? s->camera.near_mm : 100.0;
     const double far_mm = p.has("far_mm") ? p.number("far_mm") : s ? s->camera.far_mm : 100000.0;
     const optics::InverseDepth inv = optics::inverse_depth(near_mm, far_mm, parse_depth_mode(p.choice("depth_mapping")));
     u.inv_scale = float(inv.scale), u.inv_offset = float(inv.offset);
-    const bool euclidean = p.choice("distance") == "euclidean";
-    // shaders/dof.glsl: LINEAR_DEPTH, EUCLIDEAN (and the gather's TILE, id 0, and SPIRAL, id 3).
-    const std::vector<gpu::SpecConstant> depth_spec{{1, linear ? 1 : 0}, {2, euclidean ? 1 : 0}};
+    u.euclidean = p.choice("distance") == "euclidean";
     u.pupil_mm = float(p.number("pupil_mm"));
     u.px_per_radian = float(0.5 * view.distance_mm / view.pitch_mm);
     u.max_radius_px = float(p.integer("max_radius_px"));
-    u.taps = p.choice("samples") == "disc" ? 0 : int32_t(p.integer("taps"));
+    const int taps = p.choice("samples") == "disc" ? 0 : int(p.integer("taps"));
     half_ = p.flag("half_res");
     fixed_focus_ = p.has("focus_mm");
     if (fixed_focus_) {
@@ -93,6 +119,7 @@ class DofKernel final : public PassKernel {
     const optics::Frustum f = target_frustum(p, display, eye, optics::eye_frustum(display, eye, 1.0));
     u.tan_frustum[0] = float(f.left / f.near), u.tan_frustum[1] = float(f.right / f.near);
     u.tan_frustum[2] = float(f.bottom / f.near), u.tan_frustum[3] = float(f.top / f.near);
+    const std::vector<gpu::SpecConstant> spec = u.spec();
 
     sampler_.emplace(k.gpu, k.name("depth sampler"));
 
@@ -101,66 +128,83 @@ class DofKernel final : public PassKernel {
     frame_.emplace(k.gpu, sizeof(FrameBlock), k.slots, k.name("frame"));
     smoothing_ = float(p.number("focus_smoothing"));
     focus_.emplace(k.gpu, "dof_focus",
-                   std::vector<VkDescriptorType>{sampled, storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC},
-                   uint32_t(sizeof u), depth_spec, k.name("focus"));
+                   std::vector<VkDescriptorType>{sampled, storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC}, 0u, spec,
+                   k.name("focus"));
     focus_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
     focus_->bind_storage_image(1, k.image("focus"));
     focus_->bind_uniform_ring(2, *frame_);
     const Format color_format = k.resource("color").format;
     const VkDescriptorType list = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    // At full resolution the tiles step copies the sharp color through (the gather overwrites the tiles that blur);
-    // at half resolution the upsample writes every pixel.
-    std::vector<VkDescriptorType> tile_bindings{sampled, storage, storage, storage};
-    if (!half_) tile_bindings.insert(tile_bindings.end(), {storage, storage});
-    tiles_.emplace(k.gpu, half_ ? std::string("dof_tiles") : shader_for("dof_tiles_copy", color_format), tile_bindings,
-                   uint32_t(sizeof u), depth_spec, k.name("tiles"));
+    // At full resolution the copy step copies the sharp color through (the gather overwrites the tiles that blur)
+    // and the distances step writes the distances the gather reads; at half resolution the tiles step writes every
+    // distance and the upsample writes every pixel.
+    tiles_.emplace(k.gpu, half_ ? "dof_tiles_distances" : "dof_tiles",
+                   std::vector<VkDescriptorType>{sampled, storage, storage, storage}, 0u, spec, k.name("tiles"));
     tiles_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
     tiles_->bind_storage_image(1, k.image("columns"));
-    tiles_->bind_storage_image(2, k.image("inv_distances"));
+    if (half_) tiles_->bind_storage_image(2, k.image("inv_distances"));
     tiles_->bind_storage_image(3, k.image("focus"));
     if (!half_) {
-      tiles_->bind_storage_image(4, k.image("color"));
-      tiles_->bind_storage_image(5, k.image("dst"));
+      copy_.emplace(k.gpu, shader_for("copy", color_format), std::vector<VkDescriptorType>{storage, storage}, 0u,
+                    std::vector<gpu::SpecConstant>{}, k.name("copy"));
+      copy_->bind_storage_image(0, k.image("color"));
+      copy_->bind_storage_image(1, k.image("dst"));
     }
     reduce_.emplace(k.gpu, "dof_reduce", std::vector<VkDescriptorType>{storage, storage, list}, 0u,
                     std::vector<gpu::SpecConstant>{}, k.name("reduce"));
     reduce_->bind_storage_image(0, k.image("columns"));
     reduce_->bind_storage_image(1, k.image("tiles"));
     reduce_->bind_storage_buffer(2, k.buffer("tile_list"));
+    spiral_taps_ = taps > 0;
     dilate_.emplace(k.gpu, "dof_dilate", std::vector<VkDescriptorType>{storage, storage, list}, 0u,
-                    std::vector<gpu::SpecConstant>{}, k.name("dilate"));
+                    std::vector<gpu::SpecConstant>{{0, half_ ? 0 : 1}, {1, spiral_taps_ ? 1 : 0},
+                                                   gpu::SpecConstant::of_float(2, disc_edge_beyond(int(kSpiralTapCost * taps))),
+                                                   gpu::SpecConstant::of_float(3, half_ ? 0.5f : 1.0f)},
+                    k.name("dilate"));
     dilate_->bind_storage_image(0, k.image("tiles"));
     dilate_->bind_storage_image(1, k.image("near_tiles"));
     dilate_->bind_storage_buffer(2, k.buffer("tile_list"));
+    if (!half_) {
+      distances_.emplace(k.gpu, "dof_distances", std::vector<VkDescriptorType>{sampled, storage, list}, 0u, spec,
+                         k.name("distances"));
+      distances_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
+      distances_->bind_storage_image(1, k.image("inv_distances"));
+      distances_->bind_storage_buffer(2, k.buffer("tile_list"));
+    }
     std::vector<float> offsets(4096, 0.0f);
-    for (int i = 0; i < u.taps; ++i) {
-      const double a = 2.399963229728653 * i, r = std::sqrt((i + 0.5) / u.taps);  // golden angle π(3 − √5)
+    for (int i = 0; i < taps; ++i) {
+      const double a = 2.399963229728653 * i, r = std::sqrt((i + 0.5) / taps);  // golden angle π(3 − √5)
       offsets[size_t(4 * i)] = float(r * std::cos(a));
       offsets[size_t(4 * i + 1)] = float(r * std::sin(a));
     }
     spiral_ = gpu::Buffer::with_data(k.gpu, offsets.data(), offsets.size() * sizeof(float),
                                      VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, k.name("spiral"));
     const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    // At half resolution the gather reads the half-size images, in half-size pixels: a tile is 8x8 of them.
+    // At half resolution the gather reads the half-size images, in half-size pixels: a tile is 8x8 of them, and
+    // radii are half as many pixels.
     const Format gathered = half_ ? Format::rgba16f : color_format;
-    gather_.emplace(k.gpu, shader_for("dof_gather", gathered),
-                    std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, uniform, storage, list},
-                    uint32_t(sizeof u),
-                    std::vector<gpu::SpecConstant>{{0, int32_t(half_ ? kTile / 2 : kTile)}, {3, u.taps > 0 ? 1 : 0}},
-                    k.name("gather"));
-    gather_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
-    gather_->bind_storage_image(1, k.image(half_ ? "half_color" : "color"));
-    gather_->bind_storage_image(2, k.image("near_tiles"));
-    gather_->bind_storage_image(3, k.image(half_ ? "half_dof" : "dst"));
-    gather_->bind_storage_image(4, k.image(half_ ? "half_inv_distances" : "inv_distances"));
-    gather_->bind_uniform_buffer(5, *spiral_);
-    gather_->bind_storage_image(6, k.image("focus"));
-    gather_->bind_storage_buffer(7, k.buffer("tile_list"));
+    DofConstants g = u;
+    if (half_) g.px_per_radian *= 0.5f, g.max_radius_px *= 0.5f;
+    // The disc's tiles and, with a spiral, the spiral's: a pipeline each (shaders/dof_gather.comp).
+    for (const bool spiral : {false, true}) {
+      if (spiral && !spiral_taps_) break;
+      std::vector<gpu::SpecConstant> gather_spec = g.spec();
+      gather_spec.insert(gather_spec.end(), {{0, int32_t(half_ ? kTile / 2 : kTile)}, {3, spiral ? 1 : 0}, {4, taps}});
+      std::optional<gpu::ComputeKernel>& kernel = spiral ? gather_spiral_ : gather_;
+      kernel.emplace(k.gpu, shader_for("dof_gather", gathered),
+                     std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, uniform, storage, list}, 0u,
+                     gather_spec, k.name(spiral ? "gather spiral" : "gather"));
+      kernel->bind_sampled_image(0, k.image("depth"), sampler_->handle());
+      kernel->bind_storage_image(1, k.image(half_ ? "half_color" : "color"));
+      kernel->bind_storage_image(2, k.image("near_tiles"));
+      kernel->bind_storage_image(3, k.image(half_ ? "half_dof" : "dst"));
+      kernel->bind_storage_image(4, k.image(half_ ? "half_inv_distances" : "inv_distances"));
+      kernel->bind_uniform_buffer(5, *spiral_);
+      kernel->bind_storage_image(6, k.image("focus"));
+      kernel->bind_storage_buffer(7, k.buffer("tile_list"));
+    }
     tile_list_ = &k.buffer("tile_list");
     if (half_) {
-      half_push_ = u;
-      half_push_.px_per_radian *= 0.5f;
-      half_push_.max_radius_px *= 0.5f;
       downsample_.emplace(k.gpu, shader_for("dof_half", color_format), std::vector<VkDescriptorType>(4, storage), 0u,
                           std::vector<gpu::SpecConstant>{}, k.name("half"));
       downsample_->bind_storage_image(0, k.image("color"));
@@ -168,8 +212,8 @@ class DofKernel final : public PassKernel {
       downsample_->bind_storage_image(2, k.image("half_color"));
       downsample_->bind_storage_image(3, k.image("half_inv_distances"));
       upsample_.emplace(k.gpu, shader_for("dof_upsample", color_format),
-                        std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, storage},
-                        uint32_t(sizeof u), std::vector<gpu::SpecConstant>{}, k.name("upsample"));
+                        std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, storage}, 0u, spec,
+                        k.name("upsample"));
       upsample_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
       upsample_->bind_storage_image(1, k.image("color"));
       upsample_->bind_storage_image(2, k.image("half_dof"));
@@ -191,10 +235,10 @@ class DofKernel final : public PassKernel {
     frame_->write(f.slot, b);
   }
 
-  void focus(const StepRecording& r) const { focus_->dispatch(r.cmd, 1, 1, &push_, r.slot); }
-  void tiles(const StepRecording& r) const {
+  void focus(const StepRecording& r) const { focus_->dispatch(r.cmd, 1, 1, nullptr, r.slot); }
+  void tiles(const StepRecording& r) const {  // workgroups of 64x1 columns (shaders/dof_tiles.comp)
     const Extent c = columns_of(size_);
-    tiles_->dispatch(r.cmd, groups(c.width, 8), groups(c.height, 8), &push_);
+    tiles_->dispatch(r.cmd, groups(c.width, 64), c.height);
   }
   void reduce(const StepRecording& r) const {
     const Extent t = tiles_of(size_);
@@ -204,22 +248,26 @@ class DofKernel final : public PassKernel {
     const Extent t = tiles_of(size_);
     dilate_->dispatch(r.cmd, groups(t.width, 8), groups(t.height, 8));
   }
-  void gather(const StepRecording& r) const {
-    gather_->dispatch_indirect(r.cmd, *tile_list_, 0, half_ ? &half_push_ : &push_);
+  void copy(const StepRecording& r) const { copy_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8)); }
+  void distances(const StepRecording& r) const { distances_->dispatch_indirect(r.cmd, *tile_list_, list_bytes(size_)); }
+  void gather(const StepRecording& r) const { gather_->dispatch_indirect(r.cmd, *tile_list_, 0); }
+  void gather_spiral(const StepRecording& r) const {
+    gather_spiral_->dispatch_indirect(r.cmd, *tile_list_, 2 * list_bytes(size_));
   }
   void half(const StepRecording& r) const {
     downsample_->dispatch(r.cmd, groups(half_size_.width, 8), groups(half_size_.height, 8));
   }
   void upsample(const StepRecording& r) const {
-    upsample_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+    upsample_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8));
   }
 
  private:
-  DofPush push_{}, half_push_{};
   Extent size_{}, half_size_{};
   bool half_ = false;
   std::optional<gpu::Sampler> sampler_;  // before the kernels whose descriptors name it
-  std::optional<gpu::ComputeKernel> focus_, tiles_, reduce_, dilate_, gather_, downsample_, upsample_;
+  bool spiral_taps_ = false;  // samples: spiral (a second gather, over the spiral's tiles)
+  std::optional<gpu::ComputeKernel> focus_, tiles_, copy_, reduce_, dilate_, distances_, gather_, gather_spiral_, downsample_,
+      upsample_;
   std::optional<gpu::Buffer> spiral_;
   std::optional<gpu::UniformRing> frame_;
   const gpu::Buffer* tile_list_ = nullptr;  // the graph's (scratch buffer "tile_list")
@@ -292,6 +340,14 @@ PassType dof_pass() {
     }
     return out;
   };
+  // What a frame in focus needs: the depth read once to classify the tiles, the color copied through (at half
+  // resolution the upsample writes every pixel from the color instead). The gather's taps grow with the circles of
+  // confusion, so they have no fixed floor.
+  s.floor_texels = [](const FloorQuery& q) {
+    if (q.step == "tiles") return double(q.pixels("depth"));
+    if (q.step == "copy" || q.step == "upsample") return double(q.pixels("color") + q.pixels("dst"));
+    return 0.0;
+  };
   s.steps = [](const ShapeQuery& q) {
     // Each step records itself with the kernel member of its name.
     using Member = void (DofKernel::*)(const StepRecording&) const;
@@ -299,10 +355,9 @@ PassType dof_pass() {
       return StepSpec{std::move(name), std::move(uses), false,
                       records<DofKernel>([m](DofKernel& k, const StepRecording& r) { (k.*m)(r); })};
     };
-    const bool half = q.params.flag("half_res");
-    std::vector<StepUse> tiles{{"depth", Use::sampled_read}, {"focus", Use::storage_read}, {"columns", Use::storage_write},
-                               {"inv_distances", Use::storage_write}};
-    if (!half) tiles.insert(tiles.end(), {{"color", Use::storage_read}, {"dst", Use::storage_write}});
+    const bool half = q.params.flag("half_res"), spiral = q.params.choice("samples") == "spiral";
+    std::vector<StepUse> tiles{{"depth", Use::sampled_read}, {"focus", Use::storage_read}, {"columns", Use::storage_write}};
+    if (half) tiles.push_back({"inv_distances", Use::storage_write});
     std::vector<StepSpec> steps{
         step("focus", {{"depth", Use::sampled_read}, {"focus", Use::storage_read_write}}, &DofKernel::focus),
         step("tiles", tiles, &DofKernel::tiles),
@@ -311,21 +366,26 @@ PassType dof_pass() {
         step("dilate", {{"tiles", Use::storage_read}, {"near_tiles", Use::storage_write},
                         {"tile_list", Use::buffer_read_write}}, &DofKernel::dilate)};
     if (!half) {
-      steps.push_back(step("gather",
-                           {{"depth", Use::sampled_read}, {"color", Use::storage_read}, {"near_tiles", Use::storage_read},
-                            {"inv_distances", Use::storage_read}, {"focus", Use::storage_read},
-                            {"tile_list", Use::indirect_read}, {"dst", Use::storage_write}},
-                           &DofKernel::gather));
+      steps.insert(steps.begin() + 2, step("copy", {{"color", Use::storage_read}, {"dst", Use::storage_write}}, &DofKernel::copy));
+      steps.push_back(step("distances", {{"depth", Use::sampled_read}, {"tile_list", Use::indirect_read},
+                                         {"inv_distances", Use::storage_write}}, &DofKernel::distances));
+      const std::vector<StepUse> gather{{"depth", Use::sampled_read}, {"color", Use::storage_read},
+                                        {"near_tiles", Use::storage_read}, {"inv_distances", Use::storage_read},
+                                        {"focus", Use::storage_read}, {"tile_list", Use::indirect_read},
+                                        {"dst", Use::storage_write}};
+      steps.push_back(step("gather", gather, &DofKernel::gather));
+      if (spiral) steps.push_back(step("gather spiral", gather, &DofKernel::gather_spiral));
       return steps;
     }
     steps.push_back(step("half", {{"color", Use::storage_read}, {"inv_distances", Use::storage_read},
                                   {"half_color", Use::storage_write}, {"half_inv_distances", Use::storage_write}},
                          &DofKernel::half));
-    steps.push_back(step("gather", {{"depth", Use::sampled_read}, {"half_color", Use::storage_read},
-                                    {"near_tiles", Use::storage_read}, {"half_inv_distances", Use::storage_read},
-                                    {"focus", Use::storage_read}, {"tile_list", Use::indirect_read},
-                                    {"half_dof", Use::storage_write}},
-                         &DofKernel::gather));
+    const std::vector<StepUse> gather{{"depth", Use::sampled_read},       {"half_color", Use::storage_read},
+                                      {"near_tiles", Use::storage_read},  {"half_inv_distances", Use::storage_read},
+                                      {"focus", Use::storage_read},       {"tile_list", Use::indirect_read},
+                                      {"half_dof", Use::storage_write}};
+    steps.push_back(step("gather", gather, &DofKernel::gather));
+    if (spiral) steps.push_back(step("gather spiral", gather, &DofKernel::gather_spiral));
     steps.push_back(step("upsample", {{"depth", Use::sampled_read}, {"color", Use::storage_read},
                                       {"half_dof", Use::storage_read}, {"inv_distances", Use::storage_read},
                                       {"focus", Use::storage_read}, {"dst", Use::storage_write}},

@@ -94,4 +94,15 @@ void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std:
   }
 }
 
+double outer_composite_floor(const graph::FloorQuery& q, const std::function<std::string(size_t)>& image,
+                             const std::string& target, const std::string& label) {
+  const std::string prefix = label + " layer";
+  if (q.step.rfind(prefix, 0) != 0) return 0;
+  const std::string index = q.step.substr(prefix.size());
+  if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos) return 0;
+  const size_t i = size_t(std::stoul(index));
+  if (q.pixels(image(i + 1)) != 0) return 0;  // an inner layer
+  return double(q.pixels(target) + q.pixels(image(i)));
+}
+
 }  // namespace vrg::passes

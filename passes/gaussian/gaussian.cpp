@@ -56,6 +56,11 @@ PassType gaussian_pass() {
     const ImageShape& src = q.inputs.at("src");
     return std::vector<ScratchSpec>{{"tmp", {float_format(src.format), src.size}}};
   };
+  // Each pass reads its source once and writes once (the taps of a row are the texels of the row: a pass whose
+  // loads were cached would touch each once), so two copies in all.
+  s.floor_texels = [](const FloorQuery& q) {
+    return q.step == "horizontal" ? double(q.pixels("src") + q.pixels("tmp")) : double(q.pixels("tmp") + q.pixels("dst"));
+  };
   s.steps = [](const ShapeQuery&) {
     auto axis = [](int a) {
       return records<GaussianKernel>([a](GaussianKernel& k, const StepRecording& r) { k.record(r, a); });

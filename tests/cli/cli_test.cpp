@@ -156,6 +156,31 @@ TEST_CASE("bench reports each pass and the same-run copy reference") {
   CHECK(j["copy_reference"]["median_ms"].get<double>() > 0);
 }
 
+TEST_CASE("bench prints each pass's floor: its fewest texel reads and writes as copies of the reference") {
+  // No display: the reference copy is the largest output, 64x48. Counted by hand from what each pass must touch:
+  // the Gaussian reads and writes the image in each of its two passes (2 copies), the anaglyph reads two images
+  // and writes one (1.5), the copy is one; each step of the Gaussian is one.
+  const fs::path dir = temp_dir("bench_floor");
+  write_text(dir / "g.yaml", "vrgraph: 1\npasses:\n"
+                             "  - {name: a, type: pattern, out: {dst: a}, params: {size: [64, 48]}}\n"
+                             "  - {name: b, type: gaussian, in: {src: a}, out: {dst: b}}\n"
+                             "  - {name: m, type: anaglyph, in: {left: a, right: b}, out: {dst: m}}\n"
+                             "  - {name: c, type: copy, in: {src: m}, out: {dst: c}}\n"
+                             "outputs: [c]\n");
+  const Result r = vrgraph("bench " + (dir / "g.yaml").string() + " --frames 1 --warmup 0 --json");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  REQUIRE(j["passes"].size() == 4);
+  CHECK(!j["passes"][0].contains("floor_copies"));  // a pattern has no estimate
+  CHECK(j["passes"][1]["floor_copies"].get<double>() == 2.0);
+  CHECK(j["passes"][1]["steps"][0]["floor_copies"].get<double>() == 1.0);
+  CHECK(j["passes"][2]["floor_copies"].get<double>() == 1.5);
+  CHECK(j["passes"][3]["floor_copies"].get<double>() == 1.0);
+  const Result text = vrgraph("bench " + (dir / "g.yaml").string() + " --frames 1 --warmup 0");
+  CHECK(text.out.find("x copy  floor") != std::string::npos);
+}
+
 TEST_CASE("docs/passes.md is what vrgraph passes --markdown prints") {
   const Result r = vrgraph("passes --markdown");
   REQUIRE(r.status == 0);
@@ -314,6 +339,39 @@ TEST_CASE("tradeoff measures settings against a reference and more spiral taps e
   CHECK(mean_abs(many) < mean_abs(few));
   CHECK(vrgraph("tradeoff " + (dir / "g.yaml").string() + " --pass nope --reference samples=disc --setting taps=4")
             .status == 2);
+}
+
+TEST_CASE("tradeoff --sweep measures every setting at each value of another parameter") {
+  const fs::path dir = temp_dir("tradeoff_sweep");
+  write_text(dir / "g.yaml", "vrgraph: 1\ndisplay: guenter_1080p_590mm\ninputs: {color: {channels: rgba, size: [64, 48]}, z: z}\npasses:\n"
+                             "  - {name: d, type: dof, in: {color: color, depth: z}, out: {dst: out}, "
+                             "params: {focus_mm: 600}}\noutputs: [out]\n");
+  io::write_exr((dir / "z.exr").string(), io::ImageF::filled(64, 48, 1, 1200.0f));
+  const std::string base = "tradeoff " + (dir / "g.yaml").string() + " --input z=" + (dir / "z.exr").string() +
+                           " --pass d --reference samples=disc --setting samples=spiral,taps=4 --frames 1 --warmup 0";
+  const Result r = vrgraph(base + " --sweep pupil_mm=0,4 --csv " + (dir / "t.csv").string() + " --plot " +
+                           (dir / "t.svg").string());
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  std::ifstream csv(dir / "t.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  REQUIRE(lines.size() == 5);
+  CHECK(lines[0] == "\"pupil_mm\",setting,ms,time_ratio,max_abs,mean_abs,psnr_db");
+  // With no pupil nothing blurs, so the spiral's output is the disc's; with a 4 mm pupil (a 3.7 px circle of
+  // confusion at 1200 mm focused at 600 mm) four taps are not the disc.
+  CHECK(lines[1].rfind("\"0\",\"samples=disc (reference)\",", 0) == 0);
+  CHECK(lines[2].rfind("\"0\",\"samples=spiral,taps=4\",", 0) == 0);
+  CHECK(lines[2].find(",0.000000,0.0000000,inf") != std::string::npos);
+  CHECK(lines[4].rfind("\"4\",\"samples=spiral,taps=4\",", 0) == 0);
+  CHECK(lines[4].find(",0.000000,0.0000000,inf") == std::string::npos);
+  CHECK(fs::exists(dir / "t.svg"));
+  Result bad = vrgraph(base + " --sweep pupil_mm");
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("--sweep 'pupil_mm' is not K=V1,V2,...") != std::string::npos);
+  bad = vrgraph(base + " --sweep taps=4,8");
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("--sweep varies 'taps', which setting 'samples=spiral,taps=4' also sets") != std::string::npos);
 }
 
 TEST_CASE("tradeoff refuses a setting that changes the output's size") {

@@ -249,3 +249,53 @@ TEST_CASE("dof gathers every tile of an image with more tiles than one dispatch 
   INFO(untouched << " of " << changed.size() << " tiles left sharp");
   CHECK(untouched == 0);
 }
+
+TEST_CASE("a spiral whose taps cost as much as the tile's disc takes the disc, and a shorter one takes its own taps") {
+  // A plane at one distance: every tile's reach is its circle of confusion c, and the disc holds the offsets o != 0
+  // with |o| <= c + 0.5. A spiral tap costs 1.5 disc taps (docs/dof.md), so a spiral of T taps takes the disc itself
+  // while the disc has at most floor(1.5·T) taps; one tap fewer than the least such T and it takes the spiral,
+  // checked against a CPU spiral.
+  const double focus = 600, plane = 1200;
+  const float c = float(coc_px(4, focus, plane));
+  REQUIRE(c > 3.5);
+  int disc_taps = 0;
+  for (int y = -8; y <= 8; ++y)
+    for (int x = -8; x <= 8; ++x) disc_taps += (x != 0 || y != 0) && std::sqrt(float(x * x + y * y)) <= c + 0.5f;
+  INFO("circle of confusion " << c << " px, " << disc_taps << " disc taps");
+  REQUIRE(disc_taps > 40);
+  const io::ImageF color = test::random_image(W, H, 4, 71);
+  const io::ImageF z = io::ImageF::filled(W, H, 1, float(plane));
+  const std::string base = "focus_mm: 600, pupil_mm: 4, output_format: rgba32f, ";
+  const io::ImageF disc = run(base + "samples: disc", color, z);
+  int least = 1;  // the fewest spiral taps that cost as much as the disc
+  while (int(1.5 * least) < disc_taps) ++least;
+  INFO("a spiral of " << least << " taps or more takes the disc");
+  CHECK(run(base + "samples: spiral, taps: " + std::to_string(least), color, z).data == disc.data);
+  CHECK(run(base + "samples: spiral, taps: 200", color, z).data == disc.data);
+
+  const int n = least - 1;
+  const io::ImageF spiral = run(base + "samples: spiral, taps: " + std::to_string(n), color, z);
+  CHECK(spiral.data != disc.data);
+  // The CPU spiral: tap i at angle 2.39996·i and radius sqrt((i + 0.5)/n)·c, rounded to a pixel; every tap has the
+  // plane's disc, so the weights 1/(π·c²) cancel and each tap counts with its coverage clamp(c − |o| + 0.5, 0, 1).
+  double worst = 0;
+  for (uint32_t y = 0; y < H; ++y)
+    for (uint32_t x = 0; x < W; ++x)
+      for (int ch = 0; ch < 4; ++ch) {
+        double sum = color.at(x, y, ch), total = 1;
+        for (int i = 0; i < n; ++i) {
+          const double a = 2.399963229728653 * i, r = std::sqrt((i + 0.5) / n);
+          const int ox = int(std::lround(float(r * std::cos(a)) * c)), oy = int(std::lround(float(r * std::sin(a)) * c));
+          const int qx = int(x) + ox, qy = int(y) + oy;
+          if ((ox == 0 && oy == 0) || qx < 0 || qy < 0 || qx >= int(W) || qy >= int(H)) continue;
+          const double d = std::sqrt(double(ox * ox + oy * oy));
+          if (d > c + 0.5) continue;
+          const double cov = std::clamp(c - d + 0.5, 0.0, 1.0);
+          sum += cov * color.at(uint32_t(qx), uint32_t(qy), ch);
+          total += cov;
+        }
+        worst = std::max(worst, std::fabs(spiral.at(x, y, ch) - sum / total));
+      }
+  INFO("spiral of " << n << " taps: max abs error against the CPU spiral " << worst);
+  CHECK(worst <= 1e-6);
+}

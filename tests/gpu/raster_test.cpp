@@ -128,8 +128,9 @@ TEST_CASE("Blinn-Phong colors match the CPU formula for Phong Gouraud and flat s
   // The rest is float32 arithmetic and interpolation, which a shininess of 120 amplifies in highlights.
   // With the depth prepass on, each pixel is shaded once, by the surface nearest the eye, and a two-sided surface
   // seen from behind (the teapot's inside) still shades the side facing the eye: the same reference holds.
-  for (const auto& [shading, prepass] : {std::pair{"phong", "off"}, std::pair{"gouraud", "off"}, std::pair{"flat", "off"},
-                                         std::pair{"phong", "on"}, std::pair{"gouraud", "on"}, std::pair{"flat", "on"}}) {
+  const std::pair<std::string, std::string> cases[] = {{"phong", "off"}, {"gouraud", "off"}, {"flat", "off"},
+                                                       {"phong", "on"},  {"gouraud", "on"},  {"flat", "on"}};
+  for (const auto& [shading, prepass] : cases) {
     // The single preset: one teapot large on screen, so many pixels lie inside one triangle. With several objects
     // each is rasterized and the nearest kept.
     const auto out = test::run_graph(raster_graph("single", "mono", shading, prepass));

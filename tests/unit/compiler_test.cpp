@@ -379,14 +379,16 @@ TEST_CASE("a history image keeps its memory and content from one frame to the ne
 }
 
 TEST_CASE("a tile list buffer is written, appended to and read as dispatch arguments behind buffer barriers") {
-  // dof: reduce empties the list (write), dilate appends (atomics), gather is dispatched from it (indirect).
+  // dof: reduce empties the lists (write), dilate appends (atomics), distances and gather are dispatched from them
+  // (indirect).
   const auto plan = compile_dof_plan();
   const int list = plan->find_resource("d.tile_list");
   REQUIRE(list >= 0);
   const PlannedResource& r = plan->resources[size_t(list)];
   CHECK(r.buffer);
   CHECK(r.block == -1);
-  CHECK(r.bytes == 16 + 4 * uint64_t((1920 + 15) / 16) * ((1080 + 15) / 16));
+  // Three lists: the tiles to gather over the disc, those whose distances the gathers read, those for the spiral.
+  CHECK(r.bytes == 3 * (16 + 4 * uint64_t((1920 + 15) / 16) * ((1080 + 15) / 16)));
   auto barrier_on = [&](const std::string& step) -> const Barrier* {
     for (const PlannedStep& s : plan->steps)
       if (s.name == step)
@@ -399,7 +401,9 @@ TEST_CASE("a tile list buffer is written, appended to and read as dispatch argum
   REQUIRE(append);
   CHECK(append->src_access == access_storage_write);
   CHECK(append->dst_access == (access_storage_read | access_storage_write));
-  const Barrier* dispatch = barrier_on("gather");
+  // The first dispatch from it waits; the second reads after a read and needs nothing more.
+  CHECK(!barrier_on("gather"));
+  const Barrier* dispatch = barrier_on("distances");
   REQUIRE(dispatch);
   CHECK(dispatch->src_stages == stage_compute);
   CHECK(dispatch->src_access == access_storage_write);

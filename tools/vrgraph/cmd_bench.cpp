@@ -3,6 +3,8 @@
 // so each pass also reads as a multiple of that copy (machine drift cancels in the ratio).
 #include <algorithm>
 #include <cstdio>
+#include <map>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -68,6 +70,36 @@ PassStats pass_stats(const graph::Plan& plan, int pass, const std::vector<double
   return s;
 }
 
+// A step's floor (PassSchema::floor_texels: the fewest texel reads and writes it must make) as copies of the
+// reference image, two texels per pixel; 0: the pass gives no estimate.
+double step_floor(const graph::Plan& plan, size_t step, Extent ref) {
+  const graph::PlannedStep& st = plan.steps[step];
+  const graph::PlannedPass& p = plan.passes[size_t(st.pass)];
+  if (!p.pass_type || !p.pass_type->schema.floor_texels) return 0;
+  auto pixels = [&](const std::string& slot) -> uint64_t {
+    for (const std::map<std::string, int>* m : {&p.inputs, &p.outputs, &p.scratch})
+      if (const auto it = m->find(slot); it != m->end() && it->second >= 0)
+        return plan.resources[size_t(it->second)].size.pixels();
+    return 0;
+  };
+  return p.pass_type->schema.floor_texels({p.params, st.name, pixels}) / (2.0 * double(ref.pixels()));
+}
+
+double pass_floor(const graph::Plan& plan, int pass, Extent ref) {
+  const graph::PlannedPass& p = plan.passes[size_t(pass)];
+  double sum = 0;
+  for (int k = 0; k < p.step_count; ++k) sum += step_floor(plan, size_t(p.first_step + k), ref);
+  return sum;
+}
+
+// "  1.50", or "     -" where there is no estimate.
+std::string floor_text(double copies) {
+  char text[16];
+  if (copies > 0) std::snprintf(text, sizeof text, "%6.2f", copies);
+  else std::snprintf(text, sizeof text, "%6s", "-");
+  return text;
+}
+
 double gb_per_s(uint64_t bytes, double ms) { return ms > 0 ? double(bytes) / (ms * 1e-3) / 1e9 : 0.0; }
 
 }  // namespace
@@ -131,6 +163,7 @@ int cmd_bench(const RunArgs& args) {
       jp["pixels_written"] = ps.pixels_written;
       jp["bandwidth_gb_s"] = gb_per_s(ps.bytes_touched, ps.ms.median);
       jp["copy_ratio"] = cp.median > 0 ? ps.ms.median / cp.median : 0.0;
+      if (const double fl = pass_floor(s.plan, int(i), ref); fl > 0) jp["floor_copies"] = fl;
       const graph::PlannedPass& p = s.plan.passes[i];
       if (p.step_count > 1)
         for (int k = 0; k < p.step_count; ++k) {
@@ -138,6 +171,7 @@ int cmd_bench(const RunArgs& args) {
           nlohmann::json js = summary_json(summarize(step_ms[st]));
           js["name"] = s.plan.steps[st].name;
           js["timed_by"] = ex.step_timed_by_wall_clock(int(st)) ? "wall clock" : "timestamps";
+          if (const double fl = step_floor(s.plan, st, ref); fl > 0) js["floor_copies"] = fl;
           jp["steps"].push_back(js);
         }
       j["passes"].push_back(jp);
@@ -165,21 +199,23 @@ int cmd_bench(const RunArgs& args) {
   }
   std::printf("%s on %s, %d frames after %d warm-up\n", printable(s.plan.graph_path).c_str(), ctx.description().c_str(),
               args.frames, args.warmup);
-  std::printf("%-16s %-10s %9s %9s %9s %9s %12s %8s %7s\n", "pass", "type", "median", "p95", "min", "max",
-              "pixels", "GB/s", "x copy");
+  // floor: the fewest texel reads and writes the pass must make, as copies (PassSchema::floor_texels).
+  std::printf("%-16s %-10s %9s %9s %9s %9s %12s %8s %7s %6s\n", "pass", "type", "median", "p95", "min", "max",
+              "pixels", "GB/s", "x copy", "floor");
   for (size_t i = 0; i < s.plan.passes.size(); ++i) {
     const PassStats ps = pass_stats(s.plan, int(i), pass_ms[i]);
-    std::printf("%-16s %-10s %9.3f %9.3f %9.3f %9.3f %12llu %8.2f %7.2f%s\n", s.plan.passes[i].name.c_str(),
+    std::printf("%-16s %-10s %9.3f %9.3f %9.3f %9.3f %12llu %8.2f %7.2f %s%s\n", s.plan.passes[i].name.c_str(),
                 s.plan.passes[i].type.c_str(), ps.ms.median, ps.ms.p95, ps.ms.min, ps.ms.max,
                 static_cast<unsigned long long>(ps.pixels_written), gb_per_s(ps.bytes_touched, ps.ms.median),
-                cp.median > 0 ? ps.ms.median / cp.median : 0.0, ex.timed_by_wall_clock(int(i)) ? " (wall)" : "");
+                cp.median > 0 ? ps.ms.median / cp.median : 0.0, floor_text(pass_floor(s.plan, int(i), ref)).c_str(),
+                ex.timed_by_wall_clock(int(i)) ? " (wall)" : "");
     const graph::PlannedPass& p = s.plan.passes[i];
     if (p.step_count > 1)
       for (int k = 0; k < p.step_count; ++k) {
         const size_t st = size_t(p.first_step + k);
         const Summary x = summarize(step_ms[st]);
-        std::printf("  %-25s %9.3f %9.3f %9.3f %9.3f %29.2f%s\n", s.plan.steps[st].name.c_str(), x.median, x.p95, x.min,
-                    x.max, cp.median > 0 ? x.median / cp.median : 0.0,
+        std::printf("  %-25s %9.3f %9.3f %9.3f %9.3f %29.2f %s%s\n", s.plan.steps[st].name.c_str(), x.median, x.p95,
+                    x.min, x.max, cp.median > 0 ? x.median / cp.median : 0.0, floor_text(step_floor(s.plan, st, ref)).c_str(),
                     ex.step_timed_by_wall_clock(int(st)) ? " (wall)" : "");
       }
   }

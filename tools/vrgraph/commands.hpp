@@ -30,6 +30,7 @@ struct TradeoffArgs {
   std::string pass;
   std::string reference;              // K=V[,K=V]: the exact setting the others are compared with
   std::vector<std::string> settings;  // each K=V[,K=V]
+  std::string sweep;                  // K=V1,V2,...: the reference and every setting at each value (empty: none)
   int frames = 5, warmup = 1;
   std::string device = "auto";
   std::string csv, plot;

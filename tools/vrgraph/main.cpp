@@ -107,12 +107,16 @@ int main(int argc, char** argv) {
       ->required();
   tradeoff->add_option("--setting", trade.settings, "a setting to measure, K=V[,K=V]; repeat for several")
       ->required()->type_name("K=V[,K=V]");
+  tradeoff->add_option("--sweep", trade.sweep,
+                       "another parameter of the pass, K=V1,V2,...: every setting and the reference at each value "
+                       "(for example pupil_mm=2,4,8,12); the plot is then time against it")
+      ->type_name("K=V1,V2,...");
   tradeoff->add_option("--frames", trade.frames, "timed frames per setting")->check(CLI::Range(1, 10000))
       ->capture_default_str();
   tradeoff->add_option("--warmup", trade.warmup, "untimed frames first")->check(CLI::Range(0, 1000))->capture_default_str();
   tradeoff->add_option("--device", trade.device, "auto, cpu, gpu or a device index")->capture_default_str();
   tradeoff->add_option("--csv", trade.csv, "write the table as CSV");
-  tradeoff->add_option("--plot", trade.plot, "write error against time as SVG");
+  tradeoff->add_option("--plot", trade.plot, "write error against time as SVG (with --sweep: time against the swept value)");
 
   bool passes_json = false;
   CLI::App* passes = app.add_subcommand("passes", "list pass types, their slots and parameter schemas");
