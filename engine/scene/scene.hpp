@@ -95,4 +95,9 @@ glm::dmat4 object_model(const Object& o, long long frame, double frame_time_s);
 // L = clamp(ceil(D / (4·target_px)), 1, 64). An eye inside the bounding sphere gets 64.
 int auto_tessellation(double bounding_radius_mm, double view_distance_mm, double focal_px, double target_px = 4.0);
 
+// A fixed tessellation level for an image rendered at 1/sampling_factor of the display's linear resolution (a
+// foveation layer, docs/foveation.md): level / s rounded, at least 1, so its triangle edges span as many of the
+// layer's pixels as the level's edges span display pixels. A factor of 1 keeps the level.
+int layer_tessellation(int level, double sampling_factor);
+
 }  // namespace vrg::scene

@@ -17,6 +17,11 @@ glm::dmat4 object_model(const Object& o, long long frame, double frame_time_s) {
   return glm::scale(m, glm::dvec3(o.scale));
 }
 
+int layer_tessellation(int level, double sampling_factor) {
+  if (!(sampling_factor > 1.0)) return level;
+  return std::max(1, int(std::lround(double(level) / sampling_factor)));
+}
+
 int auto_tessellation(double bounding_radius_mm, double view_distance_mm, double focal_px, double target_px) {
   if (view_distance_mm <= bounding_radius_mm) return 64;
   const double diameter_px = 2 * bounding_radius_mm * focal_px / view_distance_mm;

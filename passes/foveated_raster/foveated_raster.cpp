@@ -15,6 +15,7 @@
 #include "passes/foveated_raster/composite.hpp"
 #include "passes/foveated_raster/layers.hpp"
 #include "passes/raster/camera.hpp"
+#include "scene/scene.hpp"
 #include "passes/raster/scene_renderer.hpp"
 
 namespace vrg::passes {
@@ -41,11 +42,22 @@ class FoveatedRasterKernel final : public PassKernel {
     view_depth_ = k.connected("view_depth");
     std::vector<std::pair<EyeCamera, Extent>> views;
     for (const optics::LayerPlan& l : plan_.layers) views.push_back({layer_camera(full_, l), l.render_px});
-    const auto meshes = scene_meshes(k.gpu, s, views, k.name("layers"));
+    // With layer_tessellation: scaled, each layer's own fixed tessellation: the scene's divided by the layer's sampling
+    // factor (`tessellation: auto` already picks a level from each layer's own pixel size).
+    std::vector<scene::Scene> layer_scenes;
+    std::vector<int> levels;
+    for (const optics::LayerPlan& l : plan_.layers) {
+      scene::Scene ls = s;
+      if (!s.tessellation_auto && k.pass.params.choice("layer_tessellation") == "scaled")
+        ls.tessellation = scene::layer_tessellation(s.tessellation, l.sampling_factor);
+      levels.push_back(ls.tessellation);
+      layer_scenes.push_back(std::move(ls));
+    }
+    const auto meshes = scene_meshes(k.gpu, s, views, k.name("layers"), levels);
     const bool prepass = use_depth_prepass(k.pass.params, s, k.gpu.is_cpu());
     for (size_t i = 0; i < plan_.layers.size(); ++i)
-      renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, s, meshes, full_.depth, k.slots, view_depth_,
-                                                              prepass, k.name(color_name(i))));
+      renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, layer_scenes[i], meshes, full_.depth, k.slots,
+                                                              view_depth_, prepass, k.name(color_name(i))));
     const double blend = k.pass.params.number("blend_px");
     const auto full_size = [this](size_t i) { return full_density(i); };
     composite_.emplace(k, plan_, blend, color_name, full_size);
@@ -136,6 +148,11 @@ PassType foveated_raster_pass() {
   s.params = foveation_params();
   s.params.push_back({"blend_px", ParamType::number, "px", 0, 1024, ParamValue{16.0}, "",
                       "width of the blend band inside each inner layer's boundary"});
+  s.params.push_back({"layer_tessellation", ParamType::choice, "", 0, 0, ParamValue{std::string("same")}, "",
+                      "a fixed scene tessellation in each layer: same (the scene's in every layer) or scaled (divided "
+                      "by the layer's sampling factor, so triangle edges span as many layer pixels as full-resolution "
+                      "ones, as tessellation: auto does; faster, coarser silhouettes: docs/foveation.md)",
+                      {"same", "scaled"}});
   for (const ParamSpec& p : {eye_param(), shading_param(), depth_param("depth mapping of every layer"), target_param(),
                              depth_prepass_param()})
     s.params.push_back(p);

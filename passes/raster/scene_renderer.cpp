@@ -59,8 +59,9 @@ DrawSelection select_draws(const scene::Scene& scene, const EyeCamera& cam, Exte
 
 std::shared_ptr<const MeshLibrary> scene_meshes(gpu::Context& ctx, const scene::Scene& scene,
                                                 const std::vector<std::pair<EyeCamera, Extent>>& views,
-                                                const std::string& name) {
+                                                const std::string& name, const std::vector<int>& more_levels) {
   std::vector<int> levels{scene.tessellation};
+  levels.insert(levels.end(), more_levels.begin(), more_levels.end());
   if (scene.tessellation_auto) {
     levels = moving_view_levels();
     // The levels of the views as given, so a still frame draws exactly what it asks for.

@@ -38,10 +38,10 @@ struct DrawSelection {
 DrawSelection select_draws(const scene::Scene& scene, const EyeCamera& camera, Extent size, const MeshLibrary* meshes);
 
 // The mesh library for the given views of a scene: their levels, and for `tessellation: auto` the levels a moving
-// view may pick (moving_view_levels).
+// view may pick (moving_view_levels); `more_levels` adds fixed levels (the foveation layers' own).
 std::shared_ptr<const MeshLibrary> scene_meshes(gpu::Context& ctx, const scene::Scene& scene,
                                                 const std::vector<std::pair<EyeCamera, Extent>>& views,
-                                                const std::string& name);
+                                                const std::string& name, const std::vector<int>& more_levels = {});
 
 // The part of a render that is drawn: a rectangle of the attachments, the rest untouched. The viewport stays the
 // whole render's, so every pixel drawn is, bit for bit, the pixel of the whole render (the fovea of a layered

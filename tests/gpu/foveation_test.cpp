@@ -10,6 +10,7 @@
 #include "optics/distortion.hpp"
 #include "optics/profile.hpp"
 #include "passes/foveated_raster/layers.hpp"
+#include "scene/scene.hpp"
 
 using namespace vrg;
 
@@ -76,6 +77,47 @@ TEST_CASE("foveated_raster equals the full-resolution render bit for bit inside 
   // The fovea is the full-resolution render drawn over its square only (same projection, same viewport): bit
   // for bit the same pixels.
   CHECK(identical == compared);
+}
+
+TEST_CASE("each outer layer draws the scene's fixed tessellation over its sampling factor") {
+  // Factors 1, 2, 4 with the scene at level 8: layer_tessellation scaled draws the layers at 8, 4 and 2
+  // (scene::layer_tessellation). So where the composite shows one layer alone, it equals the same plan drawn
+  // with the scene at that layer's level and layer_tessellation same, bit for bit; and the fovea keeps level 8.
+  const double m = 0.05, blend = 8;
+  const std::vector<double> s{1, 2, 4};
+  auto graph = [&](int level, const std::string& mode) {
+    return "vrgraph: 1\ndisplay: guenter_1080p_590mm\nscene: {preset: single, tessellation: " + std::to_string(level) +
+           "}\npasses:\n  - {name: fov, type: foveated_raster, out: {dst: fov}, params: {" + params(m, s, blend) +
+           ", layer_tessellation: " + mode + "}}\noutputs: [fov]\n";
+  };
+  const io::ImageF scaled = test::run_graph(graph(8, "scaled"), {}, 1, kSmallDisplay).at("fov");
+  const optics::FoveationPlan plan = plan_for(m, s, blend);
+  REQUIRE(plan.layers.size() == 3);
+  // The pixels only layer i shows: inside its square (less the blend band) and outside the next inner square.
+  auto alone = [&](size_t i, int x, int y) {
+    const optics::LayerPlan& l = plan.layers[i];
+    const int b = i + 1 < plan.layers.size() ? int(blend) + 1 : 0;
+    const bool inside = x >= l.x0 + b && x < l.x1 - b && y >= l.y0 + b && y < l.y1 - b;
+    if (i == 0) return inside;
+    const optics::LayerPlan& in = plan.layers[i - 1];
+    return inside && !(x >= in.x0 && x < in.x1 && y >= in.y0 && y < in.y1);
+  };
+  for (size_t i = 0; i < 3; ++i) {
+    const int level = scene::layer_tessellation(8, plan.layers[i].sampling_factor);
+    CHECK(level == 8 / int(s[i]));
+    const io::ImageF same = test::run_graph(graph(level, "same"), {}, 1, kSmallDisplay).at("fov");
+    size_t compared = 0, identical = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x)
+        if (alone(i, x, y))
+          for (int c = 0; c < 3; ++c, ++compared)
+            identical += scaled.at(uint32_t(x), uint32_t(y), c) == same.at(uint32_t(x), uint32_t(y), c);
+    INFO("layer " << i << " at level " << level << ": " << identical << " of " << compared << " values identical");
+    REQUIRE(compared > 1000);
+    CHECK(identical == compared);
+  }
+  const io::ImageF unscaled = test::run_graph(graph(8, "same"), {}, 1, kSmallDisplay).at("fov");
+  CHECK(unscaled.data != scaled.data);  // the outer layers did change
 }
 
 TEST_CASE("foveated_raster periphery error decreases as the sampling factors decrease") {

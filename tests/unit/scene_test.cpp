@@ -334,6 +334,16 @@ TEST_CASE("object_model spins by spin times frame times frame time about the axi
   CHECK(glm::dvec3(object_model(o, 0, 1 / 60.0) * glm::dvec4(q, 1)) == o.position + 2.0 * q);
 }
 
+TEST_CASE("a layer's tessellation is the level over its sampling factor, rounded, at least 1") {
+  CHECK(layer_tessellation(16, 1.0) == 16);
+  CHECK(layer_tessellation(16, 2.23) == 7);   // 7.17
+  CHECK(layer_tessellation(16, 4.80) == 3);   // 3.33
+  CHECK(layer_tessellation(16, 3.2) == 5);    // 5.0 exactly
+  CHECK(layer_tessellation(8, 4.0) == 2);
+  CHECK(layer_tessellation(3, 100.0) == 1);   // never below 1
+  CHECK(layer_tessellation(16, 0.5) == 16);   // a factor below 1 (never planned) keeps the level
+}
+
 TEST_CASE("auto tessellation keeps patch edges near the target size in pixels") {
   // r 40 mm at 500 mm with f 1000 px: D = 2·40·1000/500 = 160 px, a patch 40 px, 40/4 = 10 exactly.
   CHECK(auto_tessellation(40, 500, 1000) == 10);
