@@ -285,6 +285,44 @@ TEST_CASE("foveabench measures layered rendering against full resolution") {
   CHECK(post["fovea_max_abs"].get<double>() == 0.0);  // the post-process passes its input through in the fovea
 }
 
+TEST_CASE("foveabench --gaze-path measures each frame at its gaze and the fovea stays the full render") {
+  const fs::path dir = temp_dir("fovea_gaze");
+  // At 10 frames per second frame k is the path's row at t = 0.1·k (configs/motion/gaze_sweep.csv).
+  const Result r = foveabench("--m 0.05 --gaze-path " + src("configs/motion/gaze_sweep.csv") +
+                              " --fps 10 --frames 3 --warmup 0 --set display.resolution=[384,216] --csv " +
+                              (dir / "g.csv").string() + " --plot " + (dir / "g.svg").string());
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("fovea identical to the full render in 3 of 3 frames") != std::string::npos);
+  std::ifstream csv(dir / "g.csv");
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(csv, line);) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    rows.push_back(f);
+  }
+  REQUIRE(rows.size() == 4);
+  CHECK(rows[0][2] == "u");
+  const char* want[3][2] = {{"0.5000", "0.5000"}, {"0.5548", "0.5773"}, {"0.6082", "0.6469"}};
+  for (size_t k = 1; k < 4; ++k) {
+    CHECK(rows[k][2] == want[k - 1][0]);
+    CHECK(rows[k][3] == want[k - 1][1]);
+    CHECK(std::stod(rows[k][6]) > 0);    // a measured speedup
+    CHECK(std::stod(rows[k][7]) > 1);    // analytic savings
+    CHECK(std::stod(rows[k][8]) == 0.0); // the fovea, bit for bit
+  }
+  CHECK(fs::exists(dir / "g.svg"));
+  Result bad = foveabench("--gaze-path " + src("configs/motion/gaze_sweep.csv"));
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("--gaze-path measures one m: give --m M") != std::string::npos);
+  bad = foveabench("--m 0.05 --gaze 10,10 --gaze-path " + src("configs/motion/gaze_sweep.csv"));
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("--gaze and --gaze-path both set the gaze") != std::string::npos);
+  bad = foveabench("--m 0.05 --gaze-path " + (dir / "missing.csv").string());
+  CHECK(bad.status == 2);
+}
+
 TEST_CASE("foveabench rejects bad arguments with exit 2") {
   const struct {
     const char* args;

@@ -21,6 +21,21 @@ struct Options {
   int frames = 10, warmup = 2;
   std::string device = "auto";
   std::string csv, json, plot;
+  // A moving gaze (the frame loop's gaze path): each frame measured at its own gaze, for one m.
+  std::string gaze_path;
+  double fps = 60;
+};
+
+// One frame of a moving-gaze run: its gaze, the full and the layered render's times, and the layered image's
+// errors against the full render of the same frame.
+struct GazeFrame {
+  long long frame = 0;
+  double t_s = 0, u = 0.5, v = 0.5;
+  double full_ms = 0, foveated_ms = 0;
+  double fovea_max_abs = 0;  // inside the frame's inner layer, outside its blend band
+  double periphery_psnr_db = 0;
+  double analytic = 0;  // the frame's pixel savings: display pixels over the pixels its (clipped) layers render
+  double speedup() const { return foveated_ms > 0 ? full_ms / foveated_ms : 0; }
 };
 
 struct Measurement {

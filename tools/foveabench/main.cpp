@@ -79,7 +79,13 @@ int main(int argc, char** argv) {
   app.add_option("--device", o.device, "auto, cpu, gpu or a device index")->capture_default_str();
   app.add_option("--csv", o.csv, "write the table as CSV");
   app.add_option("--json", o.json, "write the table as JSON");
-  app.add_option("--plot", o.plot, "write the savings-vs-m curves as SVG");
+  app.add_option("--plot", o.plot, "write the savings-vs-m curves as SVG (with --gaze-path: speedup against time)");
+  app.add_option("--gaze-path", o.gaze_path,
+                 "a moving gaze, a CSV of t_s,u,v (as vrgraph run takes): each of --frames frames measured at its own "
+                 "gaze, for one m; --csv then has every frame")
+      ->type_name("FILE");
+  app.add_option("--fps", o.fps, "with --gaze-path: frame i is at i / fps seconds")->check(CLI::Range(0.001, 10000.0))
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -98,6 +104,25 @@ int main(int argc, char** argv) {
       const std::vector<double> g = parse_list(gaze);
       if (g.size() != 2) throw InputError("--gaze " + gaze + ": expected X,Y");
       o.gaze = std::pair{g[0], g[1]};
+    }
+    if (!o.gaze_path.empty()) {
+      if (o.m_values.size() != 1 || m_list.empty()) throw InputError("--gaze-path measures one m: give --m M");
+      if (o.gaze) throw InputError("--gaze and --gaze-path both set the gaze: give one");
+      if (!o.measure) throw InputError("--gaze-path measures frames; it cannot be used with --no-measure");
+      if (!o.json.empty()) throw InputError("--gaze-path writes --csv and --plot, not --json");
+      gpu::Context gctx(gpu::ContextOptions{o.device, false});
+      std::fprintf(stderr, "device: %s\n", gctx.description().c_str());
+      const std::vector<fovea::GazeFrame> frames = fovea::measure_moving_gaze(gctx, o, o.m_values[0]);
+      fovea::print_gaze_run(o, o.m_values[0], frames, gctx.description());
+      io::OutputBatch files;  // written together or not at all
+      if (!o.csv.empty()) files.add(o.csv, fovea::gaze_csv(frames));
+      if (!o.plot.empty()) files.add(o.plot, fovea::gaze_plot(o, o.m_values[0], frames));
+      files.commit();
+      if (gctx.validation_errors() > 0) {
+        std::fprintf(stderr, "foveabench: error: %d Vulkan validation errors\n", gctx.validation_errors());
+        return 1;
+      }
+      return 0;
     }
     std::vector<fovea::Row> rows;
     std::optional<gpu::Context> ctx;

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/stats.hpp"
 #include "graph/context.hpp"
 #include "graph/executor.hpp"
+#include "graph/frame_source.hpp"
 #include "io/image_error.hpp"
 #include "passes/builtin.hpp"
 #include "passes/foveated_raster/layers.hpp"
@@ -43,11 +45,13 @@ std::vector<std::string> sets_for(const Options& o, Kind kind) {
   return out;
 }
 
-graph::Plan compile(const Options& o, double m, Kind kind) {
+// every_frame: the outputs read back at the end of every frame (a moving gaze compares each frame).
+graph::Plan compile(const Options& o, double m, Kind kind, bool every_frame = false) {
   Diagnostics d;
   const char* names[] = {"<full graph>", "<foveated graph>", "<post-process graph>"};
   auto plan = graph::compile_graph_text(graph_text(o, m, kind), names[int(kind)], sets_for(o, kind),
-                                        passes::builtin_registry(), d);
+                                        passes::builtin_registry(), d, {},
+                                        [every_frame](graph::CompileOptions& c) { c.readback_every_frame = every_frame; });
   if (!plan) throw InputError(d);
   return std::move(*plan);
 }
@@ -124,6 +128,52 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
   r.post_psnr_db = pp.psnr_db;
   r.post_mean_abs = pp.mean_abs;
   return r;
+}
+
+std::vector<GazeFrame> measure_moving_gaze(gpu::Context& ctx, const Options& o, double m) {
+  const graph::Plan full_plan = compile(o, m, Kind::full, true), fov_plan = compile(o, m, Kind::layered, true);
+  graph::FrameSourceOptions so;
+  so.fps = o.fps;
+  so.gaze_path = o.gaze_path;
+  const graph::FrameSource source(so);
+  graph::Executor full(ctx, full_plan), fov(ctx, fov_plan);
+  full.upload_inputs({});
+  fov.upload_inputs({});
+  const graph::PlannedPass& fp = fov_plan.passes.at(0);
+  const Extent size = fov_plan.resources[size_t(fp.outputs.at("dst"))].size;
+  // The squares each frame's layers cover, from the planner the pass itself calls (optics::move_gaze).
+  const optics::FoveationPlan rest = passes::foveated_layers(fp.params, *fov_plan.display_profile, size);
+  const optics::FoveationGeometry geometry = passes::foveated_geometry(fp.params, *fov_plan.display_profile, size);
+  for (int f = 0; f < o.warmup; ++f) {
+    full.run_frame(source.frame(0));
+    fov.run_frame(source.frame(0));
+  }
+  std::vector<GazeFrame> out;
+  for (int f = 0; f < o.frames; ++f) {
+    const graph::FrameInputs in = source.frame(f);
+    const graph::FrameTiming a = full.run_frame(in);
+    const graph::FrameTiming b = fov.run_frame(in);
+    GazeFrame g;
+    g.frame = f;
+    g.t_s = in.time_s;
+    optics::FoveationGeometry moved = geometry;
+    if (in.gaze[0]) {
+      g.u = in.gaze[0]->x, g.v = in.gaze[0]->y;
+      moved.gaze_x_px = g.u * size.width, moved.gaze_y_px = g.v * size.height;
+    }
+    g.full_ms = a.pass_ms[0];
+    g.foveated_ms = b.pass_ms[0];
+    const ImageError e = compare(full.read_output("image"), fov.read_output("image"), optics::move_gaze(rest, moved),
+                                 fp.params.number("blend_px"));
+    g.fovea_max_abs = e.fovea_max_abs;
+    g.periphery_psnr_db = e.psnr_db;
+    uint64_t rendered = 0;
+    for (const optics::LayerPlan& l : optics::move_gaze(rest, moved).layers) rendered += l.render_px.pixels();
+    g.analytic = rendered ? double(size.pixels()) / double(rendered) : 0;
+    out.push_back(g);
+    if ((f + 1) % 50 == 0) std::fprintf(stderr, "frame %d/%d\n", f + 1, o.frames);
+  }
+  return out;
 }
 
 }  // namespace vrg::fovea

@@ -13,4 +13,9 @@ optics::FoveationPlan plan_for(const Options& options, double m);
 
 Measurement measure(gpu::Context& ctx, const Options& options, double m, const optics::FoveationPlan& plan);
 
+// --gaze-path: options.frames frames of the gaze path (after options.warmup frames at its start), the full and the
+// layered render alternated frame by frame with the same inputs, each layered frame compared with the full one
+// over that frame's own layer squares.
+std::vector<GazeFrame> measure_moving_gaze(gpu::Context& ctx, const Options& options, double m);
+
 }  // namespace vrg::fovea

@@ -1,10 +1,13 @@
 #include "report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
 
+#include "core/printable.hpp"
+#include "core/stats.hpp"
 #include "core/text.hpp"
 #include "core/json_text.hpp"
 #include "io/svg_plot.hpp"
@@ -148,6 +151,59 @@ std::string plot(const Options& o, const std::vector<Row>& rows) {
   }
   p.series.push_back(analytic);
   if (!measured.x.empty()) p.series.push_back(measured);
+  return io::plot_svg(p);
+}
+
+void print_gaze_run(const Options& o, double m, const std::vector<GazeFrame>& frames, const std::string& device) {
+  std::vector<double> speedup, analytic, ratio;
+  int identical = 0;
+  double worst = 0;
+  for (const GazeFrame& f : frames) {
+    speedup.push_back(f.speedup());
+    analytic.push_back(f.analytic);
+    ratio.push_back(f.analytic > 0 ? f.speedup() / f.analytic : 0);
+    identical += f.fovea_max_abs == 0;
+    worst = std::max(worst, f.fovea_max_abs);
+  }
+  const Summary s = summarize(speedup), a = summarize(analytic), r = summarize(ratio);
+  std::printf("foveabench: %s, m = %g, %d layers (%s), gaze from %s at %g fps, measured on %s\n", o.display.c_str(), m,
+              o.layers, o.scheme.c_str(), printable(o.gaze_path).c_str(), o.fps, device.c_str());
+  std::printf("%-7s %8s %7s %7s %10s %10s %8s %9s %10s %9s\n", "frame", "t (s)", "u", "v", "full ms", "fov ms",
+              "speedup", "analytic", "fovea max", "PSNR dB");
+  for (size_t i = 0; i < frames.size(); ++i) {
+    if (i % 30 != 0 && i + 1 != frames.size()) continue;
+    const GazeFrame& f = frames[i];
+    std::printf("%-7lld %8.3f %7.3f %7.3f %10.2f %10.2f %8.2f %9.2f %10.3g %9.2f\n", f.frame, f.t_s, f.u, f.v, f.full_ms,
+                f.foveated_ms, f.speedup(), f.analytic, f.fovea_max_abs, f.periphery_psnr_db);
+  }
+  std::printf("%zu frames: speedup median %.2f (%.2f to %.2f), analytic median %.2f, measured / analytic median %.2f\n",
+              frames.size(), s.median, s.min, s.max, a.median, r.median);
+  std::printf("fovea identical to the full render in %d of %zu frames (largest difference %.3g)\n", identical,
+              frames.size(), worst);
+}
+
+std::string gaze_csv(const std::vector<GazeFrame>& frames) {
+  std::string out = "frame,t_s,u,v,full_ms,foveated_ms,speedup,analytic_savings,fovea_max_abs,periphery_psnr_db\n";
+  for (const GazeFrame& f : frames)
+    out += std::to_string(f.frame) + "," + fixed(f.t_s, 4) + "," + fixed(f.u, 4) + "," + fixed(f.v, 4) + "," +
+           fixed(f.full_ms, 3) + "," + fixed(f.foveated_ms, 3) + "," + fixed(f.speedup(), 4) + "," + fixed(f.analytic, 4) +
+           "," + fixed(f.fovea_max_abs, 6) + "," + fixed(f.periphery_psnr_db, 3) + "\n";
+  return out;
+}
+
+std::string gaze_plot(const Options& o, double m, const std::vector<GazeFrame>& frames) {
+  io::Plot p;
+  p.title = "Foveation with a moving gaze (" + o.display + ", m = " + short_number(m) + ")";
+  p.x_label = "time (s)";
+  p.y_label = "savings (x)";
+  io::PlotSeries analytic{"analytic pixel savings", {}, {}, false}, measured{"measured speedup", {}, {}, true};
+  for (const GazeFrame& f : frames) {
+    analytic.x.push_back(f.t_s);
+    analytic.y.push_back(f.analytic);
+    measured.x.push_back(f.t_s);
+    measured.y.push_back(f.speedup());
+  }
+  p.series = {analytic, measured};
   return io::plot_svg(p);
 }
 

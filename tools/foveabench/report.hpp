@@ -13,4 +13,9 @@ std::string csv(const std::vector<Row>& rows);
 std::string json(const Options& o, const std::vector<Row>& rows, const std::string& device);
 std::string plot(const Options& o, const std::vector<Row>& rows);  // SVG
 
+// --gaze-path: a summary and every 30th frame on stdout, every frame as CSV, speedup against time as SVG.
+void print_gaze_run(const Options& o, double m, const std::vector<GazeFrame>& frames, const std::string& device);
+std::string gaze_csv(const std::vector<GazeFrame>& frames);
+std::string gaze_plot(const Options& o, double m, const std::vector<GazeFrame>& frames);
+
 }  // namespace vrg::fovea
