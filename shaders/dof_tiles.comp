@@ -6,8 +6,9 @@
 // contiguous row, and a workgroup is one row of 64 columns (workgroups of 8x8 columns spread over 128 rows,
 // which lavapipe pays for, docs/platform.md).
 //
-// The sharp color is copied by a plain copy step of its own (the gather then overwrites the tiles that blur): on
-// lavapipe this loop with the copy in it cost 1.9 copies, the classification alone 0.24. With WRITE_DISTANCES (half
+// The sharp color is copied by a step of its own (a transfer copy where the formats match; the gather then
+// overwrites the tiles that blur): on lavapipe this loop with the copy in it, in rows of 64, cost 1.9 copies, the
+// classification alone 0.24 (docs/platform.md). With WRITE_DISTANCES (half
 // resolution) it writes every pixel's inverse distance (mm⁻¹, 0 for far) as r32f for the half-resolution steps; at
 // full resolution dof_distances.comp writes them only where the gather reads them.
 #include "common.glsl"

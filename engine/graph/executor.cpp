@@ -22,8 +22,8 @@ VkImageUsageFlags usage_of(const PlannedResource& r) {
   if (r.uses(Use::sampled_read)) u |= VK_IMAGE_USAGE_SAMPLED_BIT;
   if (r.uses(Use::color_attachment)) u |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
   if (r.uses(Use::depth_attachment)) u |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
-  if (r.kind == ResourceKind::input) u |= VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-  if (r.kind == ResourceKind::output) u |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  if (r.kind == ResourceKind::input || r.uses(Use::transfer_write)) u |= VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  if (r.kind == ResourceKind::output || r.uses(Use::transfer_read)) u |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   return u;
 }
 

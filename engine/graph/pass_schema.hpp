@@ -88,12 +88,12 @@ struct StepSpec {
   bool late = false;
 };
 
-// What a floor estimate sees (PassSchema::floor_texels): the pass's parameters, the step, and the pixel count of
-// any of its slots or scratch images by name (0 for one it does not have).
+// What a floor estimate sees (PassSchema::floor_bytes): the pass's parameters, the step, and for any of its slots or
+// scratch images by name its pixel count and the bytes of one whole read or write of it (0 for one it lacks).
 struct FloorQuery {
   const ParamSet& params;
   const std::string& step;
-  std::function<uint64_t(const std::string& slot)> pixels;
+  std::function<uint64_t(const std::string& slot)> pixels, bytes;
 };
 
 struct PassSchema {
@@ -109,10 +109,10 @@ struct PassSchema {
   std::function<std::vector<StepSpec>(const ShapeQuery&)> steps;       // optional: one step using every slot,
   StepRecordFn record;                                                  // ... recorded by this
   bool internal = false;  // inserted by the compiler only (the conversion into an imported image), never in a file
-  // Optional, for `vrgraph bench`: the fewest texel reads plus writes a step must make (every texel it has to read
-  // or write, touched once), so a copy of an image is two per pixel. 0: no estimate (raster work, or a cost set by
-  // the content, such as the taps of a blur disc).
-  std::function<double(const FloorQuery&)> floor_texels;
+  // Optional, for `vrgraph bench`: the fewest bytes a step must read plus write (every texel it has to read or write,
+  // touched once), so a copy of an rgba16f image is 16 per pixel. 0: no estimate (raster work, or a cost set by the
+  // content, such as the taps of a blur disc).
+  std::function<double(const FloorQuery&)> floor_bytes;
   // Cross-parameter checks; each returned string is an error at the pass.
   std::function<std::vector<std::string>(const ShapeQuery&)> check;  // optional
 

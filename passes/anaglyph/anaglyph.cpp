@@ -57,7 +57,7 @@ PassType anaglyph_pass() {
   s.output_shape = [](const ShapeQuery& q, const std::string&) { return like_input(q, "left"); };
   s.check = [](const ShapeQuery& q) { return same_format(q, "left", "right"); };
   // Two reads and a write per pixel: 1.5 copies.
-  s.floor_texels = [](const FloorQuery& q) { return double(q.pixels("left") + q.pixels("right") + q.pixels("dst")); };
+  s.floor_bytes = [](const FloorQuery& q) { return double(q.bytes("left") + q.bytes("right") + q.bytes("dst")); };
   s.record = records<AnaglyphKernel>([](AnaglyphKernel& k, const StepRecording& r) { k.record(r); });
   return {s, [] { return std::make_unique<AnaglyphKernel>(); }};
 }

@@ -39,7 +39,7 @@ PassType copy_pass() {
   s.inputs = {{"src", Use::storage_read, color_formats(), "the image to copy"}};
   s.outputs = {{"dst", Use::storage_write, color_formats(), "the copy (format of src unless declared)"}};
   s.output_shape = [](const ShapeQuery& q, const std::string&) { return like_input(q, "src"); };
-  s.floor_texels = [](const FloorQuery& q) { return double(q.pixels("src") + q.pixels("dst")); };
+  s.floor_bytes = [](const FloorQuery& q) { return double(q.bytes("src") + q.bytes("dst")); };
   s.record = records<CopyKernel>([](CopyKernel& k, const StepRecording& r) { k.record(r); });
   return {s, [] { return std::make_unique<CopyKernel>(); }};
 }

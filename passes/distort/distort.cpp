@@ -290,9 +290,11 @@ PassType distort_pass() {
   };
   // Every panel pixel reads its eye image once per color channel (three positions, lateral chromatic aberration)
   // and is written once: two copies of the panel. Each eye's step writes half of it; the LUT is small.
-  s.floor_texels = [](const FloorQuery& q) {
-    if (q.step == "lut") return 0.0;
-    return 4.0 * double(q.pixels("dst")) / (q.step == "warp" ? 1.0 : 2.0);
+  s.floor_bytes = [](const FloorQuery& q) {
+    if (q.step == "lut" || q.pixels("left") == 0) return 0.0;
+    const double eye_texel = double(q.bytes("left")) / double(q.pixels("left"));
+    const double panel = q.step == "warp" ? 1.0 : 0.5;  // the share of the panel the step writes
+    return panel * (3.0 * eye_texel * double(q.pixels("dst")) + double(q.bytes("dst")));
   };
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
     const Extent e = on_distortion_target(q.params) && q.profile ? optics::eye_resolution(*q.profile) : q.inputs.at("left").size;

@@ -85,6 +85,13 @@ float disc_edge_beyond(int taps) {
 // spiral setting is never slower than the disc.
 constexpr double kSpiralTapCost = 1.5;
 
+// The sharp color reaches the output by vkCmdCopyImage where the formats match: on lavapipe a transfer copy of an
+// image costs about a fifth of a compute copy (docs/platform.md). Another output format needs the compute copy's
+// conversion.
+bool copies_by_transfer(Format color, Format dst) { return color == dst; }
+
+Format dst_format(const ParamSet& p) { return p.choice("output_format") == "rgba32f" ? Format::rgba32f : Format::rgba16f; }
+
 class DofKernel final : public PassKernel {
  public:
   void prepare(const KernelContext& k) override {
@@ -144,7 +151,8 @@ class DofKernel final : public PassKernel {
     tiles_->bind_storage_image(1, k.image("columns"));
     if (half_) tiles_->bind_storage_image(2, k.image("inv_distances"));
     tiles_->bind_storage_image(3, k.image("focus"));
-    if (!half_) {
+    transfer_copy_ = copies_by_transfer(color_format, k.resource("dst").format);
+    if (!half_ && !transfer_copy_) {
       copy_.emplace(k.gpu, shader_for("copy", color_format), std::vector<VkDescriptorType>{storage, storage}, 0u,
                     std::vector<gpu::SpecConstant>{}, k.name("copy"));
       copy_->bind_storage_image(0, k.image("color"));
@@ -248,7 +256,18 @@ class DofKernel final : public PassKernel {
     const Extent t = tiles_of(size_);
     dilate_->dispatch(r.cmd, groups(t.width, 8), groups(t.height, 8));
   }
-  void copy(const StepRecording& r) const { copy_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8)); }
+  void copy(const StepRecording& r) const {
+    if (!transfer_copy_) {
+      copy_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8));
+      return;
+    }
+    VkImageCopy region{};
+    region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.dstSubresource = region.srcSubresource;
+    region.extent = {size_.width, size_.height, 1};
+    vkCmdCopyImage(r.cmd, r.k.image("color").handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.k.image("dst").handle(),
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  }
   void distances(const StepRecording& r) const { distances_->dispatch_indirect(r.cmd, *tile_list_, list_bytes(size_)); }
   void gather(const StepRecording& r) const { gather_->dispatch_indirect(r.cmd, *tile_list_, 0); }
   void gather_spiral(const StepRecording& r) const {
@@ -266,6 +285,7 @@ class DofKernel final : public PassKernel {
   bool half_ = false;
   std::optional<gpu::Sampler> sampler_;  // before the kernels whose descriptors name it
   bool spiral_taps_ = false;  // samples: spiral (a second gather, over the spiral's tiles)
+  bool transfer_copy_ = false;  // the copy step is vkCmdCopyImage (copies_by_transfer)
   std::optional<gpu::ComputeKernel> focus_, tiles_, copy_, reduce_, dilate_, distances_, gather_, gather_spiral_, downsample_,
       upsample_;
   std::optional<gpu::Buffer> spiral_;
@@ -316,8 +336,7 @@ PassType dof_pass() {
        {"rgba16f", "rgba32f"}},
   };
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
-    const Format f = q.params.choice("output_format") == "rgba32f" ? Format::rgba32f : Format::rgba16f;
-    return OutputShape{f, true, q.inputs.at("color").size, true};
+    return OutputShape{dst_format(q.params), true, q.inputs.at("color").size, true};
   };
   s.check = [](const ShapeQuery& q) {
     std::vector<std::string> errors;
@@ -342,10 +361,11 @@ PassType dof_pass() {
   };
   // What a frame in focus needs: the depth read once to classify the tiles, the color copied through (at half
   // resolution the upsample writes every pixel from the color instead). The gather's taps grow with the circles of
-  // confusion, so they have no fixed floor.
-  s.floor_texels = [](const FloorQuery& q) {
-    if (q.step == "tiles") return double(q.pixels("depth"));
-    if (q.step == "copy" || q.step == "upsample") return double(q.pixels("color") + q.pixels("dst"));
+  // confusion, so they have no fixed floor. (A transfer copy, which is no shader, can run under this floor.)
+  s.floor_bytes = [](const FloorQuery& q) {
+    // With no pupil the circle of confusion is the constant 0 and the shaders read no depth at all.
+    if (q.step == "tiles") return q.params.number("pupil_mm") > 0 ? double(q.bytes("depth")) : 0.0;
+    if (q.step == "copy" || q.step == "upsample") return double(q.bytes("color") + q.bytes("dst"));
     return 0.0;
   };
   s.steps = [](const ShapeQuery& q) {
@@ -366,7 +386,10 @@ PassType dof_pass() {
         step("dilate", {{"tiles", Use::storage_read}, {"near_tiles", Use::storage_write},
                         {"tile_list", Use::buffer_read_write}}, &DofKernel::dilate)};
     if (!half) {
-      steps.insert(steps.begin() + 2, step("copy", {{"color", Use::storage_read}, {"dst", Use::storage_write}}, &DofKernel::copy));
+      const bool transfer = copies_by_transfer(q.inputs.at("color").format, dst_format(q.params));
+      steps.insert(steps.begin() + 2, step("copy", {{"color", transfer ? Use::transfer_read : Use::storage_read},
+                                                    {"dst", transfer ? Use::transfer_write : Use::storage_write}},
+                                           &DofKernel::copy));
       steps.push_back(step("distances", {{"depth", Use::sampled_read}, {"tile_list", Use::indirect_read},
                                          {"inv_distances", Use::storage_write}}, &DofKernel::distances));
       const std::vector<StepUse> gather{{"depth", Use::sampled_read}, {"color", Use::storage_read},

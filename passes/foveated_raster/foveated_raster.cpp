@@ -176,7 +176,7 @@ PassType foveated_raster_pass() {
   };
   // The outermost layer's composite writes every pixel of the frame from the layer's few texels; the draws are
   // raster work, with no estimate.
-  s.floor_texels = [](const FloorQuery& q) {
+  s.floor_bytes = [](const FloorQuery& q) {
     return outer_composite_floor(q, color_name) + outer_composite_floor(q, view_name, "view_depth", "depth composite");
   };
   s.steps = [](const ShapeQuery& q) {

@@ -102,7 +102,7 @@ double outer_composite_floor(const graph::FloorQuery& q, const std::function<std
   if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos) return 0;
   const size_t i = size_t(std::stoul(index));
   if (q.pixels(image(i + 1)) != 0) return 0;  // an inner layer
-  return double(q.pixels(target) + q.pixels(image(i)));
+  return double(q.bytes(target) + q.bytes(image(i)));
 }
 
 }  // namespace vrg::passes

@@ -51,7 +51,7 @@ void add_composite_steps(std::vector<graph::StepSpec>& steps, size_t layers,
                          const std::function<graph::StepRecordFn(size_t)>& record, const std::string& target = "dst",
                          const std::string& label = "composite");
 
-// The floor (graph::PassSchema::floor_texels) of the composite steps add_composite_steps made: the outermost layer's
+// The floor (graph::PassSchema::floor_bytes) of the composite steps add_composite_steps made: the outermost layer's
 // writes every pixel of `target` and reads each of its layer's texels once; the inner layers' squares move with the
 // gaze, so they have no estimate (0), nor has any other step.
 double outer_composite_floor(const graph::FloorQuery& q, const std::function<std::string(size_t)>& image,

@@ -57,9 +57,9 @@ PassType gaussian_pass() {
     return std::vector<ScratchSpec>{{"tmp", {float_format(src.format), src.size}}};
   };
   // Each pass reads its source once and writes once (the taps of a row are the texels of the row: a pass whose
-  // loads were cached would touch each once), so two copies in all.
-  s.floor_texels = [](const FloorQuery& q) {
-    return q.step == "horizontal" ? double(q.pixels("src") + q.pixels("tmp")) : double(q.pixels("tmp") + q.pixels("dst"));
+  // loads were cached would touch each once), through the float32 scratch image: 3 copies of rgba16f in all.
+  s.floor_bytes = [](const FloorQuery& q) {
+    return q.step == "horizontal" ? double(q.bytes("src") + q.bytes("tmp")) : double(q.bytes("tmp") + q.bytes("dst"));
   };
   s.steps = [](const ShapeQuery&) {
     auto axis = [](int a) {

@@ -156,27 +156,30 @@ TEST_CASE("bench reports each pass and the same-run copy reference") {
   CHECK(j["copy_reference"]["median_ms"].get<double>() > 0);
 }
 
-TEST_CASE("bench prints each pass's floor: its fewest texel reads and writes as copies of the reference") {
-  // No display: the reference copy is the largest output, 64x48. Counted by hand from what each pass must touch:
-  // the Gaussian reads and writes the image in each of its two passes (2 copies), the anaglyph reads two images
-  // and writes one (1.5), the copy is one; each step of the Gaussian is one.
+TEST_CASE("bench prints each pass's floor: the fewest bytes it must read and write, as copies of the reference") {
+  // No display: the reference copy is the largest output, 64x48 rgba16f (16 bytes a pixel read and written). Counted
+  // by hand from what each pass must touch: the Gaussian reads rgba16f, writes and reads its rgba32f scratch and
+  // writes rgba16f (8 + 16 + 16 + 8 = 48 bytes a pixel: 3 copies; its horizontal step 1.5), the anaglyph reads two
+  // images and writes one (1.5), the copy is one, and a copy into rgba32f 1.5.
   const fs::path dir = temp_dir("bench_floor");
-  write_text(dir / "g.yaml", "vrgraph: 1\npasses:\n"
+  write_text(dir / "g.yaml", "vrgraph: 1\nresources: {w: {format: rgba32f}}\npasses:\n"
                              "  - {name: a, type: pattern, out: {dst: a}, params: {size: [64, 48]}}\n"
                              "  - {name: b, type: gaussian, in: {src: a}, out: {dst: b}}\n"
                              "  - {name: m, type: anaglyph, in: {left: a, right: b}, out: {dst: m}}\n"
                              "  - {name: c, type: copy, in: {src: m}, out: {dst: c}}\n"
-                             "outputs: [c]\n");
+                             "  - {name: w, type: copy, in: {src: m}, out: {dst: w}}\n"
+                             "outputs: [c, w]\n");
   const Result r = vrgraph("bench " + (dir / "g.yaml").string() + " --frames 1 --warmup 0 --json");
   INFO(r.out);
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
-  REQUIRE(j["passes"].size() == 4);
+  REQUIRE(j["passes"].size() == 5);
   CHECK(!j["passes"][0].contains("floor_copies"));  // a pattern has no estimate
-  CHECK(j["passes"][1]["floor_copies"].get<double>() == 2.0);
-  CHECK(j["passes"][1]["steps"][0]["floor_copies"].get<double>() == 1.0);
+  CHECK(j["passes"][1]["floor_copies"].get<double>() == 3.0);
+  CHECK(j["passes"][1]["steps"][0]["floor_copies"].get<double>() == 1.5);
   CHECK(j["passes"][2]["floor_copies"].get<double>() == 1.5);
   CHECK(j["passes"][3]["floor_copies"].get<double>() == 1.0);
+  CHECK(j["passes"][4]["floor_copies"].get<double>() == 1.5);  // reads 8 bytes a pixel, writes 16
   const Result text = vrgraph("bench " + (dir / "g.yaml").string() + " --frames 1 --warmup 0");
   CHECK(text.out.find("x copy  floor") != std::string::npos);
 }

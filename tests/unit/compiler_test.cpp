@@ -378,6 +378,39 @@ TEST_CASE("a history image keeps its memory and content from one frame to the ne
       if (b.resource == h) CHECK(b.old_layout == Layout::general);  // its content is kept
 }
 
+TEST_CASE("dof copies the sharp color by transfer, with the layouts a transfer needs and back") {
+  // rgba16f in, rgba16f out: the copy step is vkCmdCopyImage (TRANSFER_SRC / TRANSFER_DST), and the gathers that
+  // follow get the images back in GENERAL.
+  const auto plan = compile_dof_plan();
+  const int c = plan->find_resource("c"), o = plan->find_resource("o");
+  REQUIRE(c >= 0);
+  REQUIRE(o >= 0);
+  const PlannedStep* copy = nullptr;
+  const PlannedStep* gather = nullptr;
+  for (const PlannedStep& s : plan->steps) {
+    if (s.name == "copy") copy = &s;
+    if (s.name == "gather") gather = &s;
+  }
+  REQUIRE(copy);
+  REQUIRE(gather);
+  auto use_of = [](const PlannedStep& s, int r) {
+    for (const StepResourceUse& u : s.uses)
+      if (u.resource == r) return u.use;
+    FAIL("no use");
+    return Use::storage_read;
+  };
+  CHECK(use_of(*copy, c) == Use::transfer_read);
+  CHECK(use_of(*copy, o) == Use::transfer_write);
+  auto layout_before = [&](const PlannedStep& s, int r, Layout want) {
+    for (const Barrier& b : s.barriers)
+      if (b.resource == r && b.new_layout == want) return true;
+    return false;
+  };
+  CHECK(layout_before(*copy, c, Layout::transfer_src));
+  CHECK(layout_before(*copy, o, Layout::transfer_dst));
+  CHECK(layout_before(*gather, o, Layout::general));
+}
+
 TEST_CASE("a tile list buffer is written, appended to and read as dispatch arguments behind buffer barriers") {
   // dof: reduce empties the lists (write), dilate appends (atomics), distances and gather are dispatched from them
   // (indirect).

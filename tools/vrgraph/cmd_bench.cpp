@@ -70,19 +70,26 @@ PassStats pass_stats(const graph::Plan& plan, int pass, const std::vector<double
   return s;
 }
 
-// A step's floor (PassSchema::floor_texels: the fewest texel reads and writes it must make) as copies of the
-// reference image, two texels per pixel; 0: the pass gives no estimate.
+// A step's floor (PassSchema::floor_bytes: the fewest bytes it must read and write) as copies of the reference
+// image, which reads and writes 16 bytes per pixel (rgba16f); 0: the pass gives no estimate.
 double step_floor(const graph::Plan& plan, size_t step, Extent ref) {
   const graph::PlannedStep& st = plan.steps[step];
   const graph::PlannedPass& p = plan.passes[size_t(st.pass)];
-  if (!p.pass_type || !p.pass_type->schema.floor_texels) return 0;
-  auto pixels = [&](const std::string& slot) -> uint64_t {
+  if (!p.pass_type || !p.pass_type->schema.floor_bytes) return 0;
+  auto resource = [&](const std::string& slot) -> const graph::PlannedResource* {
     for (const std::map<std::string, int>* m : {&p.inputs, &p.outputs, &p.scratch})
-      if (const auto it = m->find(slot); it != m->end() && it->second >= 0)
-        return plan.resources[size_t(it->second)].size.pixels();
-    return 0;
+      if (const auto it = m->find(slot); it != m->end() && it->second >= 0) return &plan.resources[size_t(it->second)];
+    return nullptr;
   };
-  return p.pass_type->schema.floor_texels({p.params, st.name, pixels}) / (2.0 * double(ref.pixels()));
+  auto pixels = [&](const std::string& slot) -> uint64_t {
+    const graph::PlannedResource* r = resource(slot);
+    return r && !r->buffer ? r->size.pixels() : 0;
+  };
+  auto bytes = [&](const std::string& slot) -> uint64_t {
+    const graph::PlannedResource* r = resource(slot);
+    return r && !r->buffer ? r->size.pixels() * uint64_t(format_bytes_per_pixel(r->format)) : 0;
+  };
+  return p.pass_type->schema.floor_bytes({p.params, st.name, pixels, bytes}) / (16.0 * double(ref.pixels()));
 }
 
 double pass_floor(const graph::Plan& plan, int pass, Extent ref) {
@@ -199,7 +206,7 @@ int cmd_bench(const RunArgs& args) {
   }
   std::printf("%s on %s, %d frames after %d warm-up\n", printable(s.plan.graph_path).c_str(), ctx.description().c_str(),
               args.frames, args.warmup);
-  // floor: the fewest texel reads and writes the pass must make, as copies (PassSchema::floor_texels).
+  // floor: the fewest bytes the pass must read and write, as copies of the reference (PassSchema::floor_bytes).
   std::printf("%-16s %-10s %9s %9s %9s %9s %12s %8s %7s %6s\n", "pass", "type", "median", "p95", "min", "max",
               "pixels", "GB/s", "x copy", "floor");
   for (size_t i = 0; i < s.plan.passes.size(); ++i) {
