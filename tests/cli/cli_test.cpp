@@ -413,6 +413,9 @@ TEST_CASE("tradeoff --sweep measures every setting at each value of another para
   bad = vrgraph(base + " --sweep taps=4,8");
   CHECK(bad.status == 2);
   CHECK(bad.out.find("--sweep varies 'taps', which setting 'samples=spiral,taps=4' also sets") != std::string::npos);
+  bad = vrgraph(base + " --sweep pupil_mm=2,4 --set d.pupil_mm=8");
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("--sweep varies 'pupil_mm', which --set d.pupil_mm=8 also sets") != std::string::npos);
 }
 
 TEST_CASE("tradeoff refuses a setting that changes the output's size") {

@@ -75,6 +75,9 @@ Sweep parse_sweep(const TradeoffArgs& a) {
     for (const std::string& kv : split_top_level(setting))
       if (key_of(kv) == s.key)
         throw InputError("--sweep varies '" + s.key + "', which setting '" + setting + "' also sets");
+  for (const std::string& set : a.graph.sets)
+    if (key_of(set) == a.pass + "." + s.key)
+      throw InputError("--sweep varies '" + s.key + "', which --set " + set + " also sets");
   return s;
 }
 
