@@ -1,10 +1,11 @@
-// `dof`: gather depth of field (docs/dof.md). Tile classification first: one full-resolution pass reads
-// depth, writes each pixel's distance and the largest circle of confusion per tile column, and copies the sharp
-// color through; a reduction gives the largest per 16x16 tile, and a 3x3 dilation of it lists the tiles whose
-// neighbourhood blurs. The gather is dispatched indirectly over that list only, one workgroup per tile, so a scene
-// entirely in focus costs the one copying pass. It takes every pixel of the disc (EE267) or a golden-angle spiral
-// of N taps, with occlusion handled by comparing each sample's own circle of confusion with its distance
-// (shaders/dof_gather.comp).
+// `dof`: gather depth of field (docs/dof.md). Tile classification first: one full-resolution pass reads depth and
+// writes the largest circle of confusion per tile column, and the sharp color is copied through (by transfer where
+// the formats match); a reduction gives the largest per 16x16 tile, and a 3x3 dilation of it lists the tiles whose
+// neighbourhood blurs, for the disc or, with a spiral, for whichever of the two is cheaper, and the tiles around
+// them whose distances the gathers read. The gathers are dispatched indirectly over those lists only, one workgroup
+// per tile, so a scene entirely in focus costs the classification and the copy. They take every pixel of the disc
+// (EE267) or a golden-angle spiral of N taps, with occlusion handled by comparing each sample's own circle of
+// confusion with its distance (shaders/dof_gather.comp).
 //
 // Distances: `distance: axial` (the view depth) or `euclidean` (along the pixel's ray). The circle of confusion is
 // the angular form of optics/dof.hpp, seen on the display profile's screen (its pixel pitch and distance; for a
