@@ -275,7 +275,7 @@ TEST_CASE("foveabench reports analytic savings from no foveation to collapsed in
 TEST_CASE("foveabench measures layered rendering against full resolution") {
   const fs::path dir = temp_dir("fovea_measure");
   const Result r = foveabench("--m 0.05 --frames 1 --warmup 0 --set display.resolution=[384,216] --json " +
-                              (dir / "m.json").string());
+                              (dir / "m.json").string() + " --csv " + (dir / "m.csv").string());
   INFO(r.out);
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(std::ifstream(dir / "m.json"));
@@ -286,6 +286,17 @@ TEST_CASE("foveabench measures layered rendering against full resolution") {
   const auto& post = j["rows"][0]["post_process"];
   CHECK(post["ms"].get<double>() > 0);
   CHECK(post["fovea_max_abs"].get<double>() == 0.0);  // the post-process passes its input through in the fovea
+  // Each layer's draw time, inner first, in the table and the CSV: one positive figure per layer of the plan.
+  CHECK(r.out.find("layer draws ms") != std::string::npos);
+  std::ifstream csv(dir / "m.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  CHECK(header.substr(header.rfind(',') + 1) == "layer_draw_ms");
+  std::stringstream draws(row.substr(row.rfind(',') + 1));
+  size_t n = 0;
+  for (std::string ms; std::getline(draws, ms, '/'); ++n) CHECK(std::stod(ms) > 0);
+  CHECK(n == j["rows"][0]["layers"].size());
 }
 
 TEST_CASE("foveabench --gaze-path measures each frame at its gaze and the fovea stays the full render") {
