@@ -1,6 +1,7 @@
 // vrgraph end to end: exit statuses, messages, outputs on disk (docs/design.md, command-line contract).
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -184,6 +185,33 @@ TEST_CASE("bench prints each pass's floor: the fewest bytes it must read and wri
   CHECK(text.out.find("x copy  floor") != std::string::npos);
 }
 
+TEST_CASE("bench's floor of the distortion and of the depth of field, counted by hand") {
+  // The headset graph's reference copy is one eye's viewport. Each eye's distortion step writes that many panel
+  // pixels (8 bytes) and reads three rgba16f texels for each (24 bytes): 32 of the copy's 16, 2 copies a step.
+  Result r = vrgraph("bench " + src("configs/graphs/headset.yaml") +
+                     " --set display.resolution=[216,120] --frames 1 --warmup 0 --frames-in-flight 1 --json");
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  const nlohmann::json* panel = nullptr;
+  for (const auto& p : j["passes"])
+    if (p["type"] == "distort") panel = &p;
+  REQUIRE(panel);
+  CHECK((*panel)["floor_copies"].get<double>() == 4.0);
+  CHECK((*panel)["steps"][0]["floor_copies"].get<double>() == 2.0);
+  // dof on an rgba16f color and a d32 depth of the display's size: the depth read (4 bytes) and the copy of the
+  // color (8 + 8) are 20 of 16; with no pupil the shaders read no depth, 16 of 16.
+  for (const auto& [pupil, want] : {std::pair{"4", 1.25}, std::pair{"0", 1.0}}) {
+    r = vrgraph("bench " + src("configs/graphs/dof.yaml") + " --set display.resolution=[192,108] --set dof.pupil_mm=" +
+                pupil + " --frames 1 --warmup 0 --frames-in-flight 1 --json");
+    INFO(r.out);
+    REQUIRE(r.status == 0);
+    j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+    CHECK(j["passes"][1]["type"] == "dof");
+    CHECK(j["passes"][1]["floor_copies"].get<double>() == want);
+  }
+}
+
 TEST_CASE("docs/passes.md is what vrgraph passes --markdown prints") {
   const Result r = vrgraph("passes --markdown");
   REQUIRE(r.status == 0);
@@ -335,6 +363,18 @@ TEST_CASE("foveabench --gaze-path measures each frame at its gaze and the fovea 
   CHECK(bad.out.find("--gaze and --gaze-path both set the gaze") != std::string::npos);
   bad = foveabench("--m 0.05 --gaze-path " + (dir / "missing.csv").string());
   CHECK(bad.status == 2);
+  bad = foveabench("--m 0.05 --no-measure --gaze-path " + src("configs/motion/gaze_sweep.csv"));
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("cannot be used with --no-measure") != std::string::npos);
+  bad = foveabench("--m 0.05 --json x.json --gaze-path " + src("configs/motion/gaze_sweep.csv"));
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("writes --csv and --plot, not --json") != std::string::npos);
+  // Frame 0 looks at the centre, where the moved plan is the rest plan: its analytic savings are the planner's.
+  const Result still = foveabench("--m 0.05 --no-measure --set display.resolution=[384,216] --json " +
+                                  (dir / "still.json").string());
+  REQUIRE(still.status == 0);
+  const auto j = nlohmann::json::parse(std::ifstream(dir / "still.json"));
+  CHECK(std::fabs(std::stod(rows[1][7]) - j["rows"][0]["analytic_savings"].get<double>()) < 1e-4);
 }
 
 TEST_CASE("foveabench rejects bad arguments with exit 2") {
