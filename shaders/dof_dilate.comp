@@ -33,9 +33,10 @@ void main() {
     append_tile(disc ? 0u : 2u * list_words(size), t);
   }
   if (LIST_DISTANCES) {
-    float reach = worst;
+    float reach = worst;  // the 3x3 maximum; the ring around it completes the 5x5
     for (int y = -2; y <= 2; ++y)
-      for (int x = -2; x <= 2; ++x) reach = max(reach, imageLoad(tiles, clamp_to_image(t + ivec2(x, y), size)).r);
+      for (int x = -2; x <= 2; ++x)
+        if (max(abs(x), abs(y)) == 2) reach = max(reach, imageLoad(tiles, clamp_to_image(t + ivec2(x, y), size)).r);
     if (reach >= 0.5) append_tile(list_words(size), t);
   }
 }

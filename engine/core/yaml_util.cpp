@@ -88,9 +88,9 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file, Diagnost
   return YAML::Node(YAML::NodeType::Undefined);
 }
 
-std::optional<std::string> read_text_file(const std::string& path, Diagnostics& diag) {
+std::optional<std::string> read_text_file(const std::string& path, Diagnostics& diag, size_t max_bytes) {
   std::string why;
-  if (auto text = read_regular_file(path, kMaxTextFileBytes, why)) return text;
+  if (auto text = read_regular_file(path, max_bytes, why)) return text;
   diag.error({path, 0, 0}, "cannot read file: " + why);
   return std::nullopt;
 }

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/diagnostics.hpp"
+#include "core/read_file.hpp"
 
 namespace vrg {
 
@@ -25,9 +26,10 @@ struct RestOfStream {
 };
 RestOfStream rest_of_stream(const std::string& text);
 
-// Reads a whole regular file of at most kMaxTextFileBytes (core/read_file.hpp); a missing, unreadable, oversized or
-// not regular file (a folder, FIFO or device) is reported against the path.
-std::optional<std::string> read_text_file(const std::string& path, Diagnostics& diag);
+// Reads a whole regular file of at most max_bytes (core/read_file.hpp); a missing, unreadable, oversized or not
+// regular file (a folder, FIFO or device) is reported against the path.
+std::optional<std::string> read_text_file(const std::string& path, Diagnostics& diag,
+                                          size_t max_bytes = kMaxTextFileBytes);
 
 // Reads and parses a file; a missing or unreadable file is reported against the path.
 YAML::Node load_yaml_file(const std::string& path, Diagnostics& diag);

@@ -37,15 +37,14 @@ VkImageUsageFlags vk_import_usage(unsigned usage) {
   return u;
 }
 
-// The regions of a whole-image copy between an image and a tightly packed buffer.
+}  // namespace
+
 VkBufferImageCopy whole_image(const gpu::Image& img) {
   VkBufferImageCopy region{};
   region.imageSubresource = {img.aspect(), 0, 0, 1};
   region.imageExtent = {img.extent().width, img.extent().height, 1};
   return region;
 }
-
-}  // namespace
 
 Executor::Impl::Impl(gpu::Context& c, const Plan& p, ExecutorOptions o)
     : ctx(c), plan(p), options(std::move(o)), in_flight_limit(std::max(1, options.frames_in_flight)) {

@@ -78,4 +78,7 @@ struct Executor::Impl {
   Slot* oldest_pending();
 };
 
+// The region of a whole-image copy between an image and a tightly packed buffer.
+VkBufferImageCopy whole_image(const gpu::Image& img);
+
 }  // namespace vrg::graph

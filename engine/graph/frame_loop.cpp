@@ -84,9 +84,7 @@ void Executor::Impl::record_frame_end(Slot& s, int, VkCommandBuffer cmd) {
   record_barriers(cmd, plan.frame_readback_barriers, image_ptrs, buffer_ptrs);
   for (const auto& [r, buffer] : s.staging) {
     const gpu::Image& img = *image_ptrs[size_t(r)];
-    VkBufferImageCopy region{};
-    region.imageSubresource = {img.aspect(), 0, 0, 1};
-    region.imageExtent = {img.extent().width, img.extent().height, 1};
+    const VkBufferImageCopy region = whole_image(img);
     vkCmdCopyImageToBuffer(cmd, img.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.handle(), 1, &region);
   }
 }

@@ -16,14 +16,15 @@ using StepRecordFn = std::function<void(PassKernel&, const StepRecording&)>;
 using StepUpdateFn = std::function<void(PassKernel&, FrameUpdate&)>;
 
 // A record function that calls `f(kernel, recording)` on the pass's own kernel type K (which derives from
-// PassKernel), so each step names the member it runs.
+// PassKernel), so each step names the member it runs: f is a callable or a member function of K
+// (`records<CopyKernel>(&CopyKernel::record)`).
 template <class K, class F>
 StepRecordFn records(F f) {
-  return [f](PassKernel& k, const StepRecording& r) { f(static_cast<K&>(k), r); };
+  return [f](PassKernel& k, const StepRecording& r) { std::invoke(f, static_cast<K&>(k), r); };
 }
 template <class K, class F>
 StepUpdateFn updates(F f) {
-  return [f](PassKernel& k, FrameUpdate& u) { f(static_cast<K&>(k), u); };
+  return [f](PassKernel& k, FrameUpdate& u) { std::invoke(f, static_cast<K&>(k), u); };
 }
 
 }  // namespace vrg::graph

@@ -8,6 +8,7 @@
 #include "core/csv.hpp"
 #include "core/diagnostics.hpp"
 #include "core/read_file.hpp"
+#include "core/yaml_util.hpp"
 
 namespace vrg::scene {
 namespace {
@@ -46,13 +47,9 @@ void check_increasing(const std::vector<CsvRow>& rows, const std::string& file, 
 constexpr size_t kMaxPathFileBytes = size_t(64) << 20;
 
 std::string text_of(const std::string& path) {
-  std::string why;
-  auto text = read_regular_file(path, kMaxPathFileBytes, why);
-  if (!text) {
-    Diagnostics diag;
-    diag.error({path, 0, 0}, "cannot read file: " + why);
-    throw InputError(diag);
-  }
+  Diagnostics diag;
+  auto text = read_text_file(path, diag, kMaxPathFileBytes);
+  if (!text) throw InputError(diag);
   return *text;
 }
 

@@ -58,7 +58,7 @@ PassType anaglyph_pass() {
   s.check = [](const ShapeQuery& q) { return same_format(q, "left", "right"); };
   // Two reads and a write per pixel: 1.5 copies.
   s.floor_bytes = [](const FloorQuery& q) { return double(q.bytes("left") + q.bytes("right") + q.bytes("dst")); };
-  s.record = records<AnaglyphKernel>([](AnaglyphKernel& k, const StepRecording& r) { k.record(r); });
+  s.record = records<AnaglyphKernel>(&AnaglyphKernel::record);
   return {s, [] { return std::make_unique<AnaglyphKernel>(); }};
 }
 

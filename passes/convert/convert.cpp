@@ -51,7 +51,7 @@ PassType convert_pass() {
     o.format = Format::rgba8;
     return o;
   };
-  s.record = records<ConvertKernel>([](ConvertKernel& k, const StepRecording& r) { k.record(r); });
+  s.record = records<ConvertKernel>(&ConvertKernel::record);
   return {s, [] { return std::make_unique<ConvertKernel>(); }};
 }
 

@@ -40,7 +40,7 @@ PassType copy_pass() {
   s.outputs = {{"dst", Use::storage_write, color_formats(), "the copy (format of src unless declared)"}};
   s.output_shape = [](const ShapeQuery& q, const std::string&) { return like_input(q, "src"); };
   s.floor_bytes = [](const FloorQuery& q) { return double(q.bytes("src") + q.bytes("dst")); };
-  s.record = records<CopyKernel>([](CopyKernel& k, const StepRecording& r) { k.record(r); });
+  s.record = records<CopyKernel>(&CopyKernel::record);
   return {s, [] { return std::make_unique<CopyKernel>(); }};
 }
 

@@ -86,11 +86,11 @@ class DistortKernel final : public PassKernel {
     }
     size_ = k.resource("dst").size;
     viewport_ = viewport;
-    // The rendered images' frusta, for the timewarp's reprojection (their angles do not depend on near).
-    std::array<optics::Frustum, 2> frusta;
-    for (int e = 0; e < 2; ++e)
-      frusta[size_t(e)] = target_frustum(k.pass.params, profile, eye_of(e), optics::eye_frustum(profile, eye_of(e), 1.0));
-    timewarp_.emplace(k.gpu, k.slots, frusta, k.pass.params.flag("timewarp"), k.name("timewarp"));
+    // The rendered images' tan-angle bounds, for the timewarp's reprojection.
+    timewarp_.emplace(k.gpu, k.slots,
+                      std::array{target_tan_bounds(k.pass.params, profile, eye_of(0)),
+                                 target_tan_bounds(k.pass.params, profile, eye_of(1))},
+                      k.pass.params.flag("timewarp"), k.name("timewarp"));
     const gpu::SpecConstant timewarp_spec{5, timewarp_->enabled() ? 1 : 0};
     if (k.pass.params.choice("method") == "mesh") {
       prepare_mesh(k, w, viewport, px_to_r, timewarp_spec);
@@ -127,13 +127,14 @@ class DistortKernel final : public PassKernel {
       build_->bind_uniform_ring(1, *frame_);
     }
   }
+  // The timewarp's rotation is written by the warp steps' hook (late_update), every frame and again late.
   void update(FrameUpdate& u) override {
-    if (timewarp_->enabled()) timewarp_->update(u.slot, u.inputs);
     if (!frame_) return;
     const int32_t index = int32_t(std::min<long long>(u.submitted_before, 1 << 30));
     frame_->write(u.slot, index);
   }
-  // The warp step's late hook: the newest display pose, just before the step is submitted.
+  // The warp's hook, after update() each frame and again with the newest display pose just before the warp is
+  // submitted (both eyes share one block, so only the first eye's step carries it).
   void late_update(FrameUpdate& u) {
     if (timewarp_->enabled()) timewarp_->update(u.slot, u.inputs);
   }
@@ -282,7 +283,7 @@ PassType distort_pass() {
       const std::string slot = e == 0 ? "left" : "right";
       StepSpec warp{slot, {{slot, Use::storage_read}, {"dst", Use::storage_write}}, false,
                     records<DistortKernel>([e](DistortKernel& k, const StepRecording& r) { k.record_eye(r, e); }),
-                    late_fn, timewarp};
+                    e == 0 ? late_fn : nullptr, timewarp};
       if (lut) warp.uses.push_back({"lut", Use::storage_read});
       steps.push_back(warp);
     }

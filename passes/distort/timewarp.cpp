@@ -2,15 +2,11 @@
 
 namespace vrg::passes {
 
-Timewarp::Timewarp(gpu::Context& ctx, int slots, const std::array<optics::Frustum, 2>& f, bool enabled,
+Timewarp::Timewarp(gpu::Context& ctx, int slots, const std::array<std::array<float, 4>, 2>& tan_bounds, bool enabled,
                    const std::string& name)
     : enabled_(enabled), ring_(ctx, sizeof(TimewarpBlock), slots, name) {
-  for (int e = 0; e < 2; ++e) {
-    block_.tan_bounds[e][0] = float(f[size_t(e)].left / f[size_t(e)].near);
-    block_.tan_bounds[e][1] = float(f[size_t(e)].right / f[size_t(e)].near);
-    block_.tan_bounds[e][2] = float(f[size_t(e)].bottom / f[size_t(e)].near);
-    block_.tan_bounds[e][3] = float(f[size_t(e)].top / f[size_t(e)].near);
-  }
+  for (int e = 0; e < 2; ++e)
+    for (int i = 0; i < 4; ++i) block_.tan_bounds[e][i] = tan_bounds[size_t(e)][size_t(i)];
   for (int s = 0; s < slots; ++s) update(s, {});
 }
 

@@ -22,8 +22,8 @@ static_assert(sizeof(TimewarpBlock) == 80);
 
 class Timewarp {
  public:
-  // `image_frusta`: the left and right rendered images' frusta (their tan-angle bounds).
-  Timewarp(gpu::Context& ctx, int slots, const std::array<optics::Frustum, 2>& image_frusta, bool enabled,
+  // `tan_bounds`: the left and right rendered images' tan-angle bounds (target_tan_bounds).
+  Timewarp(gpu::Context& ctx, int slots, const std::array<std::array<float, 4>, 2>& tan_bounds, bool enabled,
            const std::string& name);
   bool enabled() const { return enabled_; }
   const gpu::UniformRing& ring() const { return ring_; }

@@ -121,12 +121,11 @@ class DofKernel final : public PassKernel {
       rest_gaze_px_ = {g[0], g[1]};
     }
     eye_index_ = p.choice("eye") == "right" ? 1 : 0;
-    // The frustum for Euclidean distances: the display profile's, for the eye (its angles do not depend on near).
+    // The frustum for Euclidean distances: the display profile's, for the eye.
     const optics::DisplayProfile& display = *k.plan.display_profile;
     const optics::Eye eye = parse_eye(p.choice("eye"));
-    const optics::Frustum f = target_frustum(p, display, eye, optics::eye_frustum(display, eye, 1.0));
-    u.tan_frustum[0] = float(f.left / f.near), u.tan_frustum[1] = float(f.right / f.near);
-    u.tan_frustum[2] = float(f.bottom / f.near), u.tan_frustum[3] = float(f.top / f.near);
+    const std::array<float, 4> tan = target_tan_bounds(p, display, eye);
+    std::copy(tan.begin(), tan.end(), u.tan_frustum);
     const std::vector<gpu::SpecConstant> spec = u.spec();
 
     sampler_.emplace(k.gpu, k.name("depth sampler"));
@@ -373,8 +372,7 @@ PassType dof_pass() {
     // Each step records itself with the kernel member of its name.
     using Member = void (DofKernel::*)(const StepRecording&) const;
     auto step = [](std::string name, std::vector<StepUse> uses, Member m) {
-      return StepSpec{std::move(name), std::move(uses), false,
-                      records<DofKernel>([m](DofKernel& k, const StepRecording& r) { (k.*m)(r); })};
+      return StepSpec{std::move(name), std::move(uses), false, records<DofKernel>(m)};
     };
     const bool half = q.params.flag("half_res"), spiral = q.params.choice("samples") == "spiral";
     std::vector<StepUse> tiles{{"depth", Use::sampled_read}, {"focus", Use::storage_read}, {"columns", Use::storage_write}};

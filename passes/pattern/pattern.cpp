@@ -62,7 +62,7 @@ PassType pattern_pass() {
     const Vec2 size = q.params.vec2("size");
     return OutputShape{Format::rgba16f, false, Extent{uint32_t(size[0]), uint32_t(size[1])}, false};
   };
-  s.record = records<PatternKernel>([](PatternKernel& k, const StepRecording& r) { k.record(r); });
+  s.record = records<PatternKernel>(&PatternKernel::record);
   return {s, [] { return std::make_unique<PatternKernel>(); }};
 }
 

@@ -49,7 +49,6 @@ class PresentKernel final : public PassKernel {
     PresentPush push{{float((out.width - src.width / scale) / 2), float((out.height - src.height / scale) / 2)},
                      {float(scale), float(scale)},
                      src == out ? 1 : 0};
-    if (src == out) push.offset[0] = push.offset[1] = 0;
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     color.imageView = dst.view();
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -79,7 +78,7 @@ PassType present_pass() {
                 {Format::rgba8, Format::rgba16f, Format::bgra8, Format::bgra8_srgb, Format::rgba8_srgb},
                 "the caller's image"}};
   s.output_shape = [](const ShapeQuery& q, const std::string&) { return like_input(q, "src"); };
-  s.record = records<PresentKernel>([](PresentKernel& k, const StepRecording& r) { k.record(r); });
+  s.record = records<PresentKernel>(&PresentKernel::record);
   return {s, [] { return std::make_unique<PresentKernel>(); }};
 }
 

@@ -130,6 +130,13 @@ optics::Frustum target_frustum(const graph::ParamSet& params, const optics::Disp
   return optics::sub_frustum(f, optics::eye_resolution(display), t.x0, t.y0, t.x1, t.y1);
 }
 
+std::array<float, 4> target_tan_bounds(const graph::ParamSet& params, const optics::DisplayProfile& display,
+                                       optics::Eye eye) {
+  // The angles do not depend on the near distance: any will do.
+  const optics::Frustum f = target_frustum(params, display, eye, optics::eye_frustum(display, eye, 1.0));
+  return {float(f.left / f.near), float(f.right / f.near), float(f.bottom / f.near), float(f.top / f.near)};
+}
+
 scene::Shading parse_shading(const std::string& name) {
   if (name == "gouraud") return scene::Shading::gouraud;
   if (name == "flat") return scene::Shading::flat;

@@ -2,6 +2,8 @@
 // desktop and headset), and the Vulkan projection of the chosen depth mapping. Shared by the pass and its tests.
 #pragma once
 
+#include <array>
+
 #include <glm/glm.hpp>
 
 #include "core/format.hpp"
@@ -71,6 +73,9 @@ vrg::Extent target_size(const graph::ParamSet& params, const optics::DisplayProf
 // The frustum of that image: the eye's `f`, or for `distortion` the wider field of the target.
 optics::Frustum target_frustum(const graph::ParamSet& params, const optics::DisplayProfile& display, optics::Eye eye,
                                const optics::Frustum& f);
+// That image's tan-angle bounds (left, right, bottom, top over the near distance), as shaders take them.
+std::array<float, 4> target_tan_bounds(const graph::ParamSet& params, const optics::DisplayProfile& display,
+                                       optics::Eye eye);
 
 optics::Eye parse_eye(const std::string& name);
 scene::Shading parse_shading(const std::string& name);

@@ -11,12 +11,10 @@
 namespace vrg::passes {
 namespace {
 
-constexpr float kBackdropHalfSize = 2000;  // mm: the backdrop is 4 m across (scene/scene.hpp)
-
 // Two triangles facing +z, counter-clockwise seen from the front.
 scene::Mesh backdrop_mesh() {
   scene::Mesh m;
-  const float h = kBackdropHalfSize;
+  const float h = float(MeshLibrary::kBackdropHalfSize);
   m.positions = {{-h, -h, 0}, {h, -h, 0}, {h, h, 0}, {-h, h, 0}};
   m.normals.assign(4, glm::vec3(0, 0, 1));
   m.indices = {0, 1, 2, 0, 2, 3};

@@ -14,6 +14,7 @@ namespace vrg::passes {
 
 class MeshLibrary {
  public:
+  static constexpr double kBackdropHalfSize = 2000;  // mm: the backdrop is 4 m across (scene/scene.hpp)
   struct Range {
     uint32_t first_index = 0, index_count = 0;
     int32_t vertex_offset = 0;

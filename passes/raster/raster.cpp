@@ -82,7 +82,7 @@ PassType raster_pass() {
       errors.push_back("give either 'size' or 'target: distortion' (which sets the size), not both");
     return errors;
   };
-  s.record = records<RasterKernel>([](RasterKernel& k, const StepRecording& r) { k.record(r); });
+  s.record = records<RasterKernel>(&RasterKernel::record);
   return {s, [] { return std::make_unique<RasterKernel>(); }};
 }
 

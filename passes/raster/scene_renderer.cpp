@@ -21,8 +21,6 @@ void store(float* dst, const glm::dvec3& v, double w = 0.0) {
   dst[0] = float(v.x), dst[1] = float(v.y), dst[2] = float(v.z), dst[3] = float(w);
 }
 
-constexpr double kBackdropHalfSize = 2000;  // mm (mesh_library.cpp)
-
 // The teapot's bounding radius at scale 1: the level-1 mesh reaches the corner control points.
 double teapot_radius() {
   static const double r = [] {
@@ -41,7 +39,7 @@ DrawSelection select_draws(const scene::Scene& scene, const EyeCamera& cam, Exte
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const scene::Object& o = scene.objects[i];
     if (o.shape == scene::Shape::backdrop) {
-      if (!sphere_in_frustum(cam, o.position, kBackdropHalfSize * std::sqrt(2.0))) continue;
+      if (!sphere_in_frustum(cam, o.position, MeshLibrary::kBackdropHalfSize * std::sqrt(2.0))) continue;
       out.draws.push_back({int(i), meshes ? meshes->backdrop() : MeshLibrary::Range{}});
       continue;
     }

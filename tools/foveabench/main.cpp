@@ -110,21 +110,7 @@ int main(int argc, char** argv) {
       if (o.gaze) throw InputError("--gaze and --gaze-path both set the gaze: give one");
       if (!o.measure) throw InputError("--gaze-path measures frames; it cannot be used with --no-measure");
       if (!o.json.empty()) throw InputError("--gaze-path writes --csv and --plot, not --json");
-      gpu::Context gctx(gpu::ContextOptions{o.device, false});
-      std::fprintf(stderr, "device: %s\n", gctx.description().c_str());
-      const std::vector<fovea::GazeFrame> frames = fovea::measure_moving_gaze(gctx, o, o.m_values[0]);
-      fovea::print_gaze_run(o, o.m_values[0], frames, gctx.description());
-      io::OutputBatch files;  // written together or not at all
-      if (!o.csv.empty()) files.add(o.csv, fovea::gaze_csv(frames));
-      if (!o.plot.empty()) files.add(o.plot, fovea::gaze_plot(o, o.m_values[0], frames));
-      files.commit();
-      if (gctx.validation_errors() > 0) {
-        std::fprintf(stderr, "foveabench: error: %d Vulkan validation errors\n", gctx.validation_errors());
-        return 1;
-      }
-      return 0;
     }
-    std::vector<fovea::Row> rows;
     std::optional<gpu::Context> ctx;
     std::string device;
     if (o.measure) {
@@ -132,21 +118,29 @@ int main(int argc, char** argv) {
       device = ctx->description();
       std::fprintf(stderr, "device: %s\n", device.c_str());
     }
-    for (size_t i = 0; i < o.m_values.size(); ++i) {
-      fovea::Row r;
-      r.m = o.m_values[i];
-      r.plan = fovea::plan_for(o, r.m);
-      if (o.measure) {
-        std::fprintf(stderr, "m = %g (%zu/%zu)\n", r.m, i + 1, o.m_values.size());
-        r.measured = fovea::measure(*ctx, o, r.m, r.plan);
-      }
-      rows.push_back(std::move(r));
-    }
-    fovea::print_table(o, rows, device);
     io::OutputBatch files;  // written together or not at all
-    if (!o.csv.empty()) files.add(o.csv, fovea::csv(rows));
-    if (!o.json.empty()) files.add(o.json, fovea::json(o, rows, device));
-    if (!o.plot.empty()) files.add(o.plot, fovea::plot(o, rows));
+    if (!o.gaze_path.empty()) {
+      const std::vector<fovea::GazeFrame> frames = fovea::measure_moving_gaze(*ctx, o, o.m_values[0]);
+      fovea::print_gaze_run(o, o.m_values[0], frames, device);
+      if (!o.csv.empty()) files.add(o.csv, fovea::gaze_csv(frames));
+      if (!o.plot.empty()) files.add(o.plot, fovea::gaze_plot(o, o.m_values[0], frames));
+    } else {
+      std::vector<fovea::Row> rows;
+      for (size_t i = 0; i < o.m_values.size(); ++i) {
+        fovea::Row r;
+        r.m = o.m_values[i];
+        r.plan = fovea::plan_for(o, r.m);
+        if (o.measure) {
+          std::fprintf(stderr, "m = %g (%zu/%zu)\n", r.m, i + 1, o.m_values.size());
+          r.measured = fovea::measure(*ctx, o, r.m, r.plan);
+        }
+        rows.push_back(std::move(r));
+      }
+      fovea::print_table(o, rows, device);
+      if (!o.csv.empty()) files.add(o.csv, fovea::csv(rows));
+      if (!o.json.empty()) files.add(o.json, fovea::json(o, rows, device));
+      if (!o.plot.empty()) files.add(o.plot, fovea::plot(o, rows));
+    }
     files.commit();
     if (ctx && ctx->validation_errors() > 0) {
       std::fprintf(stderr, "foveabench: error: %d Vulkan validation errors\n", ctx->validation_errors());

@@ -144,6 +144,7 @@ std::vector<GazeFrame> measure_moving_gaze(gpu::Context& ctx, const Options& o, 
   // The squares each frame's layers cover, from the planner the pass itself calls (optics::move_gaze).
   const optics::FoveationPlan rest = passes::foveated_layers(fp.params, *fov_plan.display_profile, size);
   const optics::FoveationGeometry geometry = passes::foveated_geometry(fp.params, *fov_plan.display_profile, size);
+  const double blend_px = fp.params.number("blend_px");
   for (int f = 0; f < o.warmup; ++f) {
     full.run_frame(source.frame(0));
     fov.run_frame(source.frame(0));
@@ -163,12 +164,12 @@ std::vector<GazeFrame> measure_moving_gaze(gpu::Context& ctx, const Options& o, 
     }
     g.full_ms = a.pass_ms[0];
     g.foveated_ms = b.pass_ms[0];
-    const ImageError e = compare(full.read_output("image"), fov.read_output("image"), optics::move_gaze(rest, moved),
-                                 fp.params.number("blend_px"));
+    const optics::FoveationPlan plan = optics::move_gaze(rest, moved);
+    const ImageError e = compare(full.read_output("image"), fov.read_output("image"), plan, blend_px);
     g.fovea_max_abs = e.fovea_max_abs;
     g.periphery_psnr_db = e.psnr_db;
     uint64_t rendered = 0;
-    for (const optics::LayerPlan& l : optics::move_gaze(rest, moved).layers) rendered += l.render_px.pixels();
+    for (const optics::LayerPlan& l : plan.layers) rendered += l.render_px.pixels();
     g.analytic = rendered ? double(size.pixels()) / double(rendered) : 0;
     out.push_back(g);
     if ((f + 1) % 50 == 0) std::fprintf(stderr, "frame %d/%d\n", f + 1, o.frames);

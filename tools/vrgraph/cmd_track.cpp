@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/diagnostics.hpp"
+#include "core/json_text.hpp"
 #include "core/text.hpp"
 #include "io/atomic_file.hpp"
 #include "tracking/enumeration.hpp"
@@ -53,7 +54,7 @@ int list_headsets(bool json) {
       j["headsets"].push_back(h);
     }
     for (const HidDeviceInfo& d : seen) j["hid_devices"].push_back(device_json(d));
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", json_text(j).c_str());
     return 0;
   }
   if (found.empty()) {
@@ -241,7 +242,7 @@ int cmd_track(const TrackArgs& a) {
     write_recording(a.record, recording);
   }
   if (a.json) {
-    std::printf("%s\n", summary_json(*source, o, a).dump(2).c_str());
+    std::printf("%s\n", json_text(summary_json(*source, o, a)).c_str());
   } else {
     print_summary(*source, o, a);
   }
