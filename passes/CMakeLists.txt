@@ -7,10 +7,12 @@ add_library(vrg_passes STATIC
   copy/copy.cpp
   distort/distort.cpp
   distort/timewarp.cpp
+  distort/layer_tiles.cpp
   dof/dof.cpp
   foveate/foveate.cpp
   foveated_raster/composite.cpp
   foveated_raster/foveated_raster.cpp
+  foveated_raster/layer_input.cpp
   foveated_raster/layers.cpp
   gaussian/gaussian.cpp
   gaussian/separable_blur.cpp

@@ -9,9 +9,32 @@
 //
 // Each eye is its own dispatch, with its image at binding 0 and EYE fixed for the pipeline: lavapipe runs both sides
 // of a branch, so a shader choosing between two eye images per pixel paid every load twice (docs/platform.md).
+//
+// With LAYERED, the eye's image is a foveated layer set read in place of its composite (shaders/foveated_layers.glsl):
+// the layers at bindings 4-7, finest first, the set's squares in the push constants. Its workgroups then cover the
+// tiles of a list (binding 8, passes/distort/layer_tiles.hpp), each tile's x | y << 16 in 8x8 tiles of the viewport.
 #include "common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
+#ifdef LAYERED
+layout(set = 0, binding = 4, IN_FORMAT) uniform readonly image2D layer0;
+layout(set = 0, binding = 5, IN_FORMAT) uniform readonly image2D layer1;
+layout(set = 0, binding = 6, IN_FORMAT) uniform readonly image2D layer2;
+layout(set = 0, binding = 7, IN_FORMAT) uniform readonly image2D layer3;
+vec4 layer_texel(int i, ivec2 p) {
+  return i == 0 ? imageLoad(layer0, p) : i == 1 ? imageLoad(layer1, p) : i == 2 ? imageLoad(layer2, p) : imageLoad(layer3, p);
+}
+#include "layer_set.glsl"
+layout(push_constant) uniform Push {
+  LAYER_SET_MEMBERS
+  uint tile_first;  // the list's first entry in `tiles`
+  uint tile_count;
+} pc;
+layout(set = 0, binding = 8, std430) readonly buffer Tiles { uint tiles[]; };
+const uint TILE_ROW = 4096;  // workgroups per row of the dispatch (passes/distort: kTileRow)
+#include "foveated_layers.glsl"
+#else
 layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D eye_image;
+#endif
 layout(set = 0, binding = 1) uniform writeonly image2D dst;
 layout(constant_id = 33) const int EYE = 0;  // 0 left (the panel's left half), 1 right
 #ifdef USE_LUT
@@ -28,6 +51,9 @@ layout(constant_id = 0) const int LUT_N = 32;
 float bilinear_channel(vec2 pos, ivec2 size, int c) {
   // Black outside the rendered field: a sample must land inside the image.
   if (any(lessThan(pos, vec2(0.0))) || any(greaterThan(pos, vec2(size)))) return 0.0;
+#ifdef LAYERED
+  return layered_sample(pos)[c];
+#else
   const vec2 t = pos - 0.5;
   const ivec2 i = ivec2(floor(t));
   const vec2 f = t - vec2(i);
@@ -36,12 +62,24 @@ float bilinear_channel(vec2 pos, ivec2 size, int c) {
   const vec4 d = imageLoad(eye_image, clamp_to_image(i + ivec2(0, 1), size));
   const vec4 e = imageLoad(eye_image, clamp_to_image(i + ivec2(1, 1), size));
   return mix(mix(a, b, f.x), mix(d, e, f.x), f.y)[c];
+#endif
 }
 
 void main() {
+#ifdef LAYERED
+  const uint index = gl_WorkGroupID.y * TILE_ROW + gl_WorkGroupID.x;
+  if (index >= pc.tile_count) return;
+  const uint tile = tiles[pc.tile_first + index];
+  const ivec2 q = ivec2(tile & 0xffffu, tile >> 16) * 8 + ivec2(gl_LocalInvocationID.xy);
+#else
   const ivec2 q = ivec2(gl_GlobalInvocationID.xy);  // the pixel in this eye's viewport
+#endif
   if (any(greaterThanEqual(q, ivec2(VIEWPORT_PX)))) return;
+#ifdef LAYERED
+  const ivec2 eye_size = LAYERS_IMAGE;
+#else
   const ivec2 eye_size = imageSize(eye_image);
+#endif
   const vec2 local = vec2(q) + 0.5;
   vec3 c;
 #ifdef USE_LUT

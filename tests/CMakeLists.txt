@@ -68,6 +68,7 @@ add_executable(vrg_gpu_tests
   gpu/dof_test.cpp
   gpu/foveate_test.cpp
   gpu/foveation_test.cpp
+  gpu/layer_read_test.cpp
   gpu/live_test.cpp
   gpu/param_range_test.cpp
   gpu/passes_test.cpp

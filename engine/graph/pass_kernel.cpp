@@ -5,7 +5,20 @@
 namespace vrg::graph {
 
 gpu::Image& KernelContext::image(const std::string& binding) const {
-  return *images[size_t(plan.find_resource(resource(binding).name))];
+  gpu::Image* i = images[size_t(plan.find_resource(resource(binding).name))];
+  if (!i) throw std::logic_error("pass '" + pass.name + "': '" + binding + "' has no image (read as layers, or unused)");
+  return *i;
+}
+
+std::vector<gpu::Image*> KernelContext::layers(const std::string& binding) const {
+  std::vector<gpu::Image*> out;
+  for (int r : resource(binding).layers) out.push_back(images[size_t(r)]);
+  return out;
+}
+
+const PlannedPass* KernelContext::layers_producer(const std::string& binding) const {
+  const PlannedResource& r = resource(binding);
+  return r.layered() ? &plan.passes[size_t(r.producer)] : nullptr;
 }
 
 gpu::Buffer& KernelContext::buffer(const std::string& binding) const {

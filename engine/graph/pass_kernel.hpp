@@ -42,6 +42,10 @@ struct KernelContext {
   gpu::Buffer& buffer(const std::string& binding) const;  // a scratch buffer (ScratchSpec::buffer_bytes)
   const PlannedResource& resource(const std::string& binding) const;
   bool connected(const std::string& binding) const;
+  // An input slot read as layers (PlannedResource::layers): the layer images, finest first, and the pass that
+  // renders them (its parameters plan their squares); empty and null for a slot that reads its image.
+  std::vector<gpu::Image*> layers(const std::string& binding) const;
+  const PlannedPass* layers_producer(const std::string& binding) const;
   // A debug name for an object this pass creates: "PASS: WHAT".
   std::string name(std::string_view what) const { return pass.name + ": " + std::string(what); }
 };

@@ -30,6 +30,9 @@ struct SlotSpec {
   std::string description;
   bool optional = false;
   std::string same_size_as;  // another input slot whose image must have the same size
+  // The slot may read a foveated layer set (PassSchema::layers of the image's producer) instead of the composited
+  // image, when the pass's boolean parameter `read_layers` is on (docs/foveation.md, "Reading the layers").
+  bool reads_layers = false;
 };
 
 struct ImageShape {
@@ -86,6 +89,9 @@ struct StepSpec {
   // A late step (the distortion with timewarp): when a frame brings FrameInputs::late_head, the steps before it
   // are submitted and finished first, then its hook runs again with the newest pose, then it is submitted.
   bool late = false;
+  // A step that only composites layers into this output slot (PassSchema::layers): left out when every pass that
+  // reads the slot's image reads the layers instead.
+  std::string composites;
 };
 
 // What a floor estimate sees (PassSchema::floor_bytes): the pass's parameters, the step, and for any of its slots or
@@ -108,6 +114,9 @@ struct PassSchema {
   std::function<std::vector<ScratchSpec>(const ShapeQuery&)> scratch;  // optional
   std::function<std::vector<StepSpec>(const ShapeQuery&)> steps;       // optional: one step using every slot,
   StepRecordFn record;                                                  // ... recorded by this
+  // Optional: the scratch images, finest first, that an output slot is composited from (a foveated layer set), for
+  // readers whose slot says reads_layers; empty for a slot that is not layered.
+  std::function<std::vector<std::string>(const ShapeQuery&, const std::string& slot)> layers;
   bool internal = false;  // inserted by the compiler only (the conversion into an imported image), never in a file
   // Optional, for `vrgraph bench`: the fewest bytes a step must read plus write (every texel it has to read or write,
   // touched once), so a copy of an rgba16f image is 16 per pixel. 0: no estimate (raster work, or a cost set by the

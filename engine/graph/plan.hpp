@@ -43,6 +43,10 @@ struct PlannedResource {
   uint64_t bytes = 0;           // width * height * bytes per pixel (the executor uses the device's real size)
   bool buffer = false;          // a storage buffer of `bytes` (format and size unused), not an image
   unsigned use_mask = 0;        // bit (1 << Use) for each way it is used
+  // Every reader reads the layers this image would be composited from (PassSchema::layers), finest first, so it is
+  // never made: no step writes or reads it and it has no memory. Its format and size are still the composite's.
+  std::vector<int> layers;
+  bool layered() const { return !layers.empty(); }
   bool uses(Use u) const { return use_mask & (1u << unsigned(u)); }
   // Own memory, never aliased: inputs, outputs, histories (kept across frames) and buffers. Imported images have
   // the caller's memory.

@@ -85,10 +85,14 @@ std::string plan_text(const Plan& plan) {
   out += "\nresources:\n  " + pad("name", res_w) + pad("kind", 11) + pad("format", format_w) + pad("size", size_w) +
          pad("steps", 8) + pad("memory", 22) + "size from\n";
   for (const PlannedResource& r : plan.resources) {
-    const std::string steps = r.first_step < 0 ? "unused" : std::to_string(r.first_step) + "-" + std::to_string(r.last_step);
+    const std::string steps = r.layered()        ? "layers"
+                              : r.first_step < 0 ? "unused"
+                                                 : std::to_string(r.first_step) + "-" + std::to_string(r.last_step);
+    // An image no step uses is never made: one read as layers, or a transient nothing touches.
     const std::string mem = r.block >= 0 ? "block " + std::to_string(r.block) + " (" + human_bytes(r.bytes) + ")"
-                            : r.kind == ResourceKind::imported ? std::string("the caller's")
-                                                               : "own (" + human_bytes(r.bytes) + ")";
+                            : r.kind == ResourceKind::imported    ? std::string("the caller's")
+                            : r.first_step < 0 && !r.external() ? std::string("none")
+                                                                : "own (" + human_bytes(r.bytes) + ")";
     out += "  " + pad(r.name, res_w) + pad(std::string(resource_kind_name(r.kind)), 11) +
            pad(r.buffer ? "buffer" : std::string(format_name(r.format)), format_w) + pad(size_text(r), size_w) +
            pad(steps, 8) + pad(mem, 22) + r.size_source + "\n";
@@ -154,6 +158,10 @@ nlohmann::json plan_json(const Plan& plan) {
                       {"first_step", r.first_step},
                       {"last_step", r.last_step}};
     jr["block"] = r.block >= 0 ? nlohmann::json(r.block) : nlohmann::json(nullptr);
+    if (r.layered()) {
+      jr["read_as_layers"] = nlohmann::json::array();
+      for (int l : r.layers) jr["read_as_layers"].push_back(plan.resources[size_t(l)].name);
+    }
     j["resources"].push_back(jr);
   }
   j["memory"]["blocks"] = nlohmann::json::array();

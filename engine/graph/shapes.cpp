@@ -170,6 +170,44 @@ void shape_outputs(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pas
   }
 }
 
+// The passes that read `res`, when each of them reads it through a slot that takes layers with its `read_layers`
+// parameter on; empty when any reader needs the image itself (or nothing reads it).
+std::vector<std::string> layer_readers(const Build& b, const std::string& res) {
+  std::vector<std::string> readers;
+  for (int i : b.order) {
+    const ResolvedPass& r = b.passes[size_t(i)];
+    for (const auto& [slot, name] : r.in) {
+      if (name != res) continue;
+      const SlotSpec* spec = r.type->schema.find_input(slot);
+      const bool layers = spec && spec->reads_layers && r.params.has("read_layers") && r.params.flag("read_layers");
+      if (!layers) return {};
+      if (std::find(readers.begin(), readers.end(), r.desc->name) == readers.end()) readers.push_back(r.desc->name);
+    }
+  }
+  return readers;
+}
+
+// An output whose every reader reads the layers it is composited from is never made (PlannedResource::layers):
+// the compiler leaves out its composite steps and binds the readers to the layers.
+void plan_layered_outputs(Build& b, const ResolvedPass& p, const ShapeQuery& q, PlannedPass& pp) {
+  if (!p.type->schema.layers) return;
+  for (const auto& [slot, res] : p.out) {
+    const std::vector<std::string> names = p.type->schema.layers(q, slot);
+    if (names.empty() || b.outputs.count(res)) continue;
+    const std::vector<std::string> readers = layer_readers(b, res);
+    if (readers.empty()) continue;
+    PlannedResource& r = b.plan.resources[size_t(pp.outputs.at(slot))];
+    for (const std::string& n : names)
+      if (auto it = pp.scratch.find(n); it != pp.scratch.end()) r.layers.push_back(it->second);
+    if (r.layers.size() != names.size())
+      throw std::logic_error("pass type '" + p.desc->type + "': a layer of '" + slot + "' is not a scratch image");
+    std::vector<std::string> quoted;
+    for (const std::string& n : readers) quoted.push_back("'" + n + "'");
+    b.plan.notes.push_back("'" + res + "' is not composited: " + join(quoted, ", ") + (readers.size() == 1 ? " reads" : " read") +
+                           " the " + std::to_string(names.size()) + " layers of pass '" + p.desc->name + "' directly");
+  }
+}
+
 void add_steps(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pass_index, PlannedPass& pp) {
   const PassSchema& schema = p.type->schema;
   std::vector<StepSpec> steps;
@@ -183,6 +221,12 @@ void add_steps(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pass_in
       if (pp.outputs.count(s.name)) one.uses.push_back({s.name, s.use});
     steps.push_back(one);
   }
+  // The composite of an output read as layers is not made.
+  std::erase_if(steps, [&](const StepSpec& s) {
+    if (s.composites.empty()) return false;
+    auto it = pp.outputs.find(s.composites);
+    return it != pp.outputs.end() && b.plan.resources[size_t(it->second)].layered();
+  });
   pp.first_step = int(b.plan.steps.size());
   pp.step_count = int(steps.size());
   for (const StepSpec& s : steps) {
@@ -204,8 +248,12 @@ void add_steps(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pass_in
       if (use_is_buffer(u.use) != b.plan.resources[r].buffer)
         throw std::logic_error("pass type '" + p.desc->type + "', step '" + s.name + "': use '" +
                                std::string(use_name(u.use)) + "' does not fit '" + u.binding + "'");
-      ps.uses.push_back({r, u.use});
-      b.plan.resources[r].use_mask |= 1u << unsigned(u.use);
+      // An image read as layers: the step reads each layer instead.
+      const std::vector<int> read = b.plan.resources[r].layered() ? b.plan.resources[r].layers : std::vector<int>{r};
+      for (int x : read) {
+        ps.uses.push_back({x, u.use});
+        b.plan.resources[x].use_mask |= 1u << unsigned(u.use);
+      }
     }
     b.plan.steps.push_back(std::move(ps));
   }
@@ -266,6 +314,7 @@ void shape_resources(Build& b) {
         }
         pp.scratch[s.name] = add_resource(b, r);
       }
+    plan_layered_outputs(b, p, q, pp);
     add_steps(b, p, q, pass_index, pp);
     b.plan.passes.push_back(std::move(pp));
   }

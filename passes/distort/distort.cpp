@@ -21,7 +21,9 @@
 #include "optics/stereo.hpp"
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
+#include "passes/distort/layer_tiles.hpp"
 #include "passes/distort/timewarp.hpp"
+#include "passes/foveated_raster/layer_input.hpp"
 #include "passes/raster/camera.hpp"
 
 namespace vrg::passes {
@@ -86,6 +88,10 @@ class DistortKernel final : public PassKernel {
     }
     size_ = k.resource("dst").size;
     viewport_ = viewport;
+    // An eye image that foveated_raster would composite is read from its layers instead when nothing else needs it
+    // (the compiler binds the slot to them: docs/foveation.md, "Reading the layers").
+    for (int e = 0; e < 2; ++e)
+      if (const std::string slot = e == 0 ? "left" : "right"; k.layers_producer(slot)) layers_[e].emplace(k, slot);
     // The rendered images' tan-angle bounds, for the timewarp's reprojection.
     timewarp_.emplace(k.gpu, k.slots,
                       std::array{target_tan_bounds(k.pass.params, profile, eye_of(0)),
@@ -104,17 +110,28 @@ class DistortKernel final : public PassKernel {
     std::vector<gpu::SpecConstant> spec = c.spec;
     spec.push_back(timewarp_spec);
     if (lut) spec.push_back({0, n});
-    // One kernel per eye, each reading its own image (shaders/distort.comp: EYE, id 33).
+    // One kernel per eye, each reading its own image (shaders/distort.comp: EYE, id 33), or a kernel per tile
+    // list reading its layer set at bindings 4-7 (binding 0, and 3 without a LUT, are unused there: given the
+    // finest layer).
     for (int e = 0; e < 2; ++e) {
       std::vector<gpu::SpecConstant> eye_spec = spec;
       eye_spec.push_back({33, e});
       const std::string slot = e == 0 ? "left" : "right";
-      eyes_[e].emplace(k.gpu, shader_for(lut ? "distort_lut" : "distort", k.resource(slot).format), bindings, 0u,
-                       eye_spec, k.name("distort " + slot));
+      const uint32_t timewarp_binding = lut ? 3 : 2;
+      std::vector<VkDescriptorType> eye_bindings = bindings;
+      std::string shader = shader_for(lut ? "distort_lut" : "distort", k.resource(slot).format);
+      if (layers_[e]) {
+        for (const gpu::SpecConstant& c : layers_[e]->spec()) eye_spec.push_back(c);
+        eye_bindings.resize(4 + kMaxLayers, storage);
+        shader = shader_for(lut ? "distort_lut_layered" : "distort_layered", k.resource(slot).format);
+        prepare_layered_eye(k, e, w, px_to_r, lut, shader, eye_bindings, eye_spec, timewarp_binding);
+        continue;
+      }
+      eyes_[e].emplace(k.gpu, shader, eye_bindings, 0u, eye_spec, k.name("distort " + slot));
       eyes_[e]->bind_storage_image(0, k.image(slot));
       eyes_[e]->bind_storage_image(1, k.image("dst"));
       if (lut) eyes_[e]->bind_storage_image(2, k.image("lut"));
-      eyes_[e]->bind_uniform_ring(lut ? 3 : 2, timewarp_->ring());
+      eyes_[e]->bind_uniform_ring(timewarp_binding, timewarp_->ring());
     }
     if (lut) {
       lut_n_ = n;
@@ -128,7 +145,15 @@ class DistortKernel final : public PassKernel {
     }
   }
   // The timewarp's rotation is written by the warp steps' hook (late_update), every frame and again late.
+  // Each frame: a layer set's squares follow the gaze (push constants, so the slot is recorded again when they
+  // move), and the LUT step's frame counter.
   void update(FrameUpdate& u) override {
+    for (int e = 0; e < 2; ++e) {
+      if (!layers_[e]) continue;
+      u.rerecord |= layers_[e]->update(u.slot, u.inputs);
+      // With a timewarp the samples move with the head, so every tile blends.
+      if (tiles_[e]) u.rerecord |= tiles_[e]->update(u.slot, layers_[e]->push(u.slot), timewarp_->enabled());
+    }
     if (!frame_) return;
     const int32_t index = int32_t(std::min<long long>(u.submitted_before, 1 << 30));
     frame_->write(u.slot, index);
@@ -147,7 +172,17 @@ class DistortKernel final : public PassKernel {
   void record_warp(const StepRecording& r) const { record_mesh(r.k, r.cmd, r.slot); }
   // Steps "left" and "right" (analytic, lut): that eye's half of the panel.
   void record_eye(const StepRecording& r, int e) const {
-    eyes_[e]->dispatch(r.cmd, groups(viewport_.width, 8), groups(viewport_.height, 8), nullptr, r.slot);
+    if (!tiles_[e]) {
+      eyes_[e]->dispatch(r.cmd, groups(viewport_.width, 8), groups(viewport_.height, 8), nullptr, r.slot);
+      return;
+    }
+    // A layer set: one dispatch per tile list, blended tiles first (kernel 0), then each single layer's.
+    for (int layer = -1; layer < int(tiles_[e]->layers()); ++layer) {
+      const uint32_t n = tiles_[e]->count(r.slot, layer);
+      if (n == 0) continue;
+      const TiledPush push{layers_[e]->push(r.slot), tiles_[e]->first(r.slot, layer), n};
+      layered_[e][size_t(layer + 1)]->dispatch(r.cmd, std::min(n, kTileRow), groups(n, kTileRow), &push, r.slot);
+    }
   }
 
  private:
@@ -193,11 +228,89 @@ class DistortKernel final : public PassKernel {
                   VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC};
     d.push_constant_bytes = sizeof(MeshPush);
     d.spec = {timewarp_spec};
-    pipeline_.emplace(k.gpu, d, k.name("mesh"));
-    pipeline_->bind_sampled_image(0, k.image("left"), sampler_->handle());
-    pipeline_->bind_sampled_image(1, k.image("right"), sampler_->handle());
-    pipeline_->bind_uniform_ring(2, timewarp_->ring());
+    if (!layers_[0] && !layers_[1]) {
+      // Both eyes in one pipeline, the eye a push constant.
+      pipelines_[0].emplace(k.gpu, d, k.name("mesh"));
+      bind_mesh_eyes(k, *pipelines_[0]);
+      pipelines_[0]->bind_uniform_ring(2, timewarp_->ring());
+      mesh_ = true;
+      return;
+    }
+    // A layer set: each eye a pipeline of its own, its layers at bindings 3-6 (shaders/distort_mesh.frag).
+    for (int e = 0; e < 2; ++e) {
+      gpu::GraphicsPipelineDesc de = d;
+      de.push_constant_bytes = sizeof(MeshPush) + sizeof(LayerSetPush);
+      if (layers_[e]) {
+        de.fragment_shader = "distort_mesh_layered_frag";
+        de.bindings.resize(3 + kMaxLayers, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+        for (const gpu::SpecConstant& c : layers_[e]->spec()) de.spec.push_back(c);
+      }
+      pipelines_[e].emplace(k.gpu, de, k.name(e == 0 ? "mesh left" : "mesh right"));
+      if (layers_[e]) {
+        for (uint32_t b = 0; b < 2; ++b) pipelines_[e]->bind_sampled_image(b, layers_[e]->image(0), sampler_->handle());
+        for (uint32_t i = 0; i < kMaxLayers; ++i)
+          pipelines_[e]->bind_sampled_image(3 + i, layers_[e]->image(i), sampler_->handle());
+      } else {
+        const gpu::Image& own = k.image(e == 0 ? "left" : "right");  // the plain shader picks it by pc.eye
+        for (uint32_t b = 0; b < 2; ++b) pipelines_[e]->bind_sampled_image(b, own, sampler_->handle());
+      }
+      pipelines_[e]->bind_uniform_ring(2, timewarp_->ring());
+    }
     mesh_ = true;
+  }
+
+  // Eye e reads a layer set: a kernel per tile list (every layer blended, then each layer alone), and the tiles'
+  // sample boxes, from the same warp the shader evaluates (optics::warped_sample_px) along each tile's border,
+  // where a warp that keeps the order of radii puts its extremes.
+  void prepare_layered_eye(const KernelContext& k, int e, const optics::LensWarp& w, double px_to_r, bool lut,
+                           const std::string& shader, std::vector<VkDescriptorType> bindings,
+                           const std::vector<gpu::SpecConstant>& spec, uint32_t timewarp_binding) {
+    const std::string slot = e == 0 ? "left" : "right";
+    bindings.push_back(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);  // binding 8: the tile lists
+    const uint32_t tiles_x = groups(viewport_.width, kWarpTile), tiles_y = groups(viewport_.height, kWarpTile);
+    // The LUT interpolates the positions between its grid points; a margin covers what that moves them.
+    const double margin = lut ? 4.0 : 1.0;
+    std::vector<SampleBox> boxes;
+    boxes.reserve(size_t(tiles_x) * tiles_y);
+    for (uint32_t ty = 0; ty < tiles_y; ++ty)
+      for (uint32_t tx = 0; tx < tiles_x; ++tx) {
+        const uint32_t x0 = tx * kWarpTile, y0 = ty * kWarpTile;
+        const uint32_t x1 = std::min(x0 + kWarpTile, viewport_.width) - 1, y1 = std::min(y0 + kWarpTile, viewport_.height) - 1;
+        SampleBox b{1e30, 1e30, -1e30, -1e30};
+        auto add = [&](uint32_t x, uint32_t y) {
+          for (int c = 0; c < 3; ++c) {
+            const glm::dvec2 p = field_[e].to_image(optics::warped_sample_px(w, centre_[e], px_to_r, {x + 0.5, y + 0.5}, c));
+            b.x0 = std::min(b.x0, p.x), b.y0 = std::min(b.y0, p.y), b.x1 = std::max(b.x1, p.x), b.y1 = std::max(b.y1, p.y);
+          }
+        };
+        for (uint32_t x = x0; x <= x1; ++x) add(x, y0), add(x, y1);
+        for (uint32_t y = y0; y <= y1; ++y) add(x0, y), add(x1, y);
+        boxes.push_back({b.x0 - margin, b.y0 - margin, b.x1 + margin, b.y1 + margin});
+      }
+    const size_t n = k.layers(slot).size();
+    const graph::PlannedPass& producer = *k.layers_producer(slot);
+    tiles_[e].emplace(k.gpu, k.slots, std::move(boxes), tiles_x, n, producer.params.number("blend_px"),
+                      k.resource(slot).size, k.name("tiles " + slot));
+    for (int layer = -1; layer < int(n); ++layer) {
+      std::vector<gpu::SpecConstant> mode = spec;
+      mode.push_back({45, layer});
+      auto kernel = std::make_unique<gpu::ComputeKernel>(
+          k.gpu, shader, bindings, uint32_t(sizeof(TiledPush)), mode,
+          k.name("distort " + slot + (layer < 0 ? std::string(" blended") : " layer" + std::to_string(layer))));
+      kernel->bind_storage_image(0, layers_[e]->image(0));
+      kernel->bind_storage_image(1, k.image("dst"));
+      if (lut) kernel->bind_storage_image(2, k.image("lut"));
+      else kernel->bind_storage_image(3, layers_[e]->image(0));
+      for (uint32_t i = 0; i < kMaxLayers; ++i) kernel->bind_storage_image(4 + i, layers_[e]->image(i));
+      kernel->bind_uniform_ring(timewarp_binding, timewarp_->ring());
+      kernel->bind_storage_buffer(8, tiles_[e]->buffer());
+      layered_[e].push_back(std::move(kernel));
+    }
+  }
+
+  void bind_mesh_eyes(const KernelContext& k, gpu::GraphicsPipeline& p) const {
+    p.bind_sampled_image(0, k.image("left"), sampler_->handle());
+    p.bind_sampled_image(1, k.image("right"), sampler_->handle());
   }
 
   void record_mesh(const KernelContext& k, VkCommandBuffer cmd, int slot) const {
@@ -206,11 +319,14 @@ class DistortKernel final : public PassKernel {
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the two grids cover every panel pixel
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    pipeline_->begin(cmd, size_.width, size_.height, 1, &color, nullptr, slot);
+    pipelines_[0]->begin(cmd, size_.width, size_.height, 1, &color, nullptr, slot);
     gpu::GraphicsPipeline::bind_mesh(cmd, *vertices_, *indices_);
     for (int32_t e = 0; e < 2; ++e) {
-      const MeshPush push{{float(size_.width), float(size_.height)}, e};
-      pipeline_->push(cmd, &push);
+      const gpu::GraphicsPipeline& p = pipelines_[1] ? *pipelines_[e] : *pipelines_[0];
+      if (e == 1 && pipelines_[1]) p.bind(cmd, size_.width, size_.height, slot);
+      MeshLayeredPush push{{{float(size_.width), float(size_.height)}, e}, {}};
+      if (layers_[e]) push.layers = layers_[e]->push(slot);
+      p.push(cmd, &push);
       vkCmdDrawIndexed(cmd, index_count_, 1, uint32_t(e) * index_count_, 0, 0);
     }
     vkCmdEndRendering(cmd);
@@ -219,6 +335,11 @@ class DistortKernel final : public PassKernel {
   struct MeshPush {  // shaders/distort_mesh.vert, .frag
     float panel_px[2];
     int32_t eye;
+    int32_t pad = 0;
+  };
+  struct MeshLayeredPush {  // shaders/distort_mesh.frag with LAYERED: the layer set at offset 16
+    MeshPush mesh;
+    LayerSetPush layers;
   };
   glm::dvec2 centre_[2];
   EyeField field_[2];
@@ -229,7 +350,16 @@ class DistortKernel final : public PassKernel {
   std::optional<gpu::UniformRing> frame_;
   std::optional<Timewarp> timewarp_;
   std::optional<gpu::Buffer> vertices_, indices_;
-  std::optional<gpu::GraphicsPipeline> pipeline_;
+  std::optional<gpu::GraphicsPipeline> pipelines_[2];  // one for both eyes, or one per eye with a layer set
+  std::optional<LayerInput> layers_[2];
+  // A layer set read by the compute methods: the tile lists, and a kernel per list (passes/distort/layer_tiles.hpp).
+  struct TiledPush {  // shaders/distort.comp with LAYERED
+    LayerSetPush layers;
+    uint32_t first, count;
+  };
+  static constexpr uint32_t kTileRow = 4096;  // TILE_ROW in shaders/distort.comp
+  std::optional<LayerTiles> tiles_[2];
+  std::vector<std::unique_ptr<gpu::ComputeKernel>> layered_[2];
   bool mesh_ = false;
   uint32_t index_count_ = 0;
 };
@@ -240,10 +370,12 @@ PassType distort_pass() {
   PassSchema s;
   s.type = "distort";
   s.summary = "Headset panel image: both eyes side by side, barrel pre-warped per channel around each lens centre.";
+  SlotSpec left{"left", Use::storage_read, rgba_formats(),
+                "the left eye's image: its viewport at one pixel per panel pixel, or the distortion target"};
   SlotSpec right{"right", Use::storage_read, rgba_formats(), "the right eye's image (size and format of left)"};
   right.same_size_as = "left";
-  s.inputs = {{"left", Use::storage_read, rgba_formats(),
-                "the left eye's image: its viewport at one pixel per panel pixel, or the distortion target"}, right};
+  left.reads_layers = right.reads_layers = true;
+  s.inputs = {left, right};
   s.outputs = {{"dst", Use::storage_write, {Format::rgba16f}, "the panel image: both eye viewports side by side, rgba16f"}};
   s.params = {{"method", ParamType::choice, "", 0, 0, ParamValue{std::string("analytic")}, "",
                "analytic: the model per pixel; lut: sample positions interpolated from an N x N map per eye and "
@@ -253,6 +385,9 @@ PassType distort_pass() {
               {"mesh_size", ParamType::integer, "", 2, 512, ParamValue{32LL}, "", "mesh: grid points per side"},
               target_param("the eye images' field: viewport (the panel half, one pixel per panel pixel) or "
                            "distortion (raster passes with target: distortion, at the size vrgraph optics reports)"),
+              {"read_layers", ParamType::boolean, "", 0, 1, ParamValue{true}, "",
+               "an eye image from foveated_raster that nothing else reads is not composited: this pass samples its "
+               "layers directly (docs/foveation.md); false: read the composited image"},
               {"timewarp", ParamType::boolean, "", 0, 1, ParamValue{false}, "",
                "rotational reprojection: rotate the samples from the frame's render pose to its display pose, read "
                "just before this step is submitted (hmdview turns it on)"}};

@@ -36,7 +36,7 @@ class FoveatedRasterKernel final : public PassKernel {
     display_ = k.resource("dst").size;
     plan_ = foveated_layers(k.pass.params, *k.plan.display_profile, display_);
     geometry_ = foveated_geometry(k.pass.params, *k.plan.display_profile, display_);
-    eye_index_ = k.pass.params.choice("eye") == "right" ? 1 : 0;
+    eye_index_ = eye_index(k.pass.params);
     const scene::Scene s = pass_scene(k.pass, k.plan);
     full_ = pass_camera(k.pass, k.plan, s);
     view_depth_ = k.connected("view_depth");
@@ -60,17 +60,14 @@ class FoveatedRasterKernel final : public PassKernel {
                                                               view_depth_, prepass, k.name(color_name(i))));
     const double blend = k.pass.params.number("blend_px");
     const auto full_size = [this](size_t i) { return full_density(i); };
-    composite_.emplace(k, plan_, blend, color_name, full_size);
-    if (view_depth_) depth_composite_.emplace(k, plan_, blend, view_name, full_size, "view_depth");
+    // An output whose readers read the layers directly is not composited (its image is never made).
+    if (!k.resource("dst").layered()) composite_.emplace(k, plan_, blend, color_name, full_size);
+    if (view_depth_ && !k.resource("view_depth").layered())
+      depth_composite_.emplace(k, plan_, blend, view_name, full_size, "view_depth");
   }
 
   void update(FrameUpdate& u) override {
-    optics::FoveationPlan plan = plan_;
-    if (const auto& gaze = u.inputs.gaze[size_t(eye_index_)]) {
-      optics::FoveationGeometry g = geometry_;
-      g.gaze_x_px = gaze->x * display_.width, g.gaze_y_px = gaze->y * display_.height;
-      plan = optics::move_gaze(plan_, g);
-    }
+    const optics::FoveationPlan plan = frame_layers(plan_, geometry_, u.inputs, eye_index_);
     const EyeCamera full = u.inputs.head ? with_head_pose(full_, *u.inputs.head) : full_;
     for (size_t i = 0; i < renderers_.size(); ++i) {
       const optics::LayerPlan& l = plan.layers[i];
@@ -87,7 +84,7 @@ class FoveatedRasterKernel final : public PassKernel {
         u.rerecord |= renderers_[i]->update(u.slot, u.inputs.frame, part, l.render_px);
       }
     }
-    u.rerecord |= composite_->set_plan(u.slot, plan);
+    if (composite_) u.rerecord |= composite_->set_plan(u.slot, plan);
     if (depth_composite_) u.rerecord |= depth_composite_->set_plan(u.slot, plan);
     last_slot_ = u.slot;
     last_plan_ = plan;
@@ -162,6 +159,13 @@ PassType foveated_raster_pass() {
   s.check = [](const ShapeQuery& q) {
     if (q.lacks_scene()) return std::vector<std::string>{"a foveated_raster pass needs a 'scene:' section in the graph"};
     return plan_errors(q, display_of(q), "foveated_raster");
+  };
+  // A reader whose slot takes layers (distort) reads the layers themselves when nothing needs the composite.
+  s.layers = [](const ShapeQuery& q, const std::string& slot) {
+    std::vector<std::string> out;
+    if (const auto plan = plan_if_valid(q, display_of(q)))
+      for (size_t i = 0; i < plan->layers.size(); ++i) out.push_back(slot == "view_depth" ? view_name(i) : color_name(i));
+    return out;
   };
   s.scratch = [](const ShapeQuery& q) {
     std::vector<ScratchSpec> out;

@@ -34,6 +34,17 @@ optics::FoveationGeometry foveated_geometry(const ParamSet& p, const optics::Dis
   return g;
 }
 
+optics::FoveationPlan frame_layers(const optics::FoveationPlan& rest, const optics::FoveationGeometry& g,
+                                   const graph::FrameInputs& inputs, int eye) {
+  const auto& gaze = inputs.gaze[size_t(eye)];
+  if (!gaze) return rest;
+  optics::FoveationGeometry moved = g;
+  moved.gaze_x_px = gaze->x * g.display_px.width, moved.gaze_y_px = gaze->y * g.display_px.height;
+  return optics::move_gaze(rest, moved);
+}
+
+int eye_index(const ParamSet& params) { return params.has("eye") && params.choice("eye") == "right" ? 1 : 0; }
+
 bool fovea_full_size(const optics::FoveationPlan& plan, size_t i) {
   return i == 0 && i + 1 < plan.layers.size() && plan.layers[0].sampling_factor == 1.0;
 }
@@ -91,6 +102,7 @@ void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std:
                      {{image(i), Use::storage_read}, {target, c == 0 ? Use::storage_write : Use::storage_read_write}},
                      false,
                      record(c)});
+    steps.back().composites = target;
   }
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/format.hpp"
+#include "graph/frame_inputs.hpp"
 #include "graph/params.hpp"
 #include "graph/pass_schema.hpp"
 #include "optics/foveation.hpp"
@@ -21,6 +22,13 @@ optics::FoveationPlan foveated_layers(const graph::ParamSet& params, const optic
 // The geometry that plan was made for (its gaze: the `gaze` parameter or the image centre).
 optics::FoveationGeometry foveated_geometry(const graph::ParamSet& params, const optics::DisplayProfile& profile,
                                             Extent display);
+// The plan of one frame: the rest plan's squares moved to the frame's gaze for eye `eye` (0 left, 1 right), or
+// the rest plan when the frame brings no gaze for it. The pass that renders the layers and every pass that reads
+// them call this, so they agree on each frame's squares.
+optics::FoveationPlan frame_layers(const optics::FoveationPlan& rest, const optics::FoveationGeometry& g,
+                                   const graph::FrameInputs& inputs, int eye);
+// The eye a foveation pass renders (its `eye` parameter): 0 left, 1 right.
+int eye_index(const graph::ParamSet& params);
 // The size layer i's image is allocated at: the display's for the fovea (fovea_full_size), what the layer can
 // take at any gaze (optics::max_render_px) for the others, the outermost layer's own size.
 Extent layer_allocation(const optics::FoveationGeometry& g, const optics::FoveationPlan& plan, size_t i);

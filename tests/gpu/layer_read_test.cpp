@@ -1,0 +1,160 @@
+// The distortion reading foveated_raster's layers directly (docs/foveation.md, "Reading the layers") against the
+// same graph with the layers composited first, and both against the full-resolution render distorted: where every
+// sample of a panel pixel lies inside the fovea beyond its blend band, reading the layers must give the composite's
+// result within one rgba16f step; elsewhere its error against the full render must stay that of the composite.
+// Which panel pixels sample the fovea comes from engine/optics (the warp, the render target, the planner), not from
+// the shader.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "gpu_fixture.hpp"
+#include "graph/context.hpp"
+#include "optics/display.hpp"
+#include "optics/distortion.hpp"
+#include "optics/profile.hpp"
+#include "optics/stereo.hpp"
+#include "passes/builtin.hpp"
+#include "passes/foveated_raster/layers.hpp"
+#include "../support/reference.hpp"
+
+using namespace vrg;
+
+namespace {
+
+const std::vector<std::string> kPanel{"display.resolution=[432,240]"};
+
+std::string headset_graph(const std::string& eye_pass, const std::string& panel_params) {
+  return "vrgraph: 1\ndisplay: rift_cv1\nscene: {preset: ee267, tessellation: 8, backdrop: true}\npasses:\n"
+         "  - {name: left, type: " + eye_pass + ", out: {" + (eye_pass == "raster" ? "color" : "dst") +
+         ": left_eye}, params: {eye: left, target: distortion" + (eye_pass == "raster" ? "" : ", m: 0.05, blend_px: 6, s2: 2, s3: 4") +
+         "}}\n  - {name: right, type: raster, out: {color: right_eye}, params: {eye: right, target: distortion}}\n"
+         "  - {name: panel, type: distort, in: {left: left_eye, right: right_eye}, out: {dst: panel}, params: "
+         "{target: distortion" + panel_params + "}}\noutputs: [panel]\n";
+}
+
+optics::DisplayProfile cv1() {
+  Diagnostics d;
+  auto p = optics::load_profile("rift_cv1", graph::default_config_dirs(), {{"resolution", YAML::Load("[432, 240]"), {}}}, d);
+  REQUIRE(p);
+  return *p;
+}
+
+// For each pixel of the left eye's viewport: whether all three channels sample the fovea's square at least
+// `inset` pixels inside it (docs/distortion.md: the warp around the lens centre, then the render target's field).
+std::vector<bool> samples_fovea(const optics::DisplayProfile& p, const std::string& gaze_set, double inset) {
+  Diagnostics d;
+  const std::string g = headset_graph("foveated_raster", "") ;
+  auto plan = graph::compile_graph_text(g, "<g>", gaze_set.empty() ? kPanel : std::vector<std::string>{kPanel[0], gaze_set},
+                                        passes::builtin_registry(), d);
+  REQUIRE(plan);
+  const graph::PlannedPass& fp = plan->passes.at(size_t(plan->find_pass("left")));
+  const Extent image = plan->resources[size_t(fp.outputs.at("dst"))].size;
+  const optics::LayerPlan fovea = passes::foveated_layers(fp.params, p, image).layers.front();
+  const optics::LensWarp w = optics::lens_warp(p);
+  const Extent viewport = optics::eye_resolution(p);
+  const double px_to_r = p.width_mm / (2.0 * viewport.width) / w.radius_scale_mm;
+  const glm::dvec2 lc = optics::lens_center_uv(p, optics::Eye::left);
+  const glm::dvec2 centre{lc.x * viewport.width, lc.y * viewport.height};
+  const optics::DistortionTarget t = optics::distortion_target(p, w, optics::Eye::left);
+  std::vector<bool> out(viewport.pixels());
+  for (uint32_t y = 0; y < viewport.height; ++y)
+    for (uint32_t x = 0; x < viewport.width; ++x) {
+      bool inside = true;
+      for (int c = 0; c < 3; ++c) {
+        const glm::dvec2 s = optics::warped_sample_px(w, centre, px_to_r, {x + 0.5, y + 0.5}, c);
+        const double u = (s.x - t.x0) * t.size.width / (t.x1 - t.x0), v = (s.y - t.y0) * t.size.height / (t.y1 - t.y0);
+        inside &= u >= fovea.x0 + inset && u < fovea.x1 - inset && v >= fovea.y0 + inset && v < fovea.y1 - inset;
+      }
+      out[size_t(y) * viewport.width + x] = inside;
+    }
+  return out;
+}
+
+struct Errors {
+  size_t fovea_pixels = 0;
+  double fovea_worst_ulps = 0;          // reading the layers against the composite, inside the fovea
+  double direct_mean = 0, composite_mean = 0;  // against the full render, elsewhere
+  double direct_max = 0, composite_max = 0;
+};
+
+Errors compare(const std::string& method, const std::string& gaze_set) {
+  const optics::DisplayProfile p = cv1();
+  std::vector<std::string> sets = kPanel;
+  if (!gaze_set.empty()) sets.push_back(gaze_set);
+  const std::string m = ", method: " + method;
+  const io::ImageF direct = test::run_graph(headset_graph("foveated_raster", m), {}, 1, sets).at("panel");
+  const io::ImageF composite =
+      test::run_graph(headset_graph("foveated_raster", m + ", read_layers: false"), {}, 1, sets).at("panel");
+  const io::ImageF full = test::run_graph(headset_graph("raster", m), {}, 1, kPanel).at("panel");
+  // Beyond the blend band and the bilinear footprint (and the LUT's interpolation of the sample positions).
+  const std::vector<bool> fovea = samples_fovea(p, gaze_set, 6 + 2 + (method == "lut" ? 4 : 0));
+  Errors e;
+  const uint32_t vw = optics::eye_resolution(p).width;
+  size_t elsewhere = 0;
+  for (uint32_t y = 0; y < direct.height; ++y)
+    for (uint32_t x = 0; x < vw; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double a = direct.at(x, y, c), b = composite.at(x, y, c), f = full.at(x, y, c);
+        if (fovea[size_t(y) * vw + x]) {
+          e.fovea_pixels += c == 0;
+          e.fovea_worst_ulps = std::max(e.fovea_worst_ulps, std::fabs(a - b) / test::half_ulp(b));
+        } else {
+          ++elsewhere;
+          e.direct_mean += std::fabs(a - f), e.composite_mean += std::fabs(b - f);
+          e.direct_max = std::max(e.direct_max, std::fabs(a - f)), e.composite_max = std::max(e.composite_max, std::fabs(b - f));
+        }
+      }
+  e.direct_mean /= double(elsewhere), e.composite_mean /= double(elsewhere);
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("distort reading the layers matches composite-then-distort") {
+  const std::string method = GENERATE(std::string("analytic"), std::string("lut"), std::string("mesh"));
+  // The gaze at the centre, and near a corner of the image, where the squares clip at its border.
+  const std::string gaze = GENERATE(std::string(""), std::string("left.gaze=[70,90]"));
+  const Errors e = compare(method, gaze);
+  INFO(method << " " << gaze << ": " << e.fovea_pixels << " panel pixels sample the fovea, worst "
+              << e.fovea_worst_ulps << " rgba16f steps from the composite's; elsewhere against the full render: mean "
+              << e.direct_mean << " (composite " << e.composite_mean << "), max " << e.direct_max << " (composite "
+              << e.composite_max << ")");
+  CHECK(e.fovea_pixels > 500);
+  CHECK(e.fovea_worst_ulps <= 1.0);
+  CHECK(e.direct_mean > 0);  // the periphery is coarser than the full render
+  CHECK(e.direct_mean <= 1.05 * e.composite_mean);
+  CHECK(e.direct_max <= 1.05 * e.composite_max);
+}
+
+TEST_CASE("an eye image every reader takes as layers is not composited and has no memory") {
+  Diagnostics d;
+  auto plan = graph::compile_graph_text(headset_graph("foveated_raster", ""), "<g>", kPanel, passes::builtin_registry(), d);
+  REQUIRE(plan);
+  const graph::PlannedResource& eye = plan->resources[size_t(plan->find_resource("left_eye"))];
+  const int n = int(eye.layers.size());
+  REQUIRE(n >= 2);
+  CHECK(eye.first_step < 0);
+  CHECK(eye.block < 0);
+  for (int i = 0; i < n; ++i) CHECK(plan->resources[size_t(eye.layers[size_t(i)])].name == "left.layer" + std::to_string(i));
+  const graph::PlannedPass& left = plan->passes.at(size_t(plan->find_pass("left")));
+  CHECK(left.step_count == n);  // the draws; no composite
+  bool noted = false;
+  for (const std::string& n : plan->notes) noted |= n.find("'left_eye' is not composited") != std::string::npos;
+  CHECK(noted);
+  // The panel's step for the left eye reads each layer.
+  const graph::PlannedPass& panel = plan->passes.at(size_t(plan->find_pass("panel")));
+  size_t layer_reads = 0;
+  for (const graph::StepResourceUse& u : plan->steps[size_t(panel.first_step)].uses)
+    for (int l : eye.layers) layer_reads += u.resource == l;
+  CHECK(layer_reads == size_t(n));
+  // Read by a second pass that needs the image, or listed as an output, it is composited as before.
+  for (const std::string& extra : {std::string("outputs: [panel, left_eye]\n")}) {
+    std::string g = headset_graph("foveated_raster", "");
+    g.replace(g.find("outputs: [panel]\n"), std::string("outputs: [panel]\n").size(), extra);
+    auto p2 = graph::compile_graph_text(g, "<g>", kPanel, passes::builtin_registry(), d);
+    REQUIRE(p2);
+    CHECK_FALSE(p2->resources[size_t(p2->find_resource("left_eye"))].layered());
+    CHECK(p2->passes.at(size_t(p2->find_pass("left"))).step_count == 2 * n);
+  }
+}
