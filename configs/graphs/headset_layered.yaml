@@ -1,7 +1,9 @@
 # The headset graph with layered foveated rendering (docs/foveation.md, stereo.md, distortion.md): each eye of the Rift CV1
 # drawn by `foveated_raster`, its layers at their own resolutions through their sub-frusta of the distortion render
-# target (`target: distortion`), composited, then the panel, barrel pre-warped per channel. Compare with
-# configs/graphs/headset.yaml, which renders every pixel and foveates as a post-process.
+# target (`target: distortion`), then the panel, barrel pre-warped per channel, its distortion sampling the layers
+# directly: nothing else reads the eye images, so they are never composited (`vrgraph check` says so; docs/foveation.md,
+# "Reading the layers"). Compare with configs/graphs/headset.yaml, which renders every pixel and foveates as a
+# post-process.
 vrgraph: 1
 display: rift_cv1
 scene:

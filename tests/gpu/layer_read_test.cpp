@@ -15,6 +15,7 @@
 #include "optics/profile.hpp"
 #include "optics/stereo.hpp"
 #include "passes/builtin.hpp"
+#include "passes/distort/layer_tiles.hpp"
 #include "passes/foveated_raster/layers.hpp"
 #include "../support/reference.hpp"
 
@@ -157,4 +158,34 @@ TEST_CASE("an eye image every reader takes as layers is not composited and has n
     CHECK_FALSE(p2->resources[size_t(p2->find_resource("left_eye"))].layered());
     CHECK(p2->passes.at(size_t(p2->find_pass("left"))).step_count == 2 * n);
   }
+}
+
+TEST_CASE("a distortion tile reads one layer only where every sample has that layer's weight 1") {
+  // Two layers on a 400x400 image: the fovea's square, then the outermost over everything; a 10 px blend band
+  // inside each edge of the square that is not the image's border.
+  passes::LayerSetPush s{};
+  auto square = [&](int x0, int y0, int x1, int y1) {
+    s.rect[0][0] = x0, s.rect[0][1] = y0, s.rect[0][2] = x1, s.rect[0][3] = y1;
+    s.rect[1][2] = s.rect[1][3] = 400;
+  };
+  const Extent image{400, 400};
+  auto layer = [&](double x0, double y0, double x1, double y1) {
+    return passes::tile_layer({x0, y0, x1, y1}, s, 2, 10.0, image);
+  };
+  square(100, 100, 200, 200);
+  CHECK(layer(120, 120, 130, 130) == 0);   // inside, beyond the band
+  CHECK(layer(110, 110, 189.9, 189.9) == 0);
+  CHECK(layer(105, 120, 130, 130) == -1);  // in the band: the samples blend
+  CHECK(layer(120, 120, 190, 130) == -1);  // the band at the far edge (weight below 1 past x = 190)
+  CHECK(layer(190, 150, 215, 160) == -1);  // across the edge
+  CHECK(layer(300, 300, 310, 310) == 1);   // the outermost alone
+  CHECK(layer(200, 120, 210, 130) == 1);   // just outside: the square ends before x = 200
+  CHECK(layer(90, 120, 99.9, 130) == 1);
+  CHECK(layer(90, 120, 100, 130) == -1);   // touches its first column
+  CHECK(layer(-30, -30, -10, -10) == 1);   // outside the image: black whatever is there
+  // A square at the image's corner: its edges on the border are no boundaries, so no band there.
+  square(0, 0, 100, 100);
+  CHECK(layer(0, 0, 5, 5) == 0);
+  CHECK(layer(-8, -8, 5, 5) == 0);  // clipped to the image first
+  CHECK(layer(0, 0, 95, 5) == -1);  // the band inside x = 100
 }
