@@ -157,14 +157,10 @@ std::vector<GazeFrame> measure_moving_gaze(gpu::Context& ctx, const Options& o, 
     GazeFrame g;
     g.frame = f;
     g.t_s = in.time_s;
-    optics::FoveationGeometry moved = geometry;
-    if (in.gaze[0]) {
-      g.u = in.gaze[0]->x, g.v = in.gaze[0]->y;
-      moved.gaze_x_px = g.u * size.width, moved.gaze_y_px = g.v * size.height;
-    }
+    if (in.gaze[0]) g.u = in.gaze[0]->x, g.v = in.gaze[0]->y;
     g.full_ms = a.pass_ms[0];
     g.foveated_ms = b.pass_ms[0];
-    const optics::FoveationPlan plan = optics::move_gaze(rest, moved);
+    const optics::FoveationPlan plan = passes::frame_layers(rest, geometry, in, 0);
     const ImageError e = compare(full.read_output("image"), fov.read_output("image"), plan, blend_px);
     g.fovea_max_abs = e.fovea_max_abs;
     g.periphery_psnr_db = e.psnr_db;
