@@ -29,8 +29,8 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wn
 include(GNUInstallDirs)
 set(VRGRAPH_CONFIG_DIR "${CMAKE_SOURCE_DIR}/configs")
 set(VRGRAPH_INSTALL_CONFIG_DIR "${CMAKE_INSTALL_DATADIR}/vrgraph/configs")
-file(RELATIVE_PATH VRGRAPH_EXE_TO_CONFIG_DIR "${CMAKE_INSTALL_FULL_BINDIR}"
-     "${CMAKE_INSTALL_FULL_DATADIR}/vrgraph/configs")
+set(VRGRAPH_INSTALL_FULL_CONFIG_DIR "${CMAKE_INSTALL_FULL_DATADIR}/vrgraph/configs")
+file(RELATIVE_PATH VRGRAPH_EXE_TO_CONFIG_DIR "${CMAKE_INSTALL_FULL_BINDIR}" "${VRGRAPH_INSTALL_FULL_CONFIG_DIR}")
 
 add_subdirectory(shaders)
 add_subdirectory(engine)

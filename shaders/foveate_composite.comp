@@ -43,12 +43,7 @@ void main() {
     c = mix(mix(a, b, f.x), mix(d, e, f.x), f.y);
   }
   if (pc.blend_px > 0.0) {
-    const vec2 q = vec2(p) + 0.5;
-    float d = 1e30;
-    if (pc.rect.x > 0) d = min(d, q.x - float(pc.rect.x));
-    if (pc.rect.y > 0) d = min(d, q.y - float(pc.rect.y));
-    if (pc.rect.z < display.x) d = min(d, float(pc.rect.z) - q.x);
-    if (pc.rect.w < display.y) d = min(d, float(pc.rect.w) - q.y);
+    const float d = inner_edge_distance(vec2(p) + 0.5, pc.rect, display);
     if (d < pc.blend_px) c = mix(imageLoad(dst, p), c, smoothstep(0.0, pc.blend_px, d));
   }
   imageStore(dst, p, c);

@@ -40,11 +40,7 @@ vec4 layer_bilinear(int i, vec2 pos) {
 float layer_weight(int i, vec2 pos) {
   const ivec4 r = pc.layer_rect[i];
   if (any(lessThan(pos, vec2(r.xy))) || any(greaterThanEqual(pos, vec2(r.zw)))) return 0.0;
-  float d = 1e30;
-  if (r.x > 0) d = min(d, pos.x - float(r.x));
-  if (r.y > 0) d = min(d, pos.y - float(r.y));
-  if (r.z < LAYERS_IMAGE.x) d = min(d, float(r.z) - pos.x);
-  if (r.w < LAYERS_IMAGE.y) d = min(d, float(r.w) - pos.y);
+  const float d = inner_edge_distance(pos, r, LAYERS_IMAGE);
   return d < LAYERS_BLEND_PX ? smoothstep(0.0, LAYERS_BLEND_PX, d) : 1.0;
 }
 
@@ -55,17 +51,11 @@ vec4 over(vec4 c, int i, vec2 pos) {
   return w > 0.0 ? mix(c, layer_bilinear(i, pos), w) : c;
 }
 
-// pos: image pixels (a pixel's centre at +0.5), inside the image. Written out for each layer count, so each layer's
-// image is a constant for the compiler.
+// pos: image pixels (a pixel's centre at +0.5), inside the image. Every layer index is a constant once the pipeline
+// is specialised, so each load names its image (a loop over the layers, or a layer picked per sample, was 2.5 to
+// 7 times slower on lavapipe: docs/foveation.md).
 vec4 layered_sample(vec2 pos) {
-  if (LAYER_ONLY >= 0)
-    return LAYER_ONLY == 0 ? layer_bilinear(0, pos)
-         : LAYER_ONLY == 1 ? layer_bilinear(1, pos)
-         : LAYER_ONLY == 2 ? layer_bilinear(2, pos)
-                           : layer_bilinear(3, pos);
-  vec4 c = LAYERS == 1 ? layer_bilinear(0, pos)
-         : LAYERS == 2 ? layer_bilinear(1, pos)
-         : LAYERS == 3 ? layer_bilinear(2, pos)
-                       : layer_bilinear(3, pos);
+  if (LAYER_ONLY >= 0) return layer_bilinear(max(LAYER_ONLY, 0), pos);
+  const vec4 c = layer_bilinear(LAYERS - 1, pos);
   return over(over(over(c, 2, pos), 1, pos), 0, pos);
 }

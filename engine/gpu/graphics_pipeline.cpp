@@ -84,16 +84,14 @@ GraphicsPipeline::GraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& des
 GraphicsPipeline::~GraphicsPipeline() { vkDestroyPipeline(ctx_.device(), pipeline_, nullptr); }
 
 void GraphicsPipeline::bind(VkCommandBuffer cmd, uint32_t width, uint32_t height, int slot) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-  set_.bind(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, slot);
-  const VkViewport viewport{0, 0, float(width), float(height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, {width, height}};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  bind(cmd, {{0, 0}, {width, height}}, width, height, slot);
 }
 
 void GraphicsPipeline::bind(VkCommandBuffer cmd, VkRect2D area, uint32_t width, uint32_t height, int slot) const {
-  bind(cmd, width, height, slot);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  set_.bind(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, slot);
+  const VkViewport viewport{0, 0, float(width), float(height), 0.0f, 1.0f};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &area);
 }
 

@@ -115,7 +115,7 @@ Buffer Buffer::with_data(Context& ctx, const void* bytes, VkDeviceSize size, VkB
                          std::string_view name, Staging staging) {
   // Staging pays only where device-local memory is not what the host can map: on a discrete GPU vertex fetches
   // and uniform reads from host memory cross the bus every frame.
-  if (staging == Staging::automatic && (ctx.is_cpu() || ctx.device_local_is_host_visible())) {
+  if (staging == Staging::automatic && ctx.device_local_is_host_visible()) {
     Buffer b(ctx, size, usage, name, BufferMemory::upload);
     std::memcpy(b.mapped(), bytes, size_t(size));
     return b;
@@ -133,20 +133,48 @@ Buffer Buffer::with_data(Context& ctx, const void* bytes, VkDeviceSize size, VkB
   return b;
 }
 
-void buffer_barrier(VkCommandBuffer cmd, const Buffer& buffer, VkPipelineStageFlags2 src_stages,
-                    VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access) {
+VkBufferMemoryBarrier2 whole_buffer_barrier(VkBuffer buffer, VkPipelineStageFlags2 src_stages, VkAccessFlags2 src_access,
+                                            VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access) {
   VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
   b.srcStageMask = src_stages;
   b.srcAccessMask = src_access;
   b.dstStageMask = dst_stages;
   b.dstAccessMask = dst_access;
   b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.buffer = buffer.handle();
+  b.buffer = buffer;
   b.size = VK_WHOLE_SIZE;
+  return b;
+}
+
+VkImageMemoryBarrier2 whole_image_barrier(VkImage image, VkImageAspectFlags aspect, VkPipelineStageFlags2 src_stages,
+                                          VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stages,
+                                          VkAccessFlags2 dst_access, VkImageLayout from, VkImageLayout to) {
+  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  b.srcStageMask = src_stages;
+  b.srcAccessMask = src_access;
+  b.dstStageMask = dst_stages;
+  b.dstAccessMask = dst_access;
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image;
+  b.subresourceRange = {aspect, 0, 1, 0, 1};
+  return b;
+}
+
+void record_barriers(VkCommandBuffer cmd, const std::vector<VkImageMemoryBarrier2>& images,
+                     const std::vector<VkBufferMemoryBarrier2>& buffers) {
   VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.bufferMemoryBarrierCount = 1;
-  dep.pBufferMemoryBarriers = &b;
+  dep.imageMemoryBarrierCount = uint32_t(images.size());
+  dep.pImageMemoryBarriers = images.data();
+  dep.bufferMemoryBarrierCount = uint32_t(buffers.size());
+  dep.pBufferMemoryBarriers = buffers.data();
   vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void buffer_barrier(VkCommandBuffer cmd, const Buffer& buffer, VkPipelineStageFlags2 src_stages,
+                    VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access) {
+  record_barriers(cmd, {}, {whole_buffer_barrier(buffer.handle(), src_stages, src_access, dst_stages, dst_access)});
 }
 
 Buffer::~Buffer() { release(); }

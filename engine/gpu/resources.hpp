@@ -10,6 +10,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/format.hpp"
 
@@ -36,8 +37,8 @@ class Buffer {
   Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, std::string_view name,
          BufferMemory memory = BufferMemory::readback);
   // A buffer holding `bytes` (at least one byte), read by the device for its whole life. On a discrete GPU it is
-  // device-local and filled through a staging buffer and a copy this call waits for; on a CPU device or one whose
-  // device-local memory is host-visible (integrated GPUs, lavapipe) it is mapped memory written directly.
+  // device-local and filled through a staging buffer and a copy this call waits for; where every device-local memory
+  // type is host-visible (integrated GPUs, and CPU devices such as lavapipe) it is mapped memory written directly.
   static Buffer with_data(Context& ctx, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage,
                           std::string_view name, Staging staging = Staging::automatic);
   // Where with_data placed it: true when the host writes through a mapping, false when it was staged.
@@ -61,8 +62,18 @@ class Buffer {
   VkDeviceSize size_ = 0;
 };
 
-// Records a barrier over the whole of `buffer`: what `src_stages` wrote (`src_access`) made available to and
-// visible from `dst_stages` (`dst_access`).
+// Barriers over the whole of a buffer, or of an image of one level and one layer: what `src_stages` did
+// (`src_access`) made available to and visible from `dst_stages` (`dst_access`), the image moved from layout
+// `from` to `to`. On one queue family.
+VkBufferMemoryBarrier2 whole_buffer_barrier(VkBuffer buffer, VkPipelineStageFlags2 src_stages, VkAccessFlags2 src_access,
+                                            VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access);
+VkImageMemoryBarrier2 whole_image_barrier(VkImage image, VkImageAspectFlags aspect, VkPipelineStageFlags2 src_stages,
+                                          VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stages,
+                                          VkAccessFlags2 dst_access, VkImageLayout from, VkImageLayout to);
+// Records barriers (either list may be empty).
+void record_barriers(VkCommandBuffer cmd, const std::vector<VkImageMemoryBarrier2>& images,
+                     const std::vector<VkBufferMemoryBarrier2>& buffers = {});
+// Records whole_buffer_barrier(buffer, ...).
 void buffer_barrier(VkCommandBuffer cmd, const Buffer& buffer, VkPipelineStageFlags2 src_stages,
                     VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access);
 

@@ -22,7 +22,7 @@ target_link_libraries(vrg_graph PUBLIC vrg_core vrg_optics vrg_scene yaml-cpp nl
 target_compile_definitions(vrg_graph PRIVATE VRGRAPH_CONFIG_DIR="${VRGRAPH_CONFIG_DIR}"
                                              VRGRAPH_BUILD_DIR="${PROJECT_BINARY_DIR}"
                                              VRGRAPH_EXE_TO_CONFIG_DIR="${VRGRAPH_EXE_TO_CONFIG_DIR}"
-                                             VRGRAPH_INSTALLED_CONFIG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/vrgraph/configs")
+                                             VRGRAPH_INSTALLED_CONFIG_DIR="${VRGRAPH_INSTALL_FULL_CONFIG_DIR}")
 
 add_library(vrg_executor STATIC
   executor.cpp

@@ -1,5 +1,7 @@
 #include "graph/compiler.hpp"
 
+#include <map>
+
 #include "core/spelling.hpp"
 #include "graph/compiler_internal.hpp"
 
@@ -69,12 +71,6 @@ void resolve_slots(Build& b, const PassDesc& d, const PassSchema& schema, Resolv
     }
 }
 
-const NamedRef* first_output(const GraphDesc& g, const std::string& name) {
-  for (const NamedRef& o : g.outputs)
-    if (o.name == name) return &o;
-  return nullptr;
-}
-
 std::vector<std::string> known_resources(const Build& b) {
   std::vector<std::string> out;
   for (const auto& [name, _] : b.inputs) out.push_back(name);
@@ -129,13 +125,14 @@ void resolve_passes(Build& b) {
         b.diag.error(p.in_loc.at(slot), "pass '" + p.desc->name + "' reads '" + res +
                                             "', which no pass writes and which is not a graph input" +
                                             did_you_mean(res, known_resources(b)));
+  std::map<std::string, SourceLoc> listed;  // output -> where it is first listed
   for (const NamedRef& o : b.graph.outputs) {
     if (b.unresolved_outputs.count(o.name)) continue;
     if (!b.inputs.count(o.name) && !b.producer_of.count(o.name))
       b.diag.error(o.loc, "output '" + o.name + "' is not written by any pass" + did_you_mean(o.name, known_resources(b)));
-    else if (const NamedRef* first = first_output(b.graph, o.name); first != &o)
-      b.diag.error(o.loc, "output '" + o.name + "' is listed twice (first at line " + std::to_string(first->loc.line) +
-                              ", column " + std::to_string(first->loc.col) + ")");
+    else if (auto [first, fresh] = listed.emplace(o.name, o.loc); !fresh)
+      b.diag.error(o.loc, "output '" + o.name + "' is listed twice (first at line " + std::to_string(first->second.line) +
+                              ", column " + std::to_string(first->second.col) + ")");
     else
       b.outputs.insert(o.name);
   }

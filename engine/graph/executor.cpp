@@ -225,7 +225,8 @@ void Executor::upload_inputs(const std::map<std::string, io::ImageF>& inputs) {
       throw InputError("input '" + res.name + "' is " + extent_string(it->second.extent()) + " but the plan was made for " +
                        extent_string(res.size));
     const std::vector<uint8_t> bytes = io::pack_pixels(it->second, res.format);
-    staging.emplace_back(m.ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "upload of '" + res.name + "'");
+    staging.emplace_back(m.ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "upload of '" + res.name + "'",
+                         gpu::BufferMemory::upload);
     std::copy(bytes.begin(), bytes.end(), static_cast<uint8_t*>(staging.back().mapped()));
     uploaded.push_back(r);
   }

@@ -92,6 +92,7 @@ struct StepSpec {
   // A step that only composites layers into this output slot (PassSchema::layers): left out when every pass that
   // reads the slot's image reads the layers instead.
   std::string composites;
+  StepFloorFn floor_bytes;  // optional: this step's floor, in place of PassSchema::floor_bytes
 };
 
 // What a floor estimate sees (PassSchema::floor_bytes): the pass's parameters, the step, and for any of its slots or
@@ -121,7 +122,7 @@ struct PassSchema {
   // Optional, for `vrgraph bench`: the fewest bytes a step must read plus write (every texel it has to read or write,
   // touched once), so a copy of an rgba16f image is 16 per pixel. 0: no estimate (raster work, or a cost set by the
   // content, such as the taps of a blur disc).
-  std::function<double(const FloorQuery&)> floor_bytes;
+  StepFloorFn floor_bytes;  // steps with a floor of their own (StepSpec::floor_bytes) use that instead
   // Cross-parameter checks; each returned string is an error at the pass.
   std::function<std::vector<std::string>(const ShapeQuery&)> check;  // optional
 

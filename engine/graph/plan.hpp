@@ -77,6 +77,7 @@ struct PlannedStep {
   StepRecordFn record;            // from the pass's schema
   StepUpdateFn update;            // optional per-frame hook
   bool late = false;              // StepSpec::late
+  StepFloorFn floor_bytes;        // StepSpec::floor_bytes (else the pass schema's)
 };
 
 struct PlannedPass {

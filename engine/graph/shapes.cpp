@@ -240,6 +240,7 @@ void add_steps(Build& b, const ResolvedPass& p, const ShapeQuery& q, int pass_in
     ps.record = s.record;
     ps.update = s.update;
     ps.late = s.late;
+    ps.floor_bytes = s.floor_bytes;
     for (const StepUse& u : s.uses) {
       int r = -1;
       for (const auto* m : {&pp.inputs, &pp.outputs, &pp.scratch})

@@ -1,4 +1,5 @@
-// What a declared step does on the GPU: the function that records it, and an optional per-frame hook. A pass's
+// What a declared step does on the GPU: the function that records it, an optional per-frame hook and an optional
+// floor estimate. A pass's
 // schema declares them with its steps (graph/pass_schema.hpp), the compiler checks every step has a record
 // function and the plan carries them, so no kernel works out which step it is by its index. GPU-free: the
 // argument types are defined in graph/pass_kernel.hpp.
@@ -11,9 +12,12 @@ namespace vrg::graph {
 class PassKernel;
 struct StepRecording;
 struct FrameUpdate;
+struct FloorQuery;
 
 using StepRecordFn = std::function<void(PassKernel&, const StepRecording&)>;
 using StepUpdateFn = std::function<void(PassKernel&, FrameUpdate&)>;
+// A step's floor for `vrgraph bench` (graph/pass_schema.hpp: PassSchema::floor_bytes, FloorQuery).
+using StepFloorFn = std::function<double(const FloorQuery&)>;
 
 // A record function that calls `f(kernel, recording)` on the pass's own kernel type K (which derives from
 // PassKernel), so each step names the member it runs: f is a callable or a member function of K

@@ -52,37 +52,16 @@ void record_barriers(VkCommandBuffer cmd, const std::vector<Barrier>& barriers, 
   std::vector<VkImageMemoryBarrier2> vk;
   std::vector<VkBufferMemoryBarrier2> vk_buffers;
   for (const Barrier& b : barriers) {
-    if (size_t(b.resource) < buffers.size() && buffers[b.resource]) {
-      VkBufferMemoryBarrier2 m{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-      m.srcStageMask = vk_stages(b.src_stages);
-      m.srcAccessMask = vk_access(b.src_access);
-      m.dstStageMask = vk_stages(b.dst_stages);
-      m.dstAccessMask = vk_access(b.dst_access);
-      m.srcQueueFamilyIndex = m.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-      m.buffer = buffers[b.resource]->handle();
-      m.size = VK_WHOLE_SIZE;
-      vk_buffers.push_back(m);
-      continue;
-    }
-    const gpu::Image& img = *images[b.resource];
-    VkImageMemoryBarrier2 m{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    m.srcStageMask = vk_stages(b.src_stages);
-    m.srcAccessMask = vk_access(b.src_access);
-    m.dstStageMask = vk_stages(b.dst_stages);
-    m.dstAccessMask = vk_access(b.dst_access);
-    m.oldLayout = vk_layout(b.old_layout);
-    m.newLayout = vk_layout(b.new_layout);
-    m.srcQueueFamilyIndex = m.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    m.image = img.handle();
-    m.subresourceRange = {img.aspect(), 0, 1, 0, 1};
-    vk.push_back(m);
+    const VkPipelineStageFlags2 src = vk_stages(b.src_stages), dst = vk_stages(b.dst_stages);
+    if (size_t(b.resource) < buffers.size() && buffers[b.resource])
+      vk_buffers.push_back(gpu::whole_buffer_barrier(buffers[b.resource]->handle(), src, vk_access(b.src_access), dst,
+                                                     vk_access(b.dst_access)));
+    else
+      vk.push_back(gpu::whole_image_barrier(images[b.resource]->handle(), images[b.resource]->aspect(), src,
+                                            vk_access(b.src_access), dst, vk_access(b.dst_access),
+                                            vk_layout(b.old_layout), vk_layout(b.new_layout)));
   }
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = uint32_t(vk.size());
-  dep.pImageMemoryBarriers = vk.data();
-  dep.bufferMemoryBarrierCount = uint32_t(vk_buffers.size());
-  dep.pBufferMemoryBarriers = vk_buffers.data();
-  vkCmdPipelineBarrier2(cmd, &dep);
+  gpu::record_barriers(cmd, vk, vk_buffers);
 }
 
 }  // namespace vrg::graph

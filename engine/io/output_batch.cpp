@@ -26,7 +26,7 @@ OldFile keep_old_file(const TempFile& file) {
   if (!S_ISREG(st.st_mode)) return {true, {}};
   const std::string name = std::filesystem::path(file.target()).filename().string();
   for (int attempt = 0; attempt < 100; ++attempt) {
-    std::string backup = file.folder() + "/." + name.substr(0, 200) + ".old-XXXXXX";
+    std::string backup = hidden_sibling_template(file.folder(), name, "old");
     const int fd = ::mkstemp(backup.data());  // a fresh name; the link below takes its place
     if (fd < 0) return {true, {}};
     ::close(fd);

@@ -59,8 +59,7 @@ TempFile::TempFile(const std::string& target) : target_(target) {
   // Checked up front so the caller does not encode a whole image only to have the rename refuse.
   if (::stat(target.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) fail_to_write(target, "it is a folder");
 
-  // Keep the temporary name within NAME_MAX (255) even for a long target name.
-  std::string templ = dir + "/." + name.substr(0, 200) + ".tmp-XXXXXX";
+  const std::string templ = hidden_sibling_template(dir, name, "tmp");
   std::vector<char> buf(templ.begin(), templ.end());
   buf.push_back('\0');
   int fd = -1, err = 0;
@@ -146,6 +145,10 @@ void sync_folder(const std::string& folder) {
   if (fd < 0) return;
   (void)::fsync(fd);
   ::close(fd);
+}
+
+std::string hidden_sibling_template(const std::string& folder, const std::string& name, const std::string& kind) {
+  return folder + "/." + name.substr(0, 200) + "." + kind + "-XXXXXX";
 }
 
 }  // namespace vrg::io

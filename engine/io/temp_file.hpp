@@ -46,6 +46,10 @@ void write_bytes_to(const std::string& temp_path, std::string_view bytes, const 
 // files are complete and in place.
 void sync_folder(const std::string& folder);
 
+// A mkstemp() template for a hidden file beside `name` in `folder`, "FOLDER/.NAME.KIND-XXXXXX", its name kept within
+// NAME_MAX (255) however long `name` is: temporaries ("tmp") and kept old files ("old").
+std::string hidden_sibling_template(const std::string& folder, const std::string& name, const std::string& kind);
+
 // "cannot write 'PATH': WHY" as a vrg::RuntimeFailure.
 [[noreturn]] void fail_to_write(const std::string& path, const std::string& why);
 

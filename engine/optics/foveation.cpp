@@ -17,8 +17,6 @@ constexpr double snap_px = 1e-9;  // below any real geometry, above the rounding
 
 double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 
-std::string number(double v) { return short_number(v); }
-
 [[noreturn]] void fail(const std::string& what) { throw InputError("foveation: " + what); }
 
 // Pixel edges are integers: snap values that missed one by rounding noise, then round outward.
@@ -57,12 +55,12 @@ void validate_options(const PlanOptions& o) {
          std::to_string(f.size()));
   for (size_t i = 0; i < f.size(); ++i) {
     if (!std::isfinite(f[i])) fail("sampling factor " + std::to_string(i + 1) + " is not finite");
-    if (f[i] < 1) fail("sampling factor " + std::to_string(i + 1) + " is " + number(f[i]) + ", below 1");
+    if (f[i] < 1) fail("sampling factor " + std::to_string(i + 1) + " is " + short_number(f[i]) + ", below 1");
     if (i > 0 && f[i] <= f[i - 1])
-      fail("sampling factors must increase: s_" + std::to_string(i + 1) + " = " + number(f[i]) + " after s_" +
-           std::to_string(i) + " = " + number(f[i - 1]));
+      fail("sampling factors must increase: s_" + std::to_string(i + 1) + " = " + short_number(f[i]) + " after s_" +
+           std::to_string(i) + " = " + short_number(f[i - 1]));
   }
-  if (f[0] != 1) fail("the first sampling factor (the fovea) must be 1, got " + number(f[0]));
+  if (f[0] != 1) fail("the first sampling factor (the fovea) must be 1, got " + short_number(f[0]));
 }
 
 // Guenter (docs/foveation.md): layer i < n ends where the next layer becomes invisible, e(s_{i+1}).
@@ -172,9 +170,9 @@ PixelSquare layer_square(const FoveationGeometry& g, double eccentricity_deg) {
 
 void validate_geometry(const FoveationGeometry& g, const AcuityModel& a) {
   if (!(g.pixel_pitch_mm > 0) || !std::isfinite(g.pixel_pitch_mm))
-    fail("pixel pitch must be positive and finite, got " + number(g.pixel_pitch_mm) + " mm");
+    fail("pixel pitch must be positive and finite, got " + short_number(g.pixel_pitch_mm) + " mm");
   if (!(g.viewer_distance_mm > 0) || !std::isfinite(g.viewer_distance_mm))
-    fail("viewer distance must be positive and finite, got " + number(g.viewer_distance_mm) + " mm");
+    fail("viewer distance must be positive and finite, got " + short_number(g.viewer_distance_mm) + " mm");
   if (g.display_px.width == 0 || g.display_px.height == 0)
     fail("the display has no pixels (" + extent_string(g.display_px) + ")");
   if (!std::isfinite(g.gaze_x_px) || !std::isfinite(g.gaze_y_px)) fail("the gaze point is not finite");

@@ -8,7 +8,7 @@
 #include "optics/distortion.hpp"
 #include "optics/hmd.hpp"
 #include "optics/profile_detail.hpp"
-#include "optics/short_number.hpp"
+#include "core/text.hpp"
 
 namespace vrg::optics {
 namespace detail {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/diagnostics.hpp"
-#include "optics/short_number.hpp"
+#include "core/text.hpp"
 
 namespace vrg::optics {
 namespace {

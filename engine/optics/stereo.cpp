@@ -7,7 +7,7 @@
 
 #include "core/diagnostics.hpp"
 #include "optics/hmd.hpp"
-#include "optics/short_number.hpp"
+#include "core/text.hpp"
 
 namespace vrg::optics {
 namespace {

@@ -1,12 +1,9 @@
 #include "tracking/recording.hpp"
 
-#include <cerrno>
 #include <charconv>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "core/diagnostics.hpp"
+#include "core/read_file.hpp"
 #include "io/atomic_file.hpp"
 #include "tracking/report_queue.hpp"
 #include "tracking/rift_models.hpp"
@@ -165,11 +162,12 @@ Recording parse_recording(std::string_view text, const std::string& name) {
 }
 
 Recording read_recording(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read recording '" + path + "': " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_recording(text.str(), path);
+  // A regular file only (a FIFO or /dev/zero would be read forever), up to about an hour of reports at 1 kHz.
+  constexpr size_t kMaxRecordingBytes = size_t(512) << 20;
+  std::string why;
+  const auto text = read_regular_file(path, kMaxRecordingBytes, why);
+  if (!text) throw InputError("cannot read recording '" + path + "': " + why);
+  return parse_recording(*text, path);
 }
 
 std::string format_recording(const Recording& rec) {

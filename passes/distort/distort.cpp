@@ -46,6 +46,7 @@ struct EyeField {
 };
 
 optics::Eye eye_of(int e) { return e == 0 ? optics::Eye::left : optics::Eye::right; }
+std::string slot_of(int e) { return e == 0 ? "left" : "right"; }  // the input slot of eye e
 
 EyeField eye_field(const optics::DisplayProfile& profile, const optics::LensWarp& w, int eye, bool target) {
   if (!target) return {};
@@ -91,7 +92,7 @@ class DistortKernel final : public PassKernel {
     // An eye image that foveated_raster would composite is read from its layers instead when nothing else needs it
     // (the compiler binds the slot to them: docs/foveation.md, "Reading the layers").
     for (int e = 0; e < 2; ++e)
-      if (const std::string slot = e == 0 ? "left" : "right"; k.layers_producer(slot)) layers_[e].emplace(k, slot);
+      if (k.layers_producer(slot_of(e))) layers_[e].emplace(k, slot_of(e));
     // The rendered images' tan-angle bounds, for the timewarp's reprojection.
     timewarp_.emplace(k.gpu, k.slots,
                       std::array{target_tan_bounds(k.pass.params, profile, eye_of(0)),
@@ -116,7 +117,7 @@ class DistortKernel final : public PassKernel {
     for (int e = 0; e < 2; ++e) {
       std::vector<gpu::SpecConstant> eye_spec = spec;
       eye_spec.push_back({33, e});
-      const std::string slot = e == 0 ? "left" : "right";
+      const std::string slot = slot_of(e);
       const uint32_t timewarp_binding = lut ? 3 : 2;
       std::vector<VkDescriptorType> eye_bindings = bindings;
       std::string shader = shader_for(lut ? "distort_lut" : "distort", k.resource(slot).format);
@@ -150,9 +151,11 @@ class DistortKernel final : public PassKernel {
   void update(FrameUpdate& u) override {
     for (int e = 0; e < 2; ++e) {
       if (!layers_[e]) continue;
-      u.rerecord |= layers_[e]->update(u.slot, u.inputs);
-      // With a timewarp the samples move with the head, so every tile blends.
-      if (tiles_[e]) u.rerecord |= tiles_[e]->update(u.slot, layers_[e]->push(u.slot), timewarp_->enabled());
+      // The tile lists follow the squares; with a timewarp every tile blends, whatever the squares.
+      if (layers_[e]->update(u.slot, u.inputs)) {
+        u.rerecord = true;
+        if (tiles_[e] && !timewarp_->enabled()) tiles_[e]->update(u.slot, layers_[e]->push(u.slot), false);
+      }
     }
     if (!frame_) return;
     const int32_t index = int32_t(std::min<long long>(u.submitted_before, 1 << 30));
@@ -231,9 +234,9 @@ class DistortKernel final : public PassKernel {
     if (!layers_[0] && !layers_[1]) {
       // Both eyes in one pipeline, the eye a push constant.
       pipelines_[0].emplace(k.gpu, d, k.name("mesh"));
-      bind_mesh_eyes(k, *pipelines_[0]);
+      pipelines_[0]->bind_sampled_image(0, k.image("left"), sampler_->handle());
+      pipelines_[0]->bind_sampled_image(1, k.image("right"), sampler_->handle());
       pipelines_[0]->bind_uniform_ring(2, timewarp_->ring());
-      mesh_ = true;
       return;
     }
     // A layer set: each eye a pipeline of its own, its layers at bindings 3-6 (shaders/distort_mesh.frag).
@@ -251,12 +254,11 @@ class DistortKernel final : public PassKernel {
         for (uint32_t i = 0; i < kMaxLayers; ++i)
           pipelines_[e]->bind_sampled_image(3 + i, layers_[e]->image(i), sampler_->handle());
       } else {
-        const gpu::Image& own = k.image(e == 0 ? "left" : "right");  // the plain shader picks it by pc.eye
+        const gpu::Image& own = k.image(slot_of(e));  // the plain shader picks it by pc.eye
         for (uint32_t b = 0; b < 2; ++b) pipelines_[e]->bind_sampled_image(b, own, sampler_->handle());
       }
       pipelines_[e]->bind_uniform_ring(2, timewarp_->ring());
     }
-    mesh_ = true;
   }
 
   // Eye e reads a layer set: a kernel per tile list (every layer blended, then each layer alone), and the tiles'
@@ -265,7 +267,7 @@ class DistortKernel final : public PassKernel {
   void prepare_layered_eye(const KernelContext& k, int e, const optics::LensWarp& w, double px_to_r, bool lut,
                            const std::string& shader, std::vector<VkDescriptorType> bindings,
                            const std::vector<gpu::SpecConstant>& spec, uint32_t timewarp_binding) {
-    const std::string slot = e == 0 ? "left" : "right";
+    const std::string slot = slot_of(e);
     bindings.push_back(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);  // binding 8: the tile lists
     const uint32_t tiles_x = groups(viewport_.width, kWarpTile), tiles_y = groups(viewport_.height, kWarpTile);
     // The LUT interpolates the positions between its grid points; a margin covers what that moves them.
@@ -291,7 +293,11 @@ class DistortKernel final : public PassKernel {
     const graph::PlannedPass& producer = *k.layers_producer(slot);
     tiles_[e].emplace(k.gpu, k.slots, std::move(boxes), tiles_x, n, producer.params.number("blend_px"),
                       k.resource(slot).size, k.name("tiles " + slot));
-    for (int layer = -1; layer < int(n); ++layer) {
+    // Sorted here for the rest gaze, again in update() when the squares move. With a timewarp the samples move
+    // with the head, so every tile blends and only the blended kernel is made.
+    for (int s = 0; s < k.slots; ++s) tiles_[e]->update(s, layers_[e]->push(s), timewarp_->enabled());
+    const int last = timewarp_->enabled() ? -1 : int(n) - 1;
+    for (int layer = -1; layer <= last; ++layer) {
       std::vector<gpu::SpecConstant> mode = spec;
       mode.push_back({45, layer});
       auto kernel = std::make_unique<gpu::ComputeKernel>(
@@ -306,11 +312,6 @@ class DistortKernel final : public PassKernel {
       kernel->bind_storage_buffer(8, tiles_[e]->buffer());
       layered_[e].push_back(std::move(kernel));
     }
-  }
-
-  void bind_mesh_eyes(const KernelContext& k, gpu::GraphicsPipeline& p) const {
-    p.bind_sampled_image(0, k.image("left"), sampler_->handle());
-    p.bind_sampled_image(1, k.image("right"), sampler_->handle());
   }
 
   void record_mesh(const KernelContext& k, VkCommandBuffer cmd, int slot) const {
@@ -360,7 +361,6 @@ class DistortKernel final : public PassKernel {
   static constexpr uint32_t kTileRow = 4096;  // TILE_ROW in shaders/distort.comp
   std::optional<LayerTiles> tiles_[2];
   std::vector<std::unique_ptr<gpu::ComputeKernel>> layered_[2];
-  bool mesh_ = false;
   uint32_t index_count_ = 0;
 };
 
@@ -415,7 +415,7 @@ PassType distort_pass() {
                        records<DistortKernel>([](DistortKernel& k, const StepRecording& r) { k.record_lut(r); })});
     // One step per eye, each writing its half of the panel.
     for (int e = 0; e < 2; ++e) {
-      const std::string slot = e == 0 ? "left" : "right";
+      const std::string slot = slot_of(e);
       StepSpec warp{slot, {{slot, Use::storage_read}, {"dst", Use::storage_write}}, false,
                     records<DistortKernel>([e](DistortKernel& k, const StepRecording& r) { k.record_eye(r, e); }),
                     e == 0 ? late_fn : nullptr, timewarp};

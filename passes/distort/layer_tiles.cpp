@@ -6,13 +6,11 @@
 namespace vrg::passes {
 namespace {
 
-struct Rect {
-  double x0, y0, x1, y1;
-};
-
-Rect square(const LayerSetPush& s, size_t i) { return {double(s.rect[i][0]), double(s.rect[i][1]), double(s.rect[i][2]), double(s.rect[i][3])}; }
-bool empty(const Rect& r) { return r.x1 <= r.x0 || r.y1 <= r.y0; }
-bool overlaps(const SampleBox& b, const Rect& r) {
+SampleBox square(const LayerSetPush& s, size_t i) {
+  return {double(s.rect[i][0]), double(s.rect[i][1]), double(s.rect[i][2]), double(s.rect[i][3])};
+}
+bool empty(const SampleBox& r) { return r.x1 <= r.x0 || r.y1 <= r.y0; }
+bool overlaps(const SampleBox& b, const SampleBox& r) {
   return !empty(r) && b.x1 >= r.x0 && b.x0 < r.x1 && b.y1 >= r.y0 && b.y0 < r.y1;
 }
 
@@ -23,11 +21,11 @@ int tile_layer(const SampleBox& in, const LayerSetPush& squares, size_t layers, 
   const SampleBox box{std::max(in.x0, 0.0), std::max(in.y0, 0.0), std::min(in.x1, double(size.width)),
                       std::min(in.y1, double(size.height))};
   for (size_t k = 0; k + 1 < layers; ++k) {
-    const Rect r = square(squares, k);
+    const SampleBox r = square(squares, k);
     if (!overlaps(box, r)) continue;
     // The finest square the box touches: it must lie where that layer's weight is 1 (blend_px inside each edge
     // that is not the image's border), or the samples blend.
-    const Rect core{r.x0 > 0 ? r.x0 + blend_px : r.x0, r.y0 > 0 ? r.y0 + blend_px : r.y0,
+    const SampleBox core{r.x0 > 0 ? r.x0 + blend_px : r.x0, r.y0 > 0 ? r.y0 + blend_px : r.y0,
                     r.x1 < size.width ? r.x1 - blend_px : r.x1, r.y1 < size.height ? r.y1 - blend_px : r.y1};
     const bool inside = box.x0 >= core.x0 && box.y0 >= core.y0 && box.x1 < core.x1 && box.y1 < core.y1;
     return inside ? int(k) : -1;
@@ -47,7 +45,7 @@ LayerTiles::LayerTiles(gpu::Context& ctx, int slots, std::vector<SampleBox> boxe
       first_(size_t(slots), std::vector<uint32_t>(layers + 1, 0)),
       count_(size_t(slots), std::vector<uint32_t>(layers + 1, 0)) {}
 
-bool LayerTiles::update(int slot, const LayerSetPush& squares, bool blend_all) {
+void LayerTiles::update(int slot, const LayerSetPush& squares, bool blend_all) {
   std::vector<std::vector<uint32_t>> lists(layers_ + 1);
   for (uint32_t t = 0; t < boxes_.size(); ++t) {
     const int k = blend_all ? -1 : tile_layer(boxes_[t], squares, layers_, blend_px_, image_);
@@ -55,16 +53,13 @@ bool LayerTiles::update(int slot, const LayerSetPush& squares, bool blend_all) {
   }
   auto* out = static_cast<uint32_t*>(buffer_.mapped()) + size_t(slot) * boxes_.size();
   uint32_t at = uint32_t(size_t(slot) * boxes_.size());
-  bool changed = false;
   for (size_t k = 0; k < lists.size(); ++k) {
-    changed |= count_[size_t(slot)][k] != lists[k].size() || first_[size_t(slot)][k] != at;
     first_[size_t(slot)][k] = at;
     count_[size_t(slot)][k] = uint32_t(lists[k].size());
     if (!lists[k].empty()) std::memcpy(out, lists[k].data(), lists[k].size() * sizeof(uint32_t));
     out += lists[k].size();
     at += uint32_t(lists[k].size());
   }
-  return changed;
 }
 
 }  // namespace vrg::passes

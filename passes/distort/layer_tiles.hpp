@@ -18,7 +18,7 @@ namespace vrg::passes {
 
 inline constexpr uint32_t kWarpTile = 8;  // shaders/distort.comp's workgroup
 
-// Where a tile's samples land in the eye image (all three channels), in the image's pixels.
+// Where a tile's samples land in the eye image (all three channels), in the image's pixels; also a layer's square.
 struct SampleBox {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
@@ -33,8 +33,9 @@ class LayerTiles {
   LayerTiles(gpu::Context& ctx, int slots, std::vector<SampleBox> boxes, uint32_t tiles_x, size_t layers,
              double blend_px, Extent image, const std::string& name);
   // Sorts the tiles for frame slot `slot` by the frame's squares (every tile in the blend list when `blend_all`,
-  // as with a timewarp, which moves the samples); true when a list's length changed.
-  bool update(int slot, const LayerSetPush& squares, bool blend_all);
+  // as with a timewarp, which moves the samples). The lists' lengths change with the squares, so a slot whose
+  // squares moved is recorded again.
+  void update(int slot, const LayerSetPush& squares, bool blend_all);
   // The list of the tiles that read layer `layer` only, or all layers for -1: where it starts in buffer(), in
   // uint32 entries (each tile x | y << 16), and its length.
   uint32_t first(int slot, int layer) const { return first_[size_t(slot)][size_t(layer + 1)]; }

@@ -120,7 +120,7 @@ class DofKernel final : public PassKernel {
       const Vec2 g = p.has("gaze") ? p.vec2("gaze") : Vec2{size.width / 2.0, size.height / 2.0};
       rest_gaze_px_ = {g[0], g[1]};
     }
-    eye_index_ = p.choice("eye") == "right" ? 1 : 0;
+    eye_index_ = eye_index(p);
     // The frustum for Euclidean distances: the display profile's, for the eye.
     const optics::DisplayProfile& display = *k.plan.display_profile;
     const optics::Eye eye = parse_eye(p.choice("eye"));
@@ -391,23 +391,22 @@ PassType dof_pass() {
                                            &DofKernel::copy));
       steps.push_back(step("distances", {{"depth", Use::sampled_read}, {"tile_list", Use::indirect_read},
                                          {"inv_distances", Use::storage_write}}, &DofKernel::distances));
-      const std::vector<StepUse> gather{{"depth", Use::sampled_read}, {"color", Use::storage_read},
-                                        {"near_tiles", Use::storage_read}, {"inv_distances", Use::storage_read},
-                                        {"focus", Use::storage_read}, {"tile_list", Use::indirect_read},
-                                        {"dst", Use::storage_write}};
-      steps.push_back(step("gather", gather, &DofKernel::gather));
-      if (spiral) steps.push_back(step("gather spiral", gather, &DofKernel::gather_spiral));
-      return steps;
+    } else {
+      steps.push_back(step("half", {{"color", Use::storage_read}, {"inv_distances", Use::storage_read},
+                                    {"half_color", Use::storage_write}, {"half_inv_distances", Use::storage_write}},
+                           &DofKernel::half));
     }
-    steps.push_back(step("half", {{"color", Use::storage_read}, {"inv_distances", Use::storage_read},
-                                  {"half_color", Use::storage_write}, {"half_inv_distances", Use::storage_write}},
-                         &DofKernel::half));
-    const std::vector<StepUse> gather{{"depth", Use::sampled_read},       {"half_color", Use::storage_read},
-                                      {"near_tiles", Use::storage_read},  {"half_inv_distances", Use::storage_read},
-                                      {"focus", Use::storage_read},       {"tile_list", Use::indirect_read},
-                                      {"half_dof", Use::storage_write}};
+    // The gather reads the color and inverse distances at the resolution it works at, and writes there.
+    const std::vector<StepUse> gather{{"depth", Use::sampled_read},
+                                      {half ? "half_color" : "color", Use::storage_read},
+                                      {"near_tiles", Use::storage_read},
+                                      {half ? "half_inv_distances" : "inv_distances", Use::storage_read},
+                                      {"focus", Use::storage_read},
+                                      {"tile_list", Use::indirect_read},
+                                      {half ? "half_dof" : "dst", Use::storage_write}};
     steps.push_back(step("gather", gather, &DofKernel::gather));
     if (spiral) steps.push_back(step("gather spiral", gather, &DofKernel::gather_spiral));
+    if (!half) return steps;
     steps.push_back(step("upsample", {{"depth", Use::sampled_read}, {"color", Use::storage_read},
                                       {"half_dof", Use::storage_read}, {"inv_distances", Use::storage_read},
                                       {"focus", Use::storage_read}, {"dst", Use::storage_write}},

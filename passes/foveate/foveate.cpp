@@ -137,9 +137,6 @@ PassType foveate_pass() {
                         [](size_t c) { return records<K>([c](K& k, const StepRecording& r) { k.composite(r, c); }); });
     return steps;
   };
-  s.floor_bytes = [](const FloorQuery& q) {
-    return outer_composite_floor(q, [](size_t i) { return i == 0 ? std::string("src") : layer_name(i); });
-  };
   return {s, [] { return std::make_unique<FoveateKernel>(); }};
 }
 

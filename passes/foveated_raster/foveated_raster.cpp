@@ -178,11 +178,8 @@ PassType foveated_raster_pass() {
       }
     return out;
   };
-  // The outermost layer's composite writes every pixel of the frame from the layer's few texels; the draws are
-  // raster work, with no estimate.
-  s.floor_bytes = [](const FloorQuery& q) {
-    return outer_composite_floor(q, color_name) + outer_composite_floor(q, view_name, "view_depth", "depth composite");
-  };
+  // The floors: the outermost layer's composites carry theirs (add_composite_steps); the draws are raster work,
+  // with no estimate.
   s.steps = [](const ShapeQuery& q) {
     std::vector<StepSpec> steps;
     const auto plan = plan_if_valid(q, display_of(q));

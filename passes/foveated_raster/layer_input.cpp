@@ -4,6 +4,7 @@
 
 #include "optics/profile.hpp"
 #include "passes/foveated_raster/layers.hpp"
+#include "passes/raster/camera.hpp"
 
 namespace vrg::passes {
 

@@ -43,8 +43,6 @@ optics::FoveationPlan frame_layers(const optics::FoveationPlan& rest, const opti
   return optics::move_gaze(rest, moved);
 }
 
-int eye_index(const ParamSet& params) { return params.has("eye") && params.choice("eye") == "right" ? 1 : 0; }
-
 bool fovea_full_size(const optics::FoveationPlan& plan, size_t i) {
   return i == 0 && i + 1 < plan.layers.size() && plan.layers[0].sampling_factor == 1.0;
 }
@@ -103,18 +101,11 @@ void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std:
                      false,
                      record(c)});
     steps.back().composites = target;
+    if (c == 0)
+      steps.back().floor_bytes = [outer = image(i), target](const FloorQuery& q) {
+        return double(q.bytes(target) + q.bytes(outer));
+      };
   }
-}
-
-double outer_composite_floor(const graph::FloorQuery& q, const std::function<std::string(size_t)>& image,
-                             const std::string& target, const std::string& label) {
-  const std::string prefix = label + " layer";
-  if (q.step.rfind(prefix, 0) != 0) return 0;
-  const std::string index = q.step.substr(prefix.size());
-  if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos) return 0;
-  const size_t i = size_t(std::stoul(index));
-  if (q.pixels(image(i + 1)) != 0) return 0;  // an inner layer
-  return double(q.bytes(target) + q.bytes(image(i)));
 }
 
 }  // namespace vrg::passes

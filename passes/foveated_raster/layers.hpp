@@ -27,8 +27,6 @@ optics::FoveationGeometry foveated_geometry(const graph::ParamSet& params, const
 // them call this, so they agree on each frame's squares.
 optics::FoveationPlan frame_layers(const optics::FoveationPlan& rest, const optics::FoveationGeometry& g,
                                    const graph::FrameInputs& inputs, int eye);
-// The eye a foveation pass renders (its `eye` parameter): 0 left, 1 right.
-int eye_index(const graph::ParamSet& params);
 // The size layer i's image is allocated at: the display's for the fovea (fovea_full_size), what the layer can
 // take at any gaze (optics::max_render_px) for the others, the outermost layer's own size.
 Extent layer_allocation(const optics::FoveationGeometry& g, const optics::FoveationPlan& plan, size_t i);
@@ -53,17 +51,13 @@ std::vector<std::string> plan_errors(const graph::ShapeQuery& q, Extent display,
 
 // Composite steps, outermost layer first (written over the whole image), then each inner layer blended over it.
 // `image(i)` names the image layer i is read from.
-// `record(c)` gives composite step c's record function.
+// `record(c)` gives composite step c's record function. The outermost layer's step has a floor for `vrgraph bench`
+// (StepSpec::floor_bytes): it writes every pixel of `target` and reads each of its layer's texels once. The inner
+// layers' squares move with the gaze, so they have none.
 void add_composite_steps(std::vector<graph::StepSpec>& steps, size_t layers,
                          const std::function<std::string(size_t)>& image,
                          const std::function<graph::StepRecordFn(size_t)>& record, const std::string& target = "dst",
                          const std::string& label = "composite");
-
-// The floor (graph::PassSchema::floor_bytes) of the composite steps add_composite_steps made: the outermost layer's
-// writes every pixel of `target` and reads each of its layer's texels once; the inner layers' squares move with the
-// gaze, so they have no estimate (0), nor has any other step.
-double outer_composite_floor(const graph::FloorQuery& q, const std::function<std::string(size_t)>& image,
-                             const std::string& target = "dst", const std::string& label = "composite");
 
 // Parameter entries shared by the foveation passes: m, w0, gaze, layers, s2..s4, scheme.
 std::vector<graph::ParamSpec> foveation_params();

@@ -144,6 +144,8 @@ scene::Shading parse_shading(const std::string& name) {
   throw std::logic_error("unknown shading '" + name + "'");
 }
 
+int eye_index(const graph::ParamSet& params) { return params.has("eye") && params.choice("eye") == "right" ? 1 : 0; }
+
 optics::Eye parse_eye(const std::string& name) {
   if (name == "left") return optics::Eye::left;
   if (name == "right") return optics::Eye::right;

@@ -78,6 +78,9 @@ std::array<float, 4> target_tan_bounds(const graph::ParamSet& params, const opti
                                        optics::Eye eye);
 
 optics::Eye parse_eye(const std::string& name);
+// Which of a frame's gazes (graph::FrameInputs::gaze) a pass with an `eye` parameter follows: 1 for the right eye,
+// else 0 (left or mono).
+int eye_index(const graph::ParamSet& params);
 scene::Shading parse_shading(const std::string& name);
 optics::DepthMode parse_depth_mode(const std::string& name);
 

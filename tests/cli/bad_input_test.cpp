@@ -18,13 +18,6 @@ using namespace vrg::test;
 
 namespace {
 
-std::vector<std::string> listing(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 // Runs the signal probe (tests/support/signal_probe.cpp) without a shell, so its own end is what is seen.
 int probe(const std::string& mode, int sig, const fs::path& file) {
   const pid_t child = ::fork();

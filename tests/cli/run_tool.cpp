@@ -27,13 +27,4 @@ Result foveabench(const std::string& args) { return run_tool(FOVEABENCH_EXE, arg
 
 std::string src(const std::string& rel) { return std::string(VRGRAPH_SOURCE_DIR) + "/" + rel; }
 
-void write_text(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
-
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace vrg::test

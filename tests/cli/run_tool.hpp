@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "../support/temp_dir.hpp"  // temp_dir
+#include "../support/temp_dir.hpp"  // temp_dir, read_text, write_text, listing
 
 namespace vrg::test {
 
@@ -19,9 +19,5 @@ Result vrgraph(const std::string& args);
 Result foveabench(const std::string& args);
 
 std::string src(const std::string& rel);  // a path in the source tree
-
-
-void write_text(const std::filesystem::path& p, const std::string& text);
-std::string read_text(const std::filesystem::path& p);
 
 }  // namespace vrg::test

@@ -170,32 +170,17 @@ TEST_CASE("a validated lavapipe context clears an aliased image and reads it bac
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     ScopedLabel label(ctx, cmd, "clear and read back");
     const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkImageMemoryBarrier2 to_dst{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    to_dst.srcStageMask = VK_PIPELINE_STAGE_2_NONE;
-    to_dst.dstStageMask = VK_PIPELINE_STAGE_2_CLEAR_BIT;
-    to_dst.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    to_dst.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    to_dst.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    to_dst.srcQueueFamilyIndex = to_dst.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    to_dst.image = image.handle();
-    to_dst.subresourceRange = range;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.imageMemoryBarrierCount = 1;
-    dep.pImageMemoryBarriers = &to_dst;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    record_barriers(cmd, {whole_image_barrier(image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_NONE, 0,
+                                              VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                              VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL)});
 
     const VkClearColorValue color{{0.25f, 0.5f, 0.75f, 1.0f}};
     vkCmdClearColorImage(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &color, 1, &range);
 
-    VkImageMemoryBarrier2 to_src = to_dst;
-    to_src.srcStageMask = VK_PIPELINE_STAGE_2_CLEAR_BIT;
-    to_src.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    to_src.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    to_src.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-    to_src.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    to_src.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    dep.pImageMemoryBarriers = &to_src;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    record_barriers(cmd, {whole_image_barrier(image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                                              VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                              VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                              VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL)});
 
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};

@@ -102,10 +102,12 @@ TEST_CASE("each outer layer draws the scene's fixed tessellation over its sampli
     const optics::LayerPlan& in = plan.layers[i - 1];
     return inside && !(x >= in.x0 && x < in.x1 && y >= in.y0 && y < in.y1);
   };
+  io::ImageF unscaled;  // the fovea's level, 8, in every layer
   for (size_t i = 0; i < 3; ++i) {
     const int level = scene::layer_tessellation(8, plan.layers[i].sampling_factor);
     CHECK(level == 8 / int(s[i]));
     const io::ImageF same = test::run_graph(graph(level, "same"), {}, 1, kSmallDisplay).at("fov");
+    if (i == 0) unscaled = same;
     size_t compared = 0, identical = 0;
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x)
@@ -116,7 +118,6 @@ TEST_CASE("each outer layer draws the scene's fixed tessellation over its sampli
     REQUIRE(compared > 1000);
     CHECK(identical == compared);
   }
-  const io::ImageF unscaled = test::run_graph(graph(8, "same"), {}, 1, kSmallDisplay).at("fov");
   CHECK(unscaled.data != scaled.data);  // the outer layers did change
 }
 

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 
 #include "gpu_fixture.hpp"
 #include "graph/context.hpp"
@@ -34,21 +35,13 @@ std::string headset_graph(const std::string& eye_pass, const std::string& panel_
          "{target: distortion" + panel_params + "}}\noutputs: [panel]\n";
 }
 
-optics::DisplayProfile cv1() {
-  Diagnostics d;
-  auto p = optics::load_profile("rift_cv1", graph::default_config_dirs(), {{"resolution", YAML::Load("[432, 240]"), {}}}, d);
-  REQUIRE(p);
-  return *p;
-}
-
 // For each pixel of the left eye's viewport: whether all three channels sample the fovea's square at least
 // `inset` pixels inside it (docs/distortion.md: the warp around the lens centre, then the render target's field).
-std::vector<bool> samples_fovea(const optics::DisplayProfile& p, const std::string& gaze_set, double inset) {
+std::vector<bool> samples_fovea(const std::vector<std::string>& sets, double inset) {
   Diagnostics d;
-  const std::string g = headset_graph("foveated_raster", "") ;
-  auto plan = graph::compile_graph_text(g, "<g>", gaze_set.empty() ? kPanel : std::vector<std::string>{kPanel[0], gaze_set},
-                                        passes::builtin_registry(), d);
+  auto plan = graph::compile_graph_text(headset_graph("foveated_raster", ""), "<g>", sets, passes::builtin_registry(), d);
   REQUIRE(plan);
+  const optics::DisplayProfile& p = *plan->display_profile;
   const graph::PlannedPass& fp = plan->passes.at(size_t(plan->find_pass("left")));
   const Extent image = plan->resources[size_t(fp.outputs.at("dst"))].size;
   const optics::LayerPlan fovea = passes::foveated_layers(fp.params, p, image).layers.front();
@@ -79,19 +72,26 @@ struct Errors {
   double direct_max = 0, composite_max = 0;
 };
 
+// The full-resolution render distorted by `method`: the same whatever the gaze, so rendered once per method.
+const io::ImageF& full_render(const std::string& method) {
+  static std::map<std::string, io::ImageF> done;
+  if (!done.count(method))
+    done[method] = test::run_graph(headset_graph("raster", ", method: " + method), {}, 1, kPanel).at("panel");
+  return done.at(method);
+}
+
 Errors compare(const std::string& method, const std::string& gaze_set) {
-  const optics::DisplayProfile p = cv1();
   std::vector<std::string> sets = kPanel;
   if (!gaze_set.empty()) sets.push_back(gaze_set);
   const std::string m = ", method: " + method;
   const io::ImageF direct = test::run_graph(headset_graph("foveated_raster", m), {}, 1, sets).at("panel");
   const io::ImageF composite =
       test::run_graph(headset_graph("foveated_raster", m + ", read_layers: false"), {}, 1, sets).at("panel");
-  const io::ImageF full = test::run_graph(headset_graph("raster", m), {}, 1, kPanel).at("panel");
+  const io::ImageF& full = full_render(method);
   // Beyond the blend band and the bilinear footprint (and the LUT's interpolation of the sample positions).
-  const std::vector<bool> fovea = samples_fovea(p, gaze_set, 6 + 2 + (method == "lut" ? 4 : 0));
+  const std::vector<bool> fovea = samples_fovea(sets, 6 + 2 + (method == "lut" ? 4 : 0));
   Errors e;
-  const uint32_t vw = optics::eye_resolution(p).width;
+  const uint32_t vw = direct.width / 2;  // the left eye's half of the panel
   size_t elsewhere = 0;
   for (uint32_t y = 0; y < direct.height; ++y)
     for (uint32_t x = 0; x < vw; ++x)
@@ -149,8 +149,11 @@ TEST_CASE("an eye image every reader takes as layers is not composited and has n
   for (const graph::StepResourceUse& u : plan->steps[size_t(panel.first_step)].uses)
     for (int l : eye.layers) layer_reads += u.resource == l;
   CHECK(layer_reads == size_t(n));
-  // Read by a second pass that needs the image, or listed as an output, it is composited as before.
-  for (const std::string& extra : {std::string("outputs: [panel, left_eye]\n")}) {
+  // Listed as an output, or read by a second pass that needs the image itself, it is composited as before.
+  const std::string listed = std::string("outputs: [panel, left_eye]\n");
+  const std::string copied = std::string("  - {name: keep, type: copy, in: {src: left_eye}, out: {dst: kept}}\n") +
+                             "outputs: [panel, kept]\n";
+  for (const std::string& extra : {listed, copied}) {
     std::string g = headset_graph("foveated_raster", "");
     g.replace(g.find("outputs: [panel]\n"), std::string("outputs: [panel]\n").size(), extra);
     auto p2 = graph::compile_graph_text(g, "<g>", kPanel, passes::builtin_registry(), d);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/text.hpp"
 #include "gpu_fixture.hpp"
 #include "graph/compiler.hpp"
 #include "graph/context.hpp"
@@ -63,11 +64,7 @@ std::map<std::string, Base> bases() {
   return b;
 }
 
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string number(double v) { return short_number(v, 17); }
 
 // The values to try for one parameter, as --set values: each end, and for a number the value just inside each end.
 // An image size (`size`) is tried at 1x1 only: its upper end is the image limit, which the compiler checks.

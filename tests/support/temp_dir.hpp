@@ -1,11 +1,14 @@
 // Scratch folders for tests, removed afterwards: TempDir, one per scope, and temp_dir(name), a named one that lasts
-// until the test process exits (each test runs in a process of its own under ctest).
+// until the test process exits (each test runs in a process of its own under ctest); and what tests do with the
+// files in them.
 #pragma once
 
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <string>
 #include <system_error>
@@ -53,6 +56,22 @@ inline std::filesystem::path temp_dir(const std::string& name) {
   std::filesystem::create_directories(d);
   registry.paths.push_back(d);
   return d;
+}
+
+inline void write_text(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+// A file's bytes; empty when it cannot be read.
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Every entry of a folder by name, sorted, hidden ones (temporaries, kept old files) included.
+inline std::vector<std::string> listing(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 }  // namespace vrg::test

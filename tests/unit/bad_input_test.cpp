@@ -49,6 +49,11 @@ std::string fake_errors(const std::string& yaml) {
 
 }  // namespace
 
+// A pattern blurred by a `gaussian` pass named b, for --set checks.
+const std::string kBlurGraph =
+    "vrgraph: 1\npasses:\n  - {name: p, type: pattern, out: {dst: a}, params: {size: [8, 8]}}\n"
+    "  - {name: b, type: gaussian, in: {src: a}, out: {dst: o}}\noutputs: [o]\n";
+
 TEST_CASE("a name with a reserved or unprintable character is refused in every place a graph names something") {
   const struct {
     std::string name, problem;
@@ -182,18 +187,14 @@ TEST_CASE("a second YAML document is an error, in a graph file and in a --set va
   Diagnostics stray;
   graph::parse_graph(", x", "g.yaml", stray);
   CHECK(stray.format() == "g.yaml:1:1: error: YAML syntax: unexpected ','\n");
-  const std::string demo = "vrgraph: 1\npasses:\n  - {name: p, type: pattern, out: {dst: a}, params: {size: [8, 8]}}\n"
-                           "  - {name: b, type: gaussian, in: {src: a}, out: {dst: o}}\noutputs: [o]\n";
-  CHECK(compile_errors(demo, {"b.sigma=1\n---\n2"}) ==
+  CHECK(compile_errors(kBlurGraph, {"b.sigma=1\n---\n2"}) ==
         "--set b.sigma=1\\x0a---\\x0a2: error: the value holds a second YAML document (after '---'); give one value\n");
 }
 
 TEST_CASE("one key set twice and one name declared twice are errors naming both places") {
-  const std::string demo = "vrgraph: 1\npasses:\n  - {name: p, type: pattern, out: {dst: a}, params: {size: [8, 8]}}\n"
-                           "  - {name: b, type: gaussian, in: {src: a}, out: {dst: o}}\noutputs: [o]\n";
-  CHECK(compile_errors(demo, {"b.sigma=1", "b.sigma=2"}) ==
+  CHECK(compile_errors(kBlurGraph, {"b.sigma=1", "b.sigma=2"}) ==
         "--set b.sigma=2: error: 'b.sigma' is set twice: by --set b.sigma=1 and by --set b.sigma=2\n");
-  CHECK(compile_errors(demo, {"display.ipd_mm=60", "display.ipd_mm=70"}).find("'display.ipd_mm' is set twice") !=
+  CHECK(compile_errors(kBlurGraph, {"display.ipd_mm=60", "display.ipd_mm=70"}).find("'display.ipd_mm' is set twice") !=
         std::string::npos);
   Diagnostics d;
   graph::parse_graph("vrgraph: 1\ninputs: [a,\n  a]\nresources:\n  x: {}\n  x: {}\npasses: []\noutputs: []\n", "g.yaml", d);
@@ -238,11 +239,9 @@ TEST_CASE("check keeps its size column apart at the largest image size") {
 }
 
 TEST_CASE("numbers in messages are short, however large or small") {
-  const std::string demo = "vrgraph: 1\npasses:\n  - {name: p, type: pattern, out: {dst: a}, params: {size: [8, 8]}}\n"
-                           "  - {name: b, type: gaussian, in: {src: a}, out: {dst: o}}\noutputs: [o]\n";
-  CHECK(compile_errors(demo, {"b.sigma=1e300"}) ==
+  CHECK(compile_errors(kBlurGraph, {"b.sigma=1e300"}) ==
         "--set b.sigma=1e300: error: parameter 'sigma' of pass 'b' = 1e+300 is outside its range [0, 1000] px\n");
-  CHECK(compile_errors(demo, {"b.sigma=-1e-9"}).find("= -1e-09 is outside") != std::string::npos);
+  CHECK(compile_errors(kBlurGraph, {"b.sigma=-1e-9"}).find("= -1e-09 is outside") != std::string::npos);
   Diagnostics d;
   graph::parse_graph("vrgraph: 1\nresources: {a: {size: {like: b, scale: 1e300}}}\npasses: []\noutputs: []\n", "g.yaml", d);
   CHECK(d.format() == "g.yaml:2:40: error: size scale must be in (0, 64], got 1e+300, 1e+300\n");

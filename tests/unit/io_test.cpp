@@ -40,6 +40,7 @@ namespace fs = std::filesystem;
 using vrg::InputError;
 using vrg::RuntimeFailure;
 using vrg::io::ImageF;
+using vrg::test::read_text;
 using vrg::test::TempDir;
 
 namespace {
@@ -52,11 +53,6 @@ uint32_t bits(float f) {
 
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 // An EXR with the given float channels over data window `dw`, for layouts write_exr never produces. Channel c of

@@ -13,26 +13,9 @@
 namespace fs = std::filesystem;
 using namespace vrg;
 
+using vrg::test::listing;
+using vrg::test::read_text;
 using vrg::test::temp_dir;
-
-namespace {
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Every entry of the folder, hidden ones (temporaries, kept old files) included.
-std::vector<std::string> listing(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-}  // namespace
 
 TEST_CASE("an output batch replaces every target only at commit") {
   const fs::path dir = temp_dir("commit");
@@ -40,11 +23,11 @@ TEST_CASE("an output batch replaces every target only at commit") {
   io::OutputBatch batch;
   batch.add((dir / "a.exr").string(), "new a");
   batch.add((dir / "b.png").string(), "new b");
-  CHECK(read(dir / "a.exr") == "old a");  // written to temporaries only
+  CHECK(read_text(dir / "a.exr") == "old a");  // written to temporaries only
   CHECK_FALSE(fs::exists(dir / "b.png"));
   batch.commit();
-  CHECK(read(dir / "a.exr") == "new a");
-  CHECK(read(dir / "b.png") == "new b");
+  CHECK(read_text(dir / "a.exr") == "new a");
+  CHECK(read_text(dir / "b.png") == "new b");
   CHECK(listing(dir) == std::vector<std::string>{"a.exr", "b.png"});
 }
 
@@ -58,7 +41,7 @@ TEST_CASE("a later output that cannot be written leaves the earlier ones as they
                       "cannot write '" + (dir / "missing" / "b.exr").string() + "': folder '" +
                           (dir / "missing").string() + "' does not exist");
   }  // never committed
-  CHECK(read(dir / "a.exr") == "old a");
+  CHECK(read_text(dir / "a.exr") == "old a");
   CHECK(listing(dir) == std::vector<std::string>{"a.exr"});
 }
 
@@ -72,7 +55,7 @@ TEST_CASE("a rename that fails during commit undoes the renames before it") {
   fs::create_directories(dir / "c.exr" / "inside");  // appears after the check in add(): the rename must fail
   CHECK_THROWS_WITH(batch.commit(), Catch::Contains("cannot write '" + (dir / "c.exr").string() + "': ") &&
                                         Catch::EndsWith("; the outputs written before it were undone"));
-  CHECK(read(dir / "a.exr") == "old a");    // the old file is back
+  CHECK(read_text(dir / "a.exr") == "old a");    // the old file is back
   CHECK_FALSE(fs::exists(dir / "new.exr"));  // a file that did not exist before does not exist after
   CHECK(listing(dir) == std::vector<std::string>{"a.exr", "c.exr"});  // no temporary, no kept old file
 }

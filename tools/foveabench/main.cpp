@@ -7,11 +7,11 @@
 #include <CLI/CLI.hpp>
 
 #include "core/diagnostics.hpp"
-#include "core/printable.hpp"
 #include "core/text.hpp"
 #include "io/output_batch.hpp"
 #include "measure.hpp"
 #include "report.hpp"
+#include "tool_main.hpp"
 
 using namespace vrg;
 
@@ -86,15 +86,8 @@ int main(int argc, char** argv) {
       ->type_name("FILE");
   app.add_option("--fps", o.fps, "with --gaze-path: frame i is at i / fps seconds")->check(CLI::Range(0.001, 10000.0))
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "foveabench: error: %s\nRun 'foveabench --help' for usage.\n", printable(e.what()).c_str());
-    return 2;
-  }
-  try {
+  if (const auto done = tool::parse_command_line(app, argc, argv, "foveabench")) return *done;
+  return tool::run_reporting_errors("foveabench", [&] {
     o.measure = !no_measure;
     io::check_distinct_outputs({{"--csv", o.csv}, {"--json", o.json}, {"--plot", o.plot}});
     o.m_values = m_list.empty() ? parse_range(m_range) : parse_list(m_list);
@@ -146,18 +139,6 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "foveabench: error: %d Vulkan validation errors\n", ctx->validation_errors());
       return 1;
     }
-  } catch (const InputError& e) {
-    std::fputs(e.diagnostics().format().c_str(), stderr);
-    return 2;
-  } catch (const RuntimeFailure& e) {
-    std::fprintf(stderr, "foveabench: error: %s\n", printable(e.what()).c_str());
-    return 1;
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "foveabench: error: out of memory\n");
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "foveabench: internal error: %s\n", printable(e.what()).c_str());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/stats.hpp"
+#include "core/text.hpp"
 #include "graph/context.hpp"
 #include "graph/executor.hpp"
 #include "graph/frame_source.hpp"
@@ -15,11 +16,7 @@
 namespace vrg::fovea {
 namespace {
 
-std::string number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string number(double v) { return short_number(v, 9); }
 
 enum class Kind { full, layered, post };
 
@@ -164,9 +161,7 @@ std::vector<GazeFrame> measure_moving_gaze(gpu::Context& ctx, const Options& o, 
     const ImageError e = compare(full.read_output("image"), fov.read_output("image"), plan, blend_px);
     g.fovea_max_abs = e.fovea_max_abs;
     g.periphery_psnr_db = e.psnr_db;
-    uint64_t rendered = 0;
-    for (const optics::LayerPlan& l : plan.layers) rendered += l.render_px.pixels();
-    g.analytic = rendered ? double(size.pixels()) / double(rendered) : 0;
+    g.analytic = plan.savings;  // display pixels over the pixels of the frame's clipped layers
     out.push_back(g);
     if ((f + 1) % 50 == 0) std::fprintf(stderr, "frame %d/%d\n", f + 1, o.frames);
   }

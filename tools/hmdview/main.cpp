@@ -6,6 +6,7 @@
 
 #include "core/diagnostics.hpp"
 #include "display.hpp"
+#include "tool_main.hpp"
 #include "tracking/pose_source.hpp"
 
 using namespace vrg;
@@ -40,30 +41,15 @@ int main(int argc, char** argv) {
   app.add_option("--device", a.device, "auto, cpu, gpu or a device index")->capture_default_str();
   app.add_option("--frames-in-flight", a.frames_in_flight, "frames submitted before the oldest completes")
       ->check(CLI::Range(1, 4))->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "hmdview: error: %s\nRun 'hmdview --help' for usage.\n", e.what());
-    return int(ExitCode::invalid_input);
-  }
+  if (const auto done = tool::parse_command_line(app, argc, argv, "hmdview")) return *done;
   a.timewarp = timewarp == "on";
-  try {
-    return hmdview::run_hmdview(a);
-  } catch (const InputError& e) {
-    std::fputs(e.diagnostics().format().c_str(), stderr);
-    std::fprintf(stderr, "hmdview: %d error%s\n", e.diagnostics().error_count(), e.diagnostics().error_count() == 1 ? "" : "s");
-    return int(ExitCode::invalid_input);
-  } catch (const tracking::DeviceNotFound& e) {
-    // No headset plugged in: what was asked for is not there (2), unlike a headset that fails (1).
-    std::fprintf(stderr, "hmdview: error: %s\n", e.what());
-    return int(ExitCode::invalid_input);
-  } catch (const RuntimeFailure& e) {
-    std::fprintf(stderr, "hmdview: error: %s\n", e.what());
-    return int(ExitCode::runtime_failure);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "hmdview: internal error: %s\n", e.what());
-    return int(ExitCode::runtime_failure);
-  }
+  return tool::run_reporting_errors("hmdview", [&] {
+    try {
+      return hmdview::run_hmdview(a);
+    } catch (const tracking::DeviceNotFound& e) {
+      // No headset plugged in: what was asked for is not there (2), unlike a headset that fails (1).
+      std::fprintf(stderr, "hmdview: error: %s\n", printable(e.what()).c_str());
+      return int(ExitCode::invalid_input);
+    }
+  });
 }

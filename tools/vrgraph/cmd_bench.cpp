@@ -75,7 +75,10 @@ PassStats pass_stats(const graph::Plan& plan, int pass, const std::vector<double
 double step_floor(const graph::Plan& plan, size_t step, Extent ref) {
   const graph::PlannedStep& st = plan.steps[step];
   const graph::PlannedPass& p = plan.passes[size_t(st.pass)];
-  if (!p.pass_type || !p.pass_type->schema.floor_bytes) return 0;
+  const graph::StepFloorFn& floor = st.floor_bytes ? st.floor_bytes
+                                    : p.pass_type         ? p.pass_type->schema.floor_bytes
+                                                          : graph::StepFloorFn{};
+  if (!floor) return 0;
   auto resource = [&](const std::string& slot) -> const graph::PlannedResource* {
     for (const std::map<std::string, int>* m : {&p.inputs, &p.outputs, &p.scratch})
       if (const auto it = m->find(slot); it != m->end() && it->second >= 0) return &plan.resources[size_t(it->second)];
@@ -89,7 +92,7 @@ double step_floor(const graph::Plan& plan, size_t step, Extent ref) {
     const graph::PlannedResource* r = resource(slot);
     return r && !r->buffer ? r->size.pixels() * uint64_t(format_bytes_per_pixel(r->format)) : 0;
   };
-  return p.pass_type->schema.floor_bytes({p.params, st.name, pixels, bytes}) / (16.0 * double(ref.pixels()));
+  return floor({p.params, st.name, pixels, bytes}) / (16.0 * double(ref.pixels()));
 }
 
 double pass_floor(const graph::Plan& plan, int pass, Extent ref) {

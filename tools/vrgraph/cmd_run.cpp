@@ -26,6 +26,11 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// The PNG preview written beside FILE.exr (or FILE.png itself).
+std::string preview_of(const std::string& path) {
+  return ends_with(path, ".exr") ? path.substr(0, path.size() - 4) + ".png" : path;
+}
+
 // Where each graph output goes: --output NAME=FILE, or OUT_DIR/NAME.exr. Checked before anything runs: no output
 // bound twice, no file written twice (a --preview PNG included), and an --out-dir that can be a folder.
 std::map<std::string, std::string> output_paths(const RunArgs& args, const graph::Plan& plan) {
@@ -55,7 +60,7 @@ std::map<std::string, std::string> output_paths(const RunArgs& args, const graph
   std::map<std::string, std::string> writer_of;  // file, as the OS resolves it -> what writes it
   for (const auto& [name, file] : paths) {
     std::vector<std::string> files{file};
-    if (args.preview && ends_with(file, ".exr")) files.push_back(file.substr(0, file.size() - 4) + ".png");
+    if (args.preview && ends_with(file, ".exr")) files.push_back(preview_of(file));
     for (const std::string& f : files) {
       const std::string who = (f == file ? "" : "the preview of ") + binding_of[name];
       if (auto [it, fresh] = writer_of.emplace(io::resolved_output_path(f), who); !fresh)
@@ -107,7 +112,7 @@ void add_output(io::OutputBatch& batch, std::vector<std::string>& written, const
   with_memory_context("reading back and encoding output '" + name + "' (" + size + " " + format + ", " +
                           human_bytes(r.bytes) + ")", [&] {
     const io::ImageF img = read();
-    const std::string png = ends_with(path, ".png") ? path : path.substr(0, path.size() - 4) + ".png";
+    const std::string png = preview_of(path);
     if (path != png) {
       batch.add(path, io::encode_exr(path, img));
       written.push_back(path + " (" + size + " " + format + ")");

@@ -8,7 +8,7 @@
 #include "commands.hpp"
 #include "graph/context.hpp"
 #include "core/diagnostics.hpp"
-#include "core/printable.hpp"
+#include "tool_main.hpp"
 
 using namespace vrg;
 
@@ -137,17 +137,8 @@ int main(int argc, char** argv) {
   CLI::App* track = app.add_subcommand("track", "the headset tracker over HID: list, record, replay, fused orientation");
   tool::add_track_options(track, track_args);
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "vrgraph: error: %s\nRun 'vrgraph --help' for usage.\n", printable(e.what()).c_str());
-    return int(ExitCode::invalid_input);
-  }
-  try {
+  if (const auto done = tool::parse_command_line(app, argc, argv, "vrgraph")) return *done;
+  return tool::run_reporting_errors("vrgraph", [&] {
     if (*check) return tool::cmd_check(check_args, check_json);
     if (*run) return tool::cmd_run(run_args);
     if (*bench) return tool::cmd_bench(bench_args);
@@ -155,20 +146,6 @@ int main(int argc, char** argv) {
     if (*passes) return tool::cmd_passes(passes_json, passes_markdown);
     if (*optics) return tool::cmd_optics(optics_profile, optics_sets, optics_json, graph::default_config_dirs());
     if (*track) return tool::cmd_track(track_args);
-  } catch (const InputError& e) {
-    std::fputs(e.diagnostics().format().c_str(), stderr);
-    std::fprintf(stderr, "vrgraph: %d error%s\n", e.diagnostics().error_count(),
-                 e.diagnostics().error_count() == 1 ? "" : "s");
-    return int(ExitCode::invalid_input);
-  } catch (const RuntimeFailure& e) {
-    std::fprintf(stderr, "vrgraph: error: %s\n", printable(e.what()).c_str());
-    return int(ExitCode::runtime_failure);
-  } catch (const std::bad_alloc&) {  // where no with_memory_context (core/out_of_memory.hpp) said what it was for
-    std::fprintf(stderr, "vrgraph: error: out of memory\n");
-    return int(ExitCode::runtime_failure);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "vrgraph: internal error: %s\n", printable(e.what()).c_str());
-    return int(ExitCode::runtime_failure);
-  }
-  return 0;
+    return 0;
+  });
 }
