@@ -137,3 +137,10 @@ TEST_CASE("hmdview without a display, without a headset or with a broken graph e
   CHECK(r.out.find("exit 2") != std::string::npos);
   CHECK(r.out.find("no headset found") != std::string::npos);
 }
+
+TEST_CASE("hmdview's command-line errors carry no raw control characters") {
+  const Result r = run_tool(HMDVIEW_EXE, "--mouse --frames \"$(printf '\\033[2J')\"");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("\\x1b[2J") != std::string::npos);  // escaped, as vrgraph and foveabench print it
+  CHECK(r.out.find('\x1b') == std::string::npos);
+}

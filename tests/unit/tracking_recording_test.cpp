@@ -172,3 +172,15 @@ TEST_CASE("generate the shipped recordings", "[.generate-recordings]") {
   for (const vrg::test::ShippedRecording& shipped : vrg::test::shipped_recordings())
     write_recording(src("configs/tracking/" + shipped.file), vrg::test::make_shipped_recording(shipped));
 }
+
+TEST_CASE("a recording path that names a device or a folder is refused, not read forever") {
+  for (const std::string& path : {std::string("/dev/zero"), std::string("/tmp")}) {
+    try {
+      read_recording(path);
+      FAIL("read " << path);
+    } catch (const vrg::InputError& e) {
+      const std::string why = path == "/tmp" ? "it is a folder, not a file" : "it is not a regular file";
+      CHECK(std::string(e.what()).find("cannot read recording '" + path + "': " + why) == 0);
+    }
+  }
+}
