@@ -67,6 +67,7 @@ vrg_shader(raster_vert SOURCE raster.vert)
 vrg_shader(distort_mesh_vert SOURCE distort_mesh.vert)
 vrg_shader(distort_mesh_frag SOURCE distort_mesh.frag)
 vrg_shader(raster_frag SOURCE raster.frag)
+vrg_shader(raster_shade SOURCE raster_shade.comp)
 vrg_shader(present_vert SOURCE present.vert)
 vrg_shader(present_frag SOURCE present.frag)
 

@@ -24,7 +24,9 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   ObjectData objects[MAX_OBJECTS];
 } frame;
 
+#ifndef SCENE_OWN_PUSH
 layout(push_constant) uniform Push { int object; } pc;
+#endif
 
 layout(constant_id = 0) const int SHADING = 0;  // 0 phong, 1 gouraud, 2 flat
 

@@ -19,6 +19,10 @@ namespace vrg::optics {
 struct DisplayProfile;
 }
 
+namespace vrg::scene {
+struct Scene;
+}
+
 namespace vrg::graph {
 
 enum class PassKind { compute, raster };
@@ -59,6 +63,7 @@ struct ShapeQuery {
   // The graph names a profile, or has a scene, that failed to load (and said why): a check that needs it must not
   // add "needs a display profile" to that report.
   bool profile_failed = false, scene_failed = false;
+  const scene::Scene* scene = nullptr;  // the graph's scene, when it has one
   bool connects(const std::string& slot) const { return outputs.count(slot) != 0; }
   bool lacks_profile() const { return !profile && !profile_failed; }
   bool lacks_scene() const { return !has_scene && !scene_failed; }

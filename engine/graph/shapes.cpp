@@ -283,6 +283,7 @@ void shape_resources(Build& b) {
     ShapeQuery q{p.params, shapes, b.options.display, b.options.scene != nullptr, b.options.display_profile.get()};
     q.profile_failed = b.options.display_failed;
     q.scene_failed = b.options.scene_failed;
+    q.scene = b.options.scene.get();
     for (const auto& [slot, res] : p.out) q.outputs.insert(slot);
     if (schema.check)
       for (const std::string& e : schema.check(q)) b.diag.error(p.desc->loc, "pass '" + p.desc->name + "': " + e);

@@ -200,4 +200,21 @@ FoveationPlan plan_foveation(const FoveationGeometry& g, const AcuityModel& a, c
   return plan;
 }
 
+TexelRect hidden_texels(const LayerPlan& coarse, const LayerPlan& finer, double blend_px) {
+  if (coarse.empty() || finer.empty()) return {};
+  // One axis: the coarse texels k whose filter support (k - 1/2, k + 3/2)/scale + c0, in display pixels, lies
+  // within [f0 + blend, f1 - blend], shrunk by one texel on each side.
+  auto axis = [&](int c0, int c1, unsigned render, int f0, int f1, int& lo, int& hi) {
+    const double scale = double(render) / double(c1 - c0);
+    lo = int(std::ceil((f0 + blend_px - c0) * scale + 0.5)) + 1;
+    hi = int(std::floor((f1 - blend_px - c0) * scale - 1.5));  // the last hidden texel is hi - 1 (margin taken)
+    lo = std::max(lo, 0);
+    hi = std::min(hi, int(render));
+  };
+  TexelRect r;
+  axis(coarse.x0, coarse.x1, coarse.render_px.width, finer.x0, finer.x1, r.x0, r.x1);
+  axis(coarse.y0, coarse.y1, coarse.render_px.height, finer.y0, finer.y1, r.y0, r.y1);
+  return r.empty() ? TexelRect{} : r;
+}
+
 }  // namespace vrg::optics

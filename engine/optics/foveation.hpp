@@ -97,6 +97,20 @@ struct FoveationPlan {
 
 FoveationPlan plan_foveation(const FoveationGeometry& g, const AcuityModel& a, const PlanOptions& o);
 
+// The texels of layer `coarse` that no reader needs because the finer layer covers them at full weight
+// (docs/foveation.md, "Hidden texels"): [x0, x1) x [y0, y1) in the coarse layer's render pixels, empty when there
+// are none. A reader takes a display position p from the coarse layer by bilinear filtering at
+// t = (p - x0)·render/extent - 1/2 (the texels floor(t) and floor(t) + 1), and from the finer layer at weight 1
+// wherever p lies blend_px or more inside every edge of the finer square. A texel is hidden when every position
+// that filters it lies there, with one texel of margin on each side; edges on the image's border are treated like
+// the others, which only gives up a few texels.
+struct TexelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  bool operator==(const TexelRect&) const = default;
+};
+TexelRect hidden_texels(const LayerPlan& coarse, const LayerPlan& finer, double blend_px);
+
 // A live gaze (docs/live.md): the plan `rest` with the gaze moved to (g.gaze_x_px, g.gaze_y_px). The same layers
 // (factors, bounds, count): each inner square is recomputed around the new gaze by the rules above (rounded
 // outward, clipped), so at the rest gaze it is `rest` exactly; an inner layer whose square leaves the display is

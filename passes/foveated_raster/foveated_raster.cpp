@@ -26,6 +26,10 @@ using namespace graph;
 std::string color_name(size_t i) { return "layer" + std::to_string(i); }
 std::string depth_name(size_t i) { return "layer" + std::to_string(i) + "_depth"; }
 std::string view_name(size_t i) { return "layer" + std::to_string(i) + "_view"; }
+// The deferred path's G-buffer of each layer (raster's): position and object, normal and view depth.
+std::string position_name(size_t i) { return "layer" + std::to_string(i) + "_gbuffer_position"; }
+std::string normal_name(size_t i) { return "layer" + std::to_string(i) + "_gbuffer_normal"; }
+bool deferred(const ShapeQuery& q) { return q.scene && deferred_shading(q.params, *q.scene); }
 
 // Per frame: the head pose moves every layer's camera, the gaze moves the inner layers' squares (their sizes are
 // allocated for any gaze, so nothing is reallocated) and their sub-frusta; culling and tessellation follow each
@@ -54,11 +58,17 @@ class FoveatedRasterKernel final : public PassKernel {
       layer_scenes.push_back(std::move(ls));
     }
     const auto meshes = scene_meshes(k.gpu, s, views, k.name("layers"), levels);
-    const bool prepass = use_depth_prepass(k.pass.params, s, k.gpu.is_cpu());
-    for (size_t i = 0; i < plan_.layers.size(); ++i)
+    const ShadingPath path = shading_path(k.pass.params, *k.plan.scene, k.gpu.is_cpu());
+    for (size_t i = 0; i < plan_.layers.size(); ++i) {
       renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, layer_scenes[i], meshes, full_.depth, k.slots,
-                                                              view_depth_, prepass, k.name(color_name(i))));
+                                                              view_depth_, path, k.name(color_name(i))));
+      if (renderers_.back()->deferred())
+        renderers_.back()->bind_shading(k.image(position_name(i)), k.image(normal_name(i)), k.image(color_name(i)),
+                                        view_depth_ ? &k.image(view_name(i)) : nullptr);
+    }
     const double blend = k.pass.params.number("blend_px");
+    blend_px_ = blend;
+    skip_hidden_ = k.pass.params.flag("skip_hidden");
     const auto full_size = [this](size_t i) { return full_density(i); };
     // An output whose readers read the layers directly is not composited (its image is never made).
     if (!k.resource("dst").layered()) composite_.emplace(k, plan_, blend, color_name, full_size);
@@ -81,7 +91,13 @@ class FoveatedRasterKernel final : public PassKernel {
         const RenderArea area{l.x0, l.y0, l.render_px.width, l.render_px.height};
         u.rerecord |= renderers_[i]->update(u.slot, u.inputs.frame, full, display_, area, &part);
       } else {
-        u.rerecord |= renderers_[i]->update(u.slot, u.inputs.frame, part, l.render_px);
+        // The texels the next finer layer covers at full weight are read by no one: neither drawn nor shaded.
+        RenderArea hole;
+        if (skip_hidden_ && i > 0) {
+          const optics::TexelRect h = optics::hidden_texels(l, plan.layers[i - 1], blend_px_);
+          if (!h.empty()) hole = {h.x0, h.y0, uint32_t(h.x1 - h.x0), uint32_t(h.y1 - h.y0)};
+        }
+        u.rerecord |= renderers_[i]->update(u.slot, u.inputs.frame, part, l.render_px, {}, nullptr, hole);
       }
     }
     if (composite_) u.rerecord |= composite_->set_plan(u.slot, plan);
@@ -91,9 +107,14 @@ class FoveatedRasterKernel final : public PassKernel {
   }
 
   void draw(const StepRecording& r, size_t i) const {
-    renderers_[i]->record(r.cmd, r.slot, r.k.image(color_name(i)), r.k.image(depth_name(i)),
-                          view_depth_ ? &r.k.image(view_name(i)) : nullptr);
+    if (renderers_[i]->deferred())
+      renderers_[i]->record(r.cmd, r.slot, r.k.image(position_name(i)), r.k.image(depth_name(i)),
+                            &r.k.image(normal_name(i)));
+    else
+      renderers_[i]->record(r.cmd, r.slot, r.k.image(color_name(i)), r.k.image(depth_name(i)),
+                            view_depth_ ? &r.k.image(view_name(i)) : nullptr);
   }
+  void shade(const StepRecording& r, size_t i) const { renderers_[i]->record_shading(r.cmd, r.slot); }
   void composite(const StepRecording& r, size_t c) const { composite_->record(r.cmd, c, r.slot); }
   void depth_composite(const StepRecording& r, size_t c) const { depth_composite_->record(r.cmd, c, r.slot); }
 
@@ -106,6 +127,7 @@ class FoveatedRasterKernel final : public PassKernel {
       out.push_back({color_name(i) + " y0", l.y0});
       out.push_back({color_name(i) + " x1", l.x1});
       out.push_back({color_name(i) + " y1", l.y1});
+      out.push_back({color_name(i) + " hidden texels", double(renderers_[i]->hole_texels(last_slot_))});
     }
     return out;
   }
@@ -127,6 +149,8 @@ class FoveatedRasterKernel final : public PassKernel {
   std::vector<std::unique_ptr<SceneRenderer>> renderers_;
   std::optional<LayerComposite> composite_, depth_composite_;
   bool view_depth_ = false;
+  double blend_px_ = 0;
+  bool skip_hidden_ = true;
 };
 
 // The composited image: the display's eye size, or the distortion target's.
@@ -150,15 +174,21 @@ PassType foveated_raster_pass() {
                       "by the layer's sampling factor, so triangle edges span as many layer pixels as full-resolution "
                       "ones, as tessellation: auto does; faster, coarser silhouettes: docs/foveation.md)",
                       {"same", "scaled"}});
+  s.params.push_back({"skip_hidden", ParamType::boolean, "", 0, 1, ParamValue{true}, "",
+                      "neither draw nor shade the texels of a layer that the next finer layer covers at full weight "
+                      "(no reader needs them; docs/foveation.md, \"Hidden texels\")"});
   for (const ParamSpec& p : {eye_param(), shading_param(), depth_param("depth mapping of every layer"), target_param(),
-                             depth_prepass_param()})
+                             depth_prepass_param(), deferred_param()})
     s.params.push_back(p);
   s.output_shape = [](const ShapeQuery& q, const std::string& slot) {
     return OutputShape{slot == "view_depth" ? Format::r32f : Format::rgba16f, true, display_of(q), true};
   };
   s.check = [](const ShapeQuery& q) {
     if (q.lacks_scene()) return std::vector<std::string>{"a foveated_raster pass needs a 'scene:' section in the graph"};
-    return plan_errors(q, display_of(q), "foveated_raster");
+    std::vector<std::string> errors = plan_errors(q, display_of(q), "foveated_raster");
+    if (q.scene)
+      for (std::string& e : shading_path_errors(q.params, *q.scene)) errors.push_back(std::move(e));
+    return errors;
   };
   // A reader whose slot takes layers (distort) reads the layers themselves when nothing needs the composite.
   s.layers = [](const ShapeQuery& q, const std::string& slot) {
@@ -175,6 +205,10 @@ PassType foveated_raster_pass() {
         out.push_back({color_name(i), {Format::rgba16f, size}});
         out.push_back({depth_name(i), {Format::d32, size}});
         if (q.connects("view_depth")) out.push_back({view_name(i), {Format::r32f, size}});
+        if (deferred(q)) {
+          out.push_back({position_name(i), {kGBufferFormat, size}});
+          out.push_back({normal_name(i), {kGBufferFormat, size}});
+        }
       }
     return out;
   };
@@ -185,11 +219,25 @@ PassType foveated_raster_pass() {
     const auto plan = plan_if_valid(q, display_of(q));
     const size_t n = plan ? plan->layers.size() : 0;
     using K = FoveatedRasterKernel;
+    // Each layer's draw (deferred: into its G-buffer, then its shading step), inner first.
     for (size_t i = 0; i < n; ++i) {
-      StepSpec draw{color_name(i), {{color_name(i), Use::color_attachment}, {depth_name(i), Use::depth_attachment}}, true,
+      StepSpec draw{layer_draw_step(i), {{depth_name(i), Use::depth_attachment}}, true,
                     records<K>([i](K& k, const StepRecording& r) { k.draw(r, i); })};
-      if (q.connects("view_depth")) draw.uses.push_back({view_name(i), Use::color_attachment});
+      if (!deferred(q)) {
+        draw.uses.push_back({color_name(i), Use::color_attachment});
+        if (q.connects("view_depth")) draw.uses.push_back({view_name(i), Use::color_attachment});
+        steps.push_back(draw);
+        continue;
+      }
+      draw.uses.push_back({position_name(i), Use::color_attachment});
+      draw.uses.push_back({normal_name(i), Use::color_attachment});
       steps.push_back(draw);
+      StepSpec shade{layer_shading_step(i),
+                     {{position_name(i), Use::storage_read}, {normal_name(i), Use::storage_read},
+                      {color_name(i), Use::storage_write}},
+                     false, records<K>([i](K& k, const StepRecording& r) { k.shade(r, i); })};
+      if (q.connects("view_depth")) shade.uses.push_back({view_name(i), Use::storage_write});
+      steps.push_back(shade);
     }
     add_composite_steps(steps, n, color_name, [](size_t c) {
       return records<K>([c](K& k, const StepRecording& r) { k.composite(r, c); });

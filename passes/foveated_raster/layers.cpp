@@ -108,4 +108,7 @@ void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std:
   }
 }
 
+std::string layer_draw_step(size_t i) { return "layer" + std::to_string(i); }
+std::string layer_shading_step(size_t i) { return layer_draw_step(i) + " shading"; }
+
 }  // namespace vrg::passes

@@ -34,6 +34,11 @@ Extent layer_allocation(const optics::FoveationGeometry& g, const optics::Foveat
 // only), so that it is bit for bit the full-resolution render.
 bool fovea_full_size(const optics::FoveationPlan& plan, size_t i);
 
+// The names of layer i's steps in a foveated_raster pass: its draw and, when it shades deferred, its shading (for
+// tools that time each layer: foveabench).
+std::string layer_draw_step(size_t i);
+std::string layer_shading_step(size_t i);
+
 // Push constants of shaders/foveate_composite.comp, shared by both foveation passes.
 struct CompositePush {
   int32_t rect[4];    // the layer's square in display pixels

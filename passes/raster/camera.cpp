@@ -55,6 +55,14 @@ EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, double x0, doub
 
 namespace {
 constexpr int kDepthPrepassMinOctaves = 8;  // not yet measured on a GPU: docs/shading.md
+constexpr int kDeferredMinOctaves = 8;      // measured on lavapipe: docs/shading.md, "Deferred shading"
+
+std::string choice_or_auto(const graph::ParamSet& params, const std::string& name) {
+  return params.has(name) ? params.choice(name) : "auto";
+}
+scene::Shading pass_shading(const graph::ParamSet& params, const scene::Scene& scene) {
+  return params.has("shading") ? parse_shading(params.choice("shading")) : scene.shading;
+}
 }  // namespace
 
 scene::Scene pass_scene(const graph::PlannedPass& pass, const graph::Plan& plan) {
@@ -95,13 +103,39 @@ graph::ParamSpec depth_prepass_param() {
           {"auto", "on", "off"}};
 }
 
-bool use_depth_prepass(const graph::ParamSet& params, const scene::Scene& scene, bool cpu_device) {
-  const std::string choice = params.has("depth_prepass") ? params.choice("depth_prepass") : "auto";
+graph::ParamSpec deferred_param() {
+  return {"deferred", graph::ParamType::choice, "", 0, 0, graph::ParamValue{std::string("auto")}, "",
+          "shade from a G-buffer, each pixel once: auto (on for phong or flat shading with a costly texture), on, off",
+          {"auto", "on", "off"}};
+}
+
+bool deferred_shading(const graph::ParamSet& params, const scene::Scene& scene) {
+  const std::string choice = choice_or_auto(params, "deferred");
+  // Gouraud shades in the vertex shader: there is nothing per pixel to defer.
+  if (pass_shading(params, scene) == scene::Shading::gouraud) return false;
   if (choice != "auto") return choice == "on";
-  if (cpu_device) return false;
+  return choice_or_auto(params, "depth_prepass") != "on" && scene.shading_cost >= kDeferredMinOctaves;
+}
+
+ShadingPath shading_path(const graph::ParamSet& params, const scene::Scene& scene, bool cpu_device) {
+  if (deferred_shading(params, scene)) return ShadingPath::deferred;
+  const std::string choice = choice_or_auto(params, "depth_prepass");
+  if (choice != "auto") return choice == "on" ? ShadingPath::prepass : ShadingPath::forward;
+  if (cpu_device) return ShadingPath::forward;
   // On a GPU: Gouraud shades in the vertex shader, so its fragments cost nothing to repeat; otherwise the
   // procedural texture's octaves are the fragment cost (docs/shading.md, "Depth prepass").
-  return scene.shading != scene::Shading::gouraud && scene.shading_cost >= kDepthPrepassMinOctaves;
+  const bool costly = pass_shading(params, scene) != scene::Shading::gouraud && scene.shading_cost >= kDepthPrepassMinOctaves;
+  return costly ? ShadingPath::prepass : ShadingPath::forward;
+}
+
+std::vector<std::string> shading_path_errors(const graph::ParamSet& params, const scene::Scene& scene) {
+  std::vector<std::string> errors;
+  const std::string deferred = choice_or_auto(params, "deferred");
+  if (deferred == "on" && choice_or_auto(params, "depth_prepass") == "on")
+    errors.push_back("'deferred: on' and 'depth_prepass: on' both shade each pixel once; choose one");
+  if (deferred == "on" && pass_shading(params, scene) == scene::Shading::gouraud)
+    errors.push_back("'deferred: on' needs per-pixel shading (phong or flat); gouraud shades at the vertices");
+  return errors;
 }
 
 graph::ParamSpec target_param(const std::string& description) {

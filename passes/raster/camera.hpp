@@ -57,11 +57,25 @@ EyeCamera pass_camera(const graph::PlannedPass& pass, const graph::Plan& plan, c
 graph::ParamSpec eye_param(const std::string& description = "mono, left or right eye");
 graph::ParamSpec shading_param();
 graph::ParamSpec depth_param(const std::string& description);
-// `depth_prepass`: auto (default), on or off. use_depth_prepass resolves auto for a scene on a device: on where
-// shading each pixel once repays drawing the geometry twice. On a CPU device it never does (lavapipe already
-// rejects hidden fragments before shading them; docs/shading.md has the measurements), so auto is off there.
+// How a renderer shades (docs/shading.md): forward, optionally after a depth prepass (depth alone first, then only
+// the fragments whose depth equals it are shaded), or deferred (the draw writes a G-buffer of positions and
+// normals, and a compute step shades each pixel of it once, whatever the size of the triangles that cover it).
+enum class ShadingPath { forward, prepass, deferred };
+
+// How a drawing pass shades, from its `deferred` and `depth_prepass` parameters,
+// auto by default:
+// - deferred (a G-buffer, then a compute step that shades each pixel once) where the fragments are costly: Phong or
+//   flat shading with at least kDeferredMinOctaves octaves of procedural texture. It is decided when the graph is
+//   compiled (it adds a step), from the scene and the parameters alone (deferred_shading).
+// - otherwise a depth prepass where shading each pixel once repays drawing the geometry twice: never on a CPU
+//   device (lavapipe already rejects hidden fragments before shading them), on a GPU for costly fragments.
+// docs/shading.md has the measurements.
 graph::ParamSpec depth_prepass_param();
-bool use_depth_prepass(const graph::ParamSet& params, const scene::Scene& scene, bool cpu_device);
+graph::ParamSpec deferred_param();
+bool deferred_shading(const graph::ParamSet& params, const scene::Scene& scene);
+ShadingPath shading_path(const graph::ParamSet& params, const scene::Scene& scene, bool cpu_device);
+// The errors of a pass's `deferred` and `depth_prepass` choices for its scene (empty when they agree).
+std::vector<std::string> shading_path_errors(const graph::ParamSet& params, const scene::Scene& scene);
 
 // The `target` parameter (viewport | distortion) of the passes that draw or read an eye image: `description`
 // says what it means for the pass, the default is the drawing passes'.

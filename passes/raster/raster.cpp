@@ -18,6 +18,18 @@ namespace {
 
 using namespace graph;
 
+// The deferred path's G-buffer (scratch images of the render's size).
+const char* const kPosition = "gbuffer_position";
+const char* const kNormal = "gbuffer_normal";
+
+// All attachments share one size: the `size` parameter, else the display's per-eye resolution.
+Extent render_size(const ShapeQuery& q) {
+  Extent size = q.display.value_or(Extent{1920, 1080});
+  if (q.params.has("size")) size = {uint32_t(q.params.vec2("size")[0]), uint32_t(q.params.vec2("size")[1])};
+  return target_size(q.params, q.profile, size);
+}
+bool deferred(const ShapeQuery& q) { return q.scene && deferred_shading(q.params, *q.scene); }
+
 // Per frame: the eye's view follows the head pose; culling and tessellation follow the view.
 class RasterKernel final : public PassKernel {
  public:
@@ -25,19 +37,27 @@ class RasterKernel final : public PassKernel {
     const scene::Scene s = pass_scene(k.pass, k.plan);
     camera_ = pass_camera(k.pass, k.plan, s);
     size_ = k.resource("color").size;
-    const bool prepass = use_depth_prepass(k.pass.params, s, k.gpu.is_cpu());
+    const ShadingPath path = shading_path(k.pass.params, *k.plan.scene, k.gpu.is_cpu());
+    const bool view_depth = k.connected("view_depth");
     renderer_.emplace(k.gpu, s, scene_meshes(k.gpu, s, {{camera_, size_}}, k.name("raster")), camera_.depth, k.slots,
-                      k.connected("view_depth"), prepass, k.name("raster"));
+                      view_depth, path, k.name("raster"));
+    if (renderer_->deferred())
+      renderer_->bind_shading(k.image(kPosition), k.image(kNormal), k.image("color"),
+                              view_depth ? &k.image("view_depth") : nullptr);
   }
   void update(FrameUpdate& u) override {
     const EyeCamera cam = u.inputs.head ? with_head_pose(camera_, *u.inputs.head) : camera_;
     u.rerecord |= renderer_->update(u.slot, u.inputs.frame, cam, size_);
     last_slot_ = u.slot;
   }
-  void record(const StepRecording& r) const {
-    renderer_->record(r.cmd, r.slot, r.k.image("color"), r.k.image("depth"),
-                      r.k.connected("view_depth") ? &r.k.image("view_depth") : nullptr);
+  void draw(const StepRecording& r) const {
+    if (renderer_->deferred())
+      renderer_->record(r.cmd, r.slot, r.k.image(kPosition), r.k.image("depth"), &r.k.image(kNormal));
+    else
+      renderer_->record(r.cmd, r.slot, r.k.image("color"), r.k.image("depth"),
+                        r.k.connected("view_depth") ? &r.k.image("view_depth") : nullptr);
   }
+  void shade(const StepRecording& r) const { renderer_->record_shading(r.cmd, r.slot); }
   std::vector<std::pair<std::string, double>> counters() const override {
     return {{"objects drawn", double(renderer_->drawn_objects(last_slot_))}};
   }
@@ -67,22 +87,42 @@ PassType raster_pass() {
       depth_param("depth mapping: reversed (default), standard, or reversed_infinite (far plane at infinity)"),
       target_param(),
       depth_prepass_param(),
+      deferred_param(),
   };
   s.output_shape = [](const ShapeQuery& q, const std::string& slot) {
     const Format f = slot == "depth" ? Format::d32 : slot == "view_depth" ? Format::r32f : Format::rgba16f;
-    // All attachments share one size: the `size` parameter, else the display's per-eye resolution.
-    Extent size = q.display.value_or(Extent{1920, 1080});
-    if (q.params.has("size")) size = {uint32_t(q.params.vec2("size")[0]), uint32_t(q.params.vec2("size")[1])};
-    return OutputShape{f, true, target_size(q.params, q.profile, size), true};
+    return OutputShape{f, true, render_size(q), true};
   };
   s.check = [](const ShapeQuery& q) {
     std::vector<std::string> errors;
     if (q.lacks_scene()) errors.push_back("a raster pass needs a 'scene:' section in the graph (for example preset: ee267)");
     if (q.params.choice("target") == "distortion" && q.params.has("size"))
       errors.push_back("give either 'size' or 'target: distortion' (which sets the size), not both");
+    if (q.scene)
+      for (std::string& e : shading_path_errors(q.params, *q.scene)) errors.push_back(std::move(e));
     return errors;
   };
-  s.record = records<RasterKernel>(&RasterKernel::record);
+  s.scratch = [](const ShapeQuery& q) {
+    if (!deferred(q)) return std::vector<ScratchSpec>{};
+    return std::vector<ScratchSpec>{{kPosition, {kGBufferFormat, render_size(q)}}, {kNormal, {kGBufferFormat, render_size(q)}}};
+  };
+  // Forward: one draw into the outputs. Deferred: the draw into the G-buffer, then the shading into the outputs.
+  s.steps = [](const ShapeQuery& q) {
+    using K = RasterKernel;
+    const bool view_depth = q.connects("view_depth");
+    StepSpec draw{"draw", {{"depth", Use::depth_attachment}}, true, records<K>(&K::draw)};
+    if (!deferred(q)) {
+      draw.uses.push_back({"color", Use::color_attachment});
+      if (view_depth) draw.uses.push_back({"view_depth", Use::color_attachment});
+      return std::vector<StepSpec>{draw};
+    }
+    draw.uses.push_back({kPosition, Use::color_attachment});
+    draw.uses.push_back({kNormal, Use::color_attachment});
+    StepSpec shade{"shade", {{kPosition, Use::storage_read}, {kNormal, Use::storage_read}, {"color", Use::storage_write}},
+                   false, records<K>(&K::shade)};
+    if (view_depth) shade.uses.push_back({"view_depth", Use::storage_write});
+    return std::vector<StepSpec>{draw, shade};
+  };
   return {s, [] { return std::make_unique<RasterKernel>(); }};
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "gpu/context.hpp"
+#include "gpu/formats.hpp"
 #include "passes/raster/frame_uniforms.hpp"
 #include "scene/mesh.hpp"
 #include "scene/teapot.hpp"
@@ -30,6 +31,13 @@ double teapot_radius() {
   }();
   return r;
 }
+
+// Push constants of shaders/raster_shade.comp.
+struct ShadePush {
+  int32_t origin[2];
+  int32_t size[2];
+  float far_depth;
+};
 
 }  // namespace
 
@@ -72,7 +80,7 @@ std::shared_ptr<const MeshLibrary> scene_meshes(gpu::Context& ctx, const scene::
 }
 
 SceneRenderer::SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, std::shared_ptr<const MeshLibrary> meshes,
-                             optics::DepthMode depth, int slots, bool view_depth, bool depth_prepass,
+                             optics::DepthMode depth, int slots, bool view_depth, ShadingPath path,
                              const std::string& name)
     : scene_(scene), meshes_(std::move(meshes)), depth_(depth), far_mm_(scene.camera.far_mm), view_depth_(view_depth),
       recorded_(slots) {
@@ -89,7 +97,21 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, std::
   d.bindings = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC};
   d.push_constant_bytes = sizeof(int32_t);
   d.spec = {{0, int32_t(scene_.shading)}};
-  if (depth_prepass) {
+  if (path == ShadingPath::deferred) {
+    d.color_formats = {gpu::to_vk_format(kGBufferFormat), gpu::to_vk_format(kGBufferFormat)};
+    d.spec.push_back({2, 1});  // DEFERRED
+    const std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                                 VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                                 VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
+    const std::vector<gpu::SpecConstant> spec{{0, int32_t(scene_.shading)}, {3, view_depth_ ? 1 : 0}};
+    shade_.emplace(ctx, "raster_shade", bindings, uint32_t(sizeof(ShadePush)), spec, name + ": deferred shading");
+    shade_->bind_uniform_ring(0, *uniforms_);
+    std::vector<gpu::SpecConstant> fill_spec = spec;
+    fill_spec.push_back({4, 1});  // FILL
+    fill_.emplace(ctx, "raster_shade", bindings, uint32_t(sizeof(ShadePush)), fill_spec, name + ": hole fill");
+    fill_->bind_uniform_ring(0, *uniforms_);
+  }
+  if (path == ShadingPath::prepass) {
     gpu::GraphicsPipelineDesc p = d;
     p.fragment_shader.clear();
     p.spec.push_back({1, 1});  // DEPTH_ONLY
@@ -104,7 +126,7 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, std::
 }
 
 bool SceneRenderer::update(int slot, long long frame, const EyeCamera& cam, Extent size, const RenderArea& area,
-                           const EyeCamera* cull) {
+                           const EyeCamera* cull, const RenderArea& hole) {
   auto* u = static_cast<FrameUniforms*>(uniforms_->slot(slot));
   std::memset(u, 0, sizeof *u);
   store(u->view, cam.view);
@@ -138,7 +160,7 @@ bool SceneRenderer::update(int slot, long long frame, const EyeCamera& cam, Exte
       return std::none_of(inside.begin(), inside.end(), [&](const SceneDraw& i) { return i.object == d.object; });
     });
   }
-  return recorded_.set(slot, {std::move(draws), size, area});
+  return recorded_.set(slot, {std::move(draws), size, area, hole});
 }
 
 void SceneRenderer::record(VkCommandBuffer cmd, int slot, const gpu::Image& color_image, const gpu::Image& depth_image,
@@ -154,13 +176,15 @@ void SceneRenderer::record(VkCommandBuffer cmd, int slot, const gpu::Image& colo
   }
   color[0].imageView = color_image.view();
   color[0].clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};
-  if (view_depth_) {
+  if (shade_) {
+    color[0].clearValue.color = {{0.0f, 0.0f, 0.0f, -1.0f}};  // no object: the shading writes the background
     color[1].imageView = view_depth_image->view();
-    // Background: as far as the mapping goes (infinity for an infinite far plane).
-    const float far = depth_ == optics::DepthMode::reversed_infinite ? std::numeric_limits<float>::infinity()
-                                                                      : float(far_mm_);
-    color[1].clearValue.color = {{far, 0.0f, 0.0f, 0.0f}};
+    color[1].loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;      // read only where an object was drawn
+  } else if (view_depth_) {
+    color[1].imageView = view_depth_image->view();
+    color[1].clearValue.color = {{background_view_depth(), 0.0f, 0.0f, 0.0f}};
   }
+  const uint32_t attachments = shade_ || view_depth_ ? 2 : 1;
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = depth_image.view();
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -178,7 +202,14 @@ void SceneRenderer::record(VkCommandBuffer cmd, int slot, const gpu::Image& colo
     }
   };
   const gpu::GraphicsPipeline& first = prepass_ ? *prepass_ : *pipeline_;
-  first.begin(cmd, rect, r.size.width, r.size.height, view_depth_ ? 2 : 1, color, &depth, slot);
+  first.begin(cmd, rect, r.size.width, r.size.height, attachments, color, &depth, slot);
+  if (!r.hole.empty()) {
+    // A depth that no fragment passes (the test is strict): the hole is neither drawn nor shaded.
+    VkClearAttachment clear{VK_IMAGE_ASPECT_DEPTH_BIT};
+    clear.clearValue.depthStencil = {reversed ? 1.0f : 0.0f, 0};
+    const VkClearRect hole{{{r.hole.x, r.hole.y}, {r.hole.width, r.hole.height}}, 0, 1};
+    vkCmdClearAttachments(cmd, 1, &clear, 1, &hole);
+  }
   gpu::GraphicsPipeline::bind_mesh(cmd, meshes_->vertices(), meshes_->indices());
   draw_all(first);
   if (prepass_) {
@@ -188,6 +219,46 @@ void SceneRenderer::record(VkCommandBuffer cmd, int slot, const gpu::Image& colo
     draw_all(*pipeline_);
   }
   vkCmdEndRendering(cmd);
+}
+
+}  // namespace vrg::passes
+
+namespace vrg::passes {
+
+// Where nothing is drawn the view depth is as far as the mapping goes (infinity for an infinite far plane).
+float SceneRenderer::background_view_depth() const {
+  return depth_ == optics::DepthMode::reversed_infinite ? std::numeric_limits<float>::infinity() : float(far_mm_);
+}
+
+void SceneRenderer::bind_shading(const gpu::Image& position_object, const gpu::Image& normal_depth,
+                                 const gpu::Image& color, const gpu::Image* view_depth) {
+  // Without a view depth output binding 4 is never written (VIEW_DEPTH off) but must hold an image.
+  for (gpu::ComputeKernel* k : {&*shade_, &*fill_}) {
+    k->bind_storage_image(1, position_object);
+    k->bind_storage_image(2, normal_depth);
+    k->bind_storage_image(3, color);
+    k->bind_storage_image(4, view_depth ? *view_depth : color);
+  }
+}
+
+void SceneRenderer::record_shading(VkCommandBuffer cmd, int slot) const {
+  const Recorded& r = recorded_[slot];
+  if (r.size.width == 0 || r.size.height == 0) return;
+  const RenderArea area = r.area.empty() ? RenderArea{0, 0, r.size.width, r.size.height} : r.area;
+  auto dispatch = [&](const gpu::ComputeKernel& k, int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
+    if (x1 <= x0 || y1 <= y0) return;
+    const ShadePush push{{x0, y0}, {x1 - x0, y1 - y0}, background_view_depth()};
+    k.dispatch(cmd, uint32_t(x1 - x0 + 7) / 8, uint32_t(y1 - y0 + 7) / 8, &push, slot);
+  };
+  const int32_t ax1 = area.x + int32_t(area.width), ay1 = area.y + int32_t(area.height);
+  if (r.hole.empty()) return dispatch(*shade_, area.x, area.y, ax1, ay1);
+  // The area less its hole: the bands above and below it, then beside it; the hole itself is filled.
+  const int32_t hx1 = r.hole.x + int32_t(r.hole.width), hy1 = r.hole.y + int32_t(r.hole.height);
+  dispatch(*shade_, area.x, area.y, ax1, r.hole.y);
+  dispatch(*shade_, area.x, hy1, ax1, ay1);
+  dispatch(*shade_, area.x, r.hole.y, r.hole.x, hy1);
+  dispatch(*shade_, hx1, r.hole.y, ax1, hy1);
+  dispatch(*fill_, r.hole.x, r.hole.y, hx1, hy1);
 }
 
 }  // namespace vrg::passes

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/format.hpp"
+#include "gpu/compute_kernel.hpp"
 #include "gpu/graphics_pipeline.hpp"
 #include "gpu/resources.hpp"
 #include "gpu/uniform_ring.hpp"
@@ -53,37 +54,52 @@ struct RenderArea {
   bool operator==(const RenderArea&) const = default;
 };
 
+// The G-buffer of the deferred path: two rgba32f images of the render's size.
+inline constexpr Format kGBufferFormat = Format::rgba32f;
+
 class SceneRenderer {
  public:
-  // `depth_prepass`: draw depth alone first, then shade only the fragments whose depth equals it, so each pixel is
-  // shaded once however many surfaces cover it (docs/shading.md).
   SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, std::shared_ptr<const MeshLibrary> meshes,
-                optics::DepthMode depth, int slots, bool view_depth, bool depth_prepass, const std::string& name);
+                optics::DepthMode depth, int slots, bool view_depth, ShadingPath path, const std::string& name);
   // The frame's camera and render size (at most the attachments' size) into slot `slot`; true when what the slot
-  // records changed (its draw list, size or area). With an area only that part is drawn, and `cull`, the camera
-  // of the part, skips the objects outside it.
+  // records changed (its draw list, size, area or hole). With an area only that part is drawn, and `cull`, the
+  // camera of the part, skips the objects outside it. A hole (inside the area) is a part no reader needs (a finer
+  // foveation layer covers it, optics::hidden_texels): nothing is drawn or shaded there, and it holds finite values
+  // (the clear color forward, zeros deferred).
   bool update(int slot, long long frame, const EyeCamera& camera, Extent size, const RenderArea& area = {},
-              const EyeCamera* cull = nullptr);
+              const EyeCamera* cull = nullptr, const RenderArea& hole = {});
+  // The draw. Deferred, `color` and `view_depth` are the G-buffer's two images (position and object, normal and
+  // view depth); the shading step then writes the render's own.
   void record(VkCommandBuffer cmd, int slot, const gpu::Image& color, const gpu::Image& depth,
               const gpu::Image* view_depth) const;
+  // Deferred only: the images the shading step reads and writes (once, before any recording), and the step.
+  void bind_shading(const gpu::Image& position_object, const gpu::Image& normal_depth, const gpu::Image& color,
+                    const gpu::Image* view_depth);
+  void record_shading(VkCommandBuffer cmd, int slot) const;
+  bool deferred() const { return shade_.has_value(); }
   size_t drawn_objects(int slot) const { return recorded_.has(slot) ? recorded_[slot].draws.size() : 0; }
   Extent size(int slot) const { return recorded_.has(slot) ? recorded_[slot].size : Extent{}; }
+  uint64_t hole_texels(int slot) const {
+    return recorded_.has(slot) ? uint64_t(recorded_[slot].hole.width) * recorded_[slot].hole.height : 0;
+  }
 
  private:
   struct Recorded {
     std::vector<SceneDraw> draws;
     Extent size;
-    RenderArea area;
+    RenderArea area, hole;
     bool operator==(const Recorded&) const = default;
   };
   scene::Scene scene_;
   std::shared_ptr<const MeshLibrary> meshes_;
   optics::DepthMode depth_;
+  float background_view_depth() const;
   double far_mm_;
   bool view_depth_;
   graph::PerSlot<Recorded> recorded_;
   std::optional<gpu::UniformRing> uniforms_;
   std::optional<gpu::GraphicsPipeline> prepass_, pipeline_;
+  std::optional<gpu::ComputeKernel> shade_, fill_;
 };
 
 }  // namespace vrg::passes

@@ -310,6 +310,9 @@ TEST_CASE("foveabench measures layered rendering against full resolution") {
   const auto& m = j["rows"][0]["measured"];
   CHECK(m["full_ms"].get<double>() > 0);
   CHECK(m["foveated_ms"].get<double>() > 0);
+  // The layers alone: the frame less its composite.
+  CHECK(m["layers_ms"].get<double>() > 0);
+  CHECK(m["layers_ms"].get<double>() < m["foveated_ms"].get<double>());
   CHECK(m["fovea_max_abs"].get<double>() <= 1.0 / 1024);  // the fovea is the full-resolution render to rounding
   const auto& post = j["rows"][0]["post_process"];
   CHECK(post["ms"].get<double>() > 0);

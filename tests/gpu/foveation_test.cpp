@@ -9,6 +9,7 @@
 #include "graph/params.hpp"
 #include "optics/distortion.hpp"
 #include "optics/profile.hpp"
+#include "passes/builtin.hpp"
 #include "passes/foveated_raster/layers.hpp"
 #include "scene/scene.hpp"
 
@@ -18,9 +19,9 @@ namespace {
 
 constexpr int W = 768, H = 432;
 
-std::string foveated_graph(const std::string& fovea_params) {
+std::string foveated_graph(const std::string& fovea_params, const std::string& full_params = "") {
   return "vrgraph: 1\ndisplay: guenter_1080p_590mm\nscene: {preset: single, tessellation: 8}\npasses:\n"
-         "  - {name: full, type: raster, out: {color: full}}\n"
+         "  - {name: full, type: raster, out: {color: full}, params: {" + full_params + "}}\n"
          "  - {name: fov, type: foveated_raster, out: {dst: fov}, params: {" + fovea_params + "}}\n"
          "outputs: [full, fov]\n";
 }
@@ -56,27 +57,32 @@ std::string params(double m, const std::vector<double>& s, double blend) {
 TEST_CASE("foveated_raster equals the full-resolution render bit for bit inside the inner layer") {
   const double m = 0.05, blend = 8;
   const std::vector<double> s{1, 2, 4};
-  const auto out = test::run_graph(foveated_graph(params(m, s, blend)), {}, 1, kSmallDisplay);
   const optics::FoveationPlan plan = plan_for(m, s, blend);
   REQUIRE(plan.layers.size() == 3);
   const optics::LayerPlan& fovea = plan.layers[0];
-  const io::ImageF &full = out.at("full"), &fov = out.at("fov");
-  size_t compared = 0, identical = 0;
-  double worst_ulps = 0;
-  // Outside the blend band, which lies inside the square's edges (edges on the display border are not blended).
-  for (int y = fovea.y0 + int(blend) + 1; y < fovea.y1 - int(blend) - 1; ++y)
-    for (int x = fovea.x0 + int(blend) + 1; x < fovea.x1 - int(blend) - 1; ++x)
-      for (int c = 0; c < 3; ++c) {
-        const double a = full.at(uint32_t(x), uint32_t(y), c), b = fov.at(uint32_t(x), uint32_t(y), c);
-        ++compared;
-        identical += a == b;
-        worst_ulps = std::max(worst_ulps, std::fabs(a - b) / test::half_ulp(a));
-      }
-  INFO(compared << " values inside the fovea, " << identical << " identical, worst " << worst_ulps << " half ulp");
-  REQUIRE(compared > 3000);
-  // The fovea is the full-resolution render drawn over its square only (same projection, same viewport): bit
-  // for bit the same pixels.
-  CHECK(identical == compared);
+  // Forward, and deferred (each layer shaded from its own G-buffer) against a deferred full render.
+  for (const std::string deferred : {"off", "on"}) {
+    const std::string d = "deferred: " + deferred;
+    const auto out = test::run_graph(foveated_graph(params(m, s, blend) + ", " + d, d), {}, 1, kSmallDisplay);
+    const io::ImageF &full = out.at("full"), &fov = out.at("fov");
+    size_t compared = 0, identical = 0;
+    double worst_ulps = 0;
+    // Outside the blend band, which lies inside the square's edges (edges on the display border are not blended).
+    for (int y = fovea.y0 + int(blend) + 1; y < fovea.y1 - int(blend) - 1; ++y)
+      for (int x = fovea.x0 + int(blend) + 1; x < fovea.x1 - int(blend) - 1; ++x)
+        for (int c = 0; c < 3; ++c) {
+          const double a = full.at(uint32_t(x), uint32_t(y), c), b = fov.at(uint32_t(x), uint32_t(y), c);
+          ++compared;
+          identical += a == b;
+          worst_ulps = std::max(worst_ulps, std::fabs(a - b) / test::half_ulp(a));
+        }
+    INFO(d << ": " << compared << " values inside the fovea, " << identical << " identical, worst " << worst_ulps
+           << " half ulp");
+    REQUIRE(compared > 3000);
+    // The fovea is the full-resolution render drawn over its square only (same projection, same viewport): bit
+    // for bit the same pixels.
+    CHECK(identical == compared);
+  }
 }
 
 TEST_CASE("each outer layer draws the scene's fixed tessellation over its sampling factor") {
@@ -221,4 +227,46 @@ TEST_CASE("foveated_raster composites a linear view depth that equals raster's i
   // The periphery is upsampled: smooth surfaces interpolate closely, and only depth edges move.
   CHECK(mean < 0.01);
   CHECK(off_edge == 0);
+}
+
+TEST_CASE("leaving out the hidden texels changes no pixel of the composite, the view depth or a distortion") {
+  // Each coarse layer skips the texels the next finer layer covers at full weight (optics::hidden_texels). No
+  // reader takes them, so every output must be bit for bit the same with and without: the composited color and
+  // view depth, and a distortion pass that reads the layers themselves. Forward and deferred shading, the gaze at
+  // the centre and near a corner, every depth mapping's background (reversed_infinite's view depth is infinite).
+  for (const std::string shading : {"deferred: off", "deferred: on"})
+    for (const std::string gaze : {"", "gaze: [40, 50], "}) {
+      auto graph = [&](bool skip) {
+        const std::string p = "m: 0.05, layers: 3, s2: 2, s3: 4, eye: left, depth: reversed_infinite, blend_px: 6, " + gaze + shading +
+                              ", skip_hidden: " + (skip ? "true" : "false");
+        return "vrgraph: 1\ndisplay: rift_cv1\nscene: {preset: ee267, tessellation: 6, backdrop: true, shading_cost: 2}\n"
+               "passes:\n"
+               "  - {name: a, type: foveated_raster, out: {dst: color, view_depth: z}, params: {" + p + "}}\n"
+               "  - {name: b, type: foveated_raster, out: {dst: eye}, params: {" + p + ", target: distortion}}\n"
+               "  - {name: r, type: raster, out: {color: right}, params: {eye: right, target: distortion}}\n"
+               "  - {name: d, type: distort, in: {left: eye, right: right}, out: {dst: panel}, params: {target: distortion}}\n"
+               "outputs: [color, z, panel]\n";
+      };
+      const std::vector<std::string> small{"display.resolution=[864,480]"};
+      // Both coarse layers of both passes have texels to leave out.
+      Diagnostics d;
+      const auto compiled = graph::compile_graph_text(graph(true), "<g>", small, passes::builtin_registry(), d);
+      REQUIRE(compiled);
+      for (const std::string pass : {"a", "b"}) {
+        const graph::PlannedPass& fp = compiled->passes.at(size_t(compiled->find_pass(pass)));
+        const auto plan = passes::foveated_layers(fp.params, *compiled->display_profile,
+                                                  compiled->resources[size_t(fp.outputs.at("dst"))].size);
+        REQUIRE(plan.layers.size() == 3);
+        for (size_t i = 1; i < 3; ++i) CHECK(!optics::hidden_texels(plan.layers[i], plan.layers[i - 1], 6).empty());
+      }
+      const auto on = test::run_graph(graph(true), {}, 1, small), off = test::run_graph(graph(false), {}, 1, small);
+      for (const std::string name : {"color", "z", "panel"}) {
+        const io::ImageF &x = on.at(name), &y = off.at(name);
+        REQUIRE(x.data.size() == y.data.size());
+        size_t differ = 0;
+        for (size_t i = 0; i < x.data.size(); ++i) differ += !(x.data[i] == y.data[i]);  // infinities compare equal
+        INFO(shading << ", gaze " << gaze << ", " << name << ": " << differ << " of " << x.data.size() << " values differ");
+        CHECK(differ == 0);
+      }
+    }
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "../support/cpu_raster.hpp"
+#include "../support/reference.hpp"
 #include "gpu_fixture.hpp"
 #include "gpu/context.hpp"
 #include "graph/context.hpp"
@@ -21,10 +22,11 @@ namespace {
 constexpr int W = 192, H = 108, kLevel = 8;
 
 std::string raster_graph(const std::string& preset, const std::string& eye, const std::string& shading,
-                         const std::string& prepass = "auto") {
+                         const std::string& prepass = "auto", const std::string& deferred = "auto") {
   return "vrgraph: 1\ndisplay: desktop_1080p_600mm\nscene: {preset: " + preset + ", tessellation: " +
          std::to_string(kLevel) + "}\npasses:\n  - {name: r, type: raster, out: {color: color, view_depth: z}, "
-         "params: {eye: " + eye + ", shading: " + shading + ", depth_prepass: " + prepass + ", size: [" +
+         "params: {eye: " + eye + ", shading: " + shading + ", depth_prepass: " + prepass + ", deferred: " + deferred +
+         ", size: [" +
          std::to_string(W) + ", " + std::to_string(H) + "]}}\noutputs: [color, z]\n";
 }
 
@@ -106,7 +108,9 @@ TEST_CASE("the rasterized teapot silhouette matches a CPU rasterization of the s
 }
 
 TEST_CASE("view_depth is the CPU view depth inside the silhouette") {
-  const auto out = test::run_graph(raster_graph("single", "mono", "phong"));
+  // Forward the view depth is an attachment of the draw; deferred the G-buffer carries it to the shading step.
+  for (const std::string deferred : {"off", "on"}) {
+  const auto out = test::run_graph(raster_graph("single", "mono", "phong", "off", deferred));
   const Reference r = reference("single", optics::Eye::mono, 0);
   std::vector<glm::vec3> depth_attr;
   for (const glm::vec3& p : r.mesh.positions)
@@ -117,8 +121,9 @@ TEST_CASE("view_depth is the CPU view depth inside the silhouette") {
   const auto px = interior(cpu);
   REQUIRE(px.size() > 300);
   for (size_t i : px) worst = std::max(worst, std::fabs(out.at("z").data[i] - cpu.attribute[i].x) / cpu.attribute[i].x);
-  INFO("max relative error " << worst << " over " << px.size() << " interior pixels");
+  INFO("deferred " << deferred << ": max relative error " << worst << " over " << px.size() << " interior pixels");
   CHECK(worst < 1e-6);  // float32 interpolation of a depth near 90 mm
+  }
 }
 
 TEST_CASE("Blinn-Phong colors match the CPU formula for Phong Gouraud and flat shading") {
@@ -126,14 +131,19 @@ TEST_CASE("Blinn-Phong colors match the CPU formula for Phong Gouraud and flat s
   // rgba16f rounding steps (2^-11 relative each); measured max 9.4e-4 (Phong), 9.1e-4 (Gouraud), 9.5e-4 (flat),
   // median 3.5e-4.
   // The rest is float32 arithmetic and interpolation, which a shininess of 120 amplifies in highlights.
-  // With the depth prepass on, each pixel is shaded once, by the surface nearest the eye, and a two-sided surface
-  // seen from behind (the teapot's inside) still shades the side facing the eye: the same reference holds.
-  const std::pair<std::string, std::string> cases[] = {{"phong", "off"}, {"gouraud", "off"}, {"flat", "off"},
-                                                       {"phong", "on"},  {"gouraud", "on"},  {"flat", "on"}};
-  for (const auto& [shading, prepass] : cases) {
+  // With the depth prepass on, or deferred (a G-buffer, then one shading per pixel), each pixel is shaded once, by
+  // the surface nearest the eye, and a two-sided surface seen from behind (the teapot's inside) still shades the
+  // side facing the eye: the same reference holds.
+  struct Case {
+    std::string shading, prepass, deferred;
+  };
+  const Case cases[] = {{"phong", "off", "off"}, {"gouraud", "off", "off"}, {"flat", "off", "off"},
+                        {"phong", "on", "off"},  {"gouraud", "on", "off"},  {"flat", "on", "off"},
+                        {"phong", "off", "on"},  {"flat", "off", "on"}};
+  for (const auto& [shading, prepass, deferred] : cases) {
     // The single preset: one teapot large on screen, so many pixels lie inside one triangle. With several objects
     // each is rasterized and the nearest kept.
-    const auto out = test::run_graph(raster_graph("single", "mono", shading, prepass));
+    const auto out = test::run_graph(raster_graph("single", "mono", shading, prepass, deferred));
     const Reference base = reference("single", optics::Eye::mono, 0);
     std::vector<double> errors;
     size_t samples = 0;
@@ -174,7 +184,7 @@ TEST_CASE("Blinn-Phong colors match the CPU formula for Phong Gouraud and flat s
     }
     REQUIRE(samples > 200);
     std::sort(errors.begin(), errors.end());
-    INFO(shading << ", depth prepass " << prepass << ": " << samples << " interior pixels, median relative error " << errors[errors.size() / 2]
+    INFO(shading << ", depth prepass " << prepass << ", deferred " << deferred << ": " << samples << " interior pixels, median relative error " << errors[errors.size() / 2]
                  << ", 99th percentile " << errors[errors.size() * 99 / 100] << ", max " << errors.back());
     CHECK(errors[errors.size() / 2] < 1e-3);
     CHECK(errors.back() <= 2e-3);
@@ -233,6 +243,42 @@ TEST_CASE("the depth prepass keeps the nearest surface of a scene with overlappi
                  << worst_tie << " relative");
       CHECK(differ * 10000 <= z_on.data.size());  // at most 1 in 10^4
       CHECK(worst_tie <= 1e-6);                   // a few float32 steps: the same depth-buffer value
+    }
+  }
+}
+
+TEST_CASE("deferred shading draws what forward shading draws, in raster and in every foveated layer") {
+  // The G-buffer holds the fragment shader's own inputs (the interpolated world position and normal, the view
+  // depth) in float32, and the compute step runs the same Blinn-Phong on them, so the images agree to the last
+  // rgba16f step wherever a surface is drawn; the background is the forward pass's clear values. Every depth
+  // mapping, a textured backdrop (procedural texture on) and overlapping teapots; the right eye foveated.
+  for (const std::string depth : {"reversed", "standard", "reversed_infinite"}) {
+    auto graph = [&](const std::string& deferred) {
+      return "vrgraph: 1\ndisplay: desktop_1080p_600mm\nscene: {preset: ee267, tessellation: 6, backdrop: true, "
+             "shading_cost: 2}\npasses:\n"
+             "  - {name: l, type: raster, out: {color: a, view_depth: za}, params: {eye: left, size: [160, 90], depth: " +
+             depth + ", deferred: " + deferred + "}}\n"
+             "  - {name: f, type: foveated_raster, out: {dst: b, view_depth: zb}, params: {eye: right, layers: 3, "
+             "m: 0.0275, depth: " + depth + ", deferred: " + deferred + "}}\n"
+             "  - {name: n, type: raster, out: {color: c}, params: {eye: left, size: [160, 90], depth: " + depth +
+             ", shading: flat, deferred: " + deferred + "}}\n"
+             "outputs: [a, za, b, zb, c]\n";
+    };
+    const std::vector<std::string> panel{"display.resolution=[640,360]"};
+    const auto on = test::run_graph(graph("on"), {}, 1, panel), off = test::run_graph(graph("off"), {}, 1, panel);
+    for (const std::string name : {"a", "za", "b", "zb", "c"}) {
+      const io::ImageF &x = on.at(name), &y = off.at(name);
+      REQUIRE(x.data.size() == y.data.size());
+      size_t identical = 0;
+      double worst = 0;
+      for (size_t i = 0; i < x.data.size(); ++i) {
+        identical += x.data[i] == y.data[i];
+        worst = std::max(worst, std::fabs(double(x.data[i]) - y.data[i]) / test::half_ulp(y.data[i]));
+      }
+      INFO("depth " << depth << ", image " << name << ": " << identical << " of " << x.data.size()
+                    << " values identical, worst " << worst << " half ulp");
+      CHECK(worst <= 1.0);
+      CHECK(identical * 100 >= x.data.size() * 99);  // at most 1 value in 100 one step apart
     }
   }
 }

@@ -77,3 +77,43 @@ TEST_CASE("the allocation of a layer is one pixel more than its diameter, capped
   const LayerPlan& outer = rest.layers.back();
   CHECK(max_render_px(desktop(960, 540), outer) == outer.render_px);
 }
+
+TEST_CASE("hidden_texels holds only texels that every reader takes at the finer layer's full weight") {
+  // Brute force over display positions: a position filters the coarse texels floor(t) and floor(t) + 1,
+  // t = (p - x0)·render/extent - 1/2 (the composite's and the layer readers' mapping), and takes the finer layer at
+  // full weight only blend_px or more inside its square. No hidden texel may be filtered anywhere else.
+  for (const auto& [gx, gy] : {std::pair{960.0, 540.0}, std::pair{300.0, 200.0}, std::pair{1900.0, 60.0}}) {
+    const FoveationPlan plan = move_gaze(plan_foveation(desktop(960, 540), AcuityModel{}, three_layers()),
+                                         desktop(gx, gy));
+    REQUIRE(plan.layers.size() == 3);
+    for (const double blend : {0.0, 16.0, 40.0})
+      for (size_t i = 1; i < plan.layers.size(); ++i) {
+        const LayerPlan &c = plan.layers[i], &f = plan.layers[i - 1];
+        const TexelRect h = hidden_texels(c, f, blend);
+        INFO("gaze " << gx << "," << gy << ", blend " << blend << ", layer " << i << ": hidden [" << h.x0 << ", " << h.x1
+                     << ") x [" << h.y0 << ", " << h.y1 << ")");
+        auto check_axis = [&](int c0, int c1, unsigned render, int f0, int f1, int h0, int h1) {
+          const double scale = double(render) / (c1 - c0);
+          size_t bad = 0;
+          for (double p = c0; p < c1; p += 0.125) {
+            const int k = int(std::floor((p - c0) * scale - 0.5));
+            const bool reads_hidden = (k >= h0 && k < h1) || (k + 1 >= h0 && k + 1 < h1);
+            const bool full_weight = p >= f0 + blend && p <= f1 - blend;
+            bad += reads_hidden && !full_weight;
+          }
+          CHECK(bad == 0);
+          // Not needlessly small: within 3 texels on each side of the exact bound (one is the margin).
+          const double exact = ((f1 - blend) - (f0 + blend)) * scale - 2;
+          if (exact > 8) CHECK(double(h1 - h0) >= exact - 6);
+        };
+        if (h.empty()) {
+          // Only when the finer square's full-weight part is at most a few coarse texels wide.
+          const double sx = double(c.render_px.width) / (c.x1 - c.x0);
+          CHECK(std::min(f.x1 - f.x0, f.y1 - f.y0) - 2 * blend <= 8 / sx);
+          continue;
+        }
+        check_axis(c.x0, c.x1, c.render_px.width, f.x0, f.x1, h.x0, h.x1);
+        check_axis(c.y0, c.y1, c.render_px.height, f.y0, f.y1, h.y0, h.y1);
+      }
+  }
+}

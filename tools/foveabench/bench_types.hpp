@@ -43,6 +43,7 @@ struct Measurement {
   double fovea_max_abs = 0;                               // inside the inner layer, outside its blend band
   double periphery_psnr_db = 0, periphery_mean_abs = 0;   // outside the inner layer (NaN when there is none)
   std::vector<double> layer_ms;                           // median per layer render, inner first
+  double layers_ms = 0;  // median of all layers' renders: the frame without its composite (a pass reading the layers)
   // The foveate post-process pass on the full-resolution render: its own cost, and its errors against that render.
   double post_ms = 0, post_fovea_max_abs = 0, post_psnr_db = 0, post_mean_abs = 0;
 };
@@ -52,6 +53,8 @@ struct Row {
   optics::FoveationPlan plan;
   std::optional<Measurement> measured;
   double speedup() const { return measured ? measured->full_ms / measured->foveated_ms : 0; }
+  // What foveation saves when the consumer reads the layers and the composite is not made.
+  double layers_speedup() const { return measured ? measured->full_ms / measured->layers_ms : 0; }
 };
 
 }  // namespace vrg::fovea

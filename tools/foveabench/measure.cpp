@@ -88,7 +88,7 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
   full.upload_inputs({});
   fov.upload_inputs({});
   post.upload_inputs({});
-  std::vector<double> full_ms, fov_ms, composite_ms, post_ms;
+  std::vector<double> full_ms, fov_ms, composite_ms, post_ms, layers_ms;
   std::vector<std::vector<double>> layer_ms(plan.layers.size());
   const graph::PlannedPass& fp = fov_plan.passes.at(0);
   const int post_pass = post_plan.find_pass("post");
@@ -101,11 +101,16 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
     fov_ms.push_back(b.pass_ms[0]);
     post_ms.push_back(c.pass_ms[size_t(post_pass)]);
     double composite = 0;
+    std::vector<double> layers(plan.layers.size(), 0.0);
     for (int k = 0; k < fp.step_count; ++k) {
       const size_t st = size_t(fp.first_step + k);
-      if (fov_plan.steps[st].raster) layer_ms[size_t(k)].push_back(b.step_ms[st]);
-      else composite += b.step_ms[st];
+      const std::string& name = fov_plan.steps[st].name;
+      size_t i = 0;
+      while (i < layers.size() && name != passes::layer_draw_step(i) && name != passes::layer_shading_step(i)) ++i;
+      (i < layers.size() ? layers[i] : composite) += b.step_ms[st];
     }
+    for (size_t i = 0; i < layers.size(); ++i) layer_ms[i].push_back(layers[i]);
+    layers_ms.push_back(b.pass_ms[0] - composite);
     composite_ms.push_back(composite);
   }
   Measurement r;
@@ -113,6 +118,7 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
   r.foveated_ms = summarize(fov_ms).median;
   r.composite_ms = summarize(composite_ms).median;
   r.post_ms = summarize(post_ms).median;
+  r.layers_ms = summarize(layers_ms).median;
   for (const auto& l : layer_ms) r.layer_ms.push_back(summarize(l).median);
   const io::ImageF reference = full.read_output("image");
   const ImageError layered = compare(reference, fov.read_output("image"), plan, fp.params.number("blend_px"));

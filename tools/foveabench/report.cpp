@@ -57,9 +57,9 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
   std::printf("%-8s %-16s %-18s %-24s %-22s %8s", "m", "factors", "bounds (deg)", "squares (px)", "render (px)",
               "savings");
   if (o.measure)
-    std::printf(" %9s %9s %6s %8s %7s %9s %8s %9s | %8s %9s %8s | %-20s %8s", "full ms", "fov ms", "comp%", "speedup",
-                "meas/an", "fovea max", "PSNR dB", "mean abs", "post ms", "fovea max", "PSNR dB", "layer draws ms",
-                "comp ms");
+    std::printf(" %9s %9s %6s %8s %7s %9s %8s %9s | %8s %9s %8s | %-20s %8s | %9s %8s %7s", "full ms", "fov ms", "comp%",
+                "speedup", "meas/an", "fovea max", "PSNR dB", "mean abs", "post ms", "fovea max", "PSNR dB",
+                "layer draws ms", "comp ms", "layers ms", "speedup", "meas/an");
   std::printf("\n");
   for (const Row& r : rows) {
     // m in significant digits: a fixed 4 decimals would print a small m such as 1e-6 as 0.0000.
@@ -73,6 +73,8 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
       std::printf(" | %8.2f %9.2g %8s", x.post_ms, x.post_fovea_max_abs, cell("%.2f", x.post_psnr_db).c_str());
       // Where the layered frame's time goes: each layer's draw, inner first, and the composite of all of them.
       std::printf(" | %-20s %8.2f", list(x.layer_ms, 1).c_str(), x.composite_ms);
+      // The layers alone: the frame when its consumer reads them and no composite is made.
+      std::printf(" | %9.2f %8.2f %7.2f", x.layers_ms, r.layers_speedup(), r.layers_speedup() / r.plan.savings);
     }
     std::printf("\n");
   }
@@ -82,7 +84,7 @@ std::string csv(const std::vector<Row>& rows) {
   std::string out = "m,layers,sampling_factors,bounds_deg,squares_px,render_px,analytic_savings,full_ms,foveated_ms,"
                     "composite_ms,measured_speedup,measured_over_analytic,fovea_max_abs,periphery_psnr_db,"
                     "periphery_mean_abs,post_ms,post_fovea_max_abs,post_periphery_psnr_db,post_periphery_mean_abs,"
-                    "layer_draw_ms\n";
+                    "layers_ms,layers_speedup,layers_over_analytic,layer_draw_ms\n";
   for (const Row& r : rows) {
     out += short_number(r.m, 9) + "," + std::to_string(r.plan.layers.size()) + "," + list(factors(r), 3) + "," +
            list(bounds(r), 3) + "," + sizes(r, false) + "," + sizes(r, true) + "," + fixed(r.plan.savings, 4);
@@ -92,9 +94,10 @@ std::string csv(const std::vector<Row>& rows) {
              fixed(r.speedup(), 4) + "," + fixed(r.speedup() / r.plan.savings, 4) + "," + fixed(x.fovea_max_abs, 6) +
              "," + cell("%.3f", x.periphery_psnr_db, "") + "," + cell("%.6f", x.periphery_mean_abs, "") + "," +
              fixed(x.post_ms, 3) + "," + fixed(x.post_fovea_max_abs, 6) + "," + cell("%.3f", x.post_psnr_db, "") + "," +
-             cell("%.6f", x.post_mean_abs, "") + "," + list(x.layer_ms, 3);
+             cell("%.6f", x.post_mean_abs, "") + "," + fixed(x.layers_ms, 3) + "," + fixed(r.layers_speedup(), 4) + "," +
+             fixed(r.layers_speedup() / r.plan.savings, 4) + "," + list(x.layer_ms, 3);
     } else {
-      out += ",,,,,,,,,,,,,";
+      out += ",,,,,,,,,,,,,,,,";
     }
     out += "\n";
   }
@@ -121,7 +124,8 @@ std::string json(const Options& o, const std::vector<Row>& rows, const std::stri
     if (r.measured) {
       const Measurement& x = *r.measured;
       jr["measured"] = {{"full_ms", x.full_ms}, {"foveated_ms", x.foveated_ms}, {"composite_ms", x.composite_ms},
-                        {"layer_ms", x.layer_ms}, {"speedup", r.speedup()},
+                        {"layer_ms", x.layer_ms}, {"speedup", r.speedup()}, {"layers_ms", x.layers_ms},
+                        {"layers_speedup", r.layers_speedup()},
                         {"measured_over_analytic", r.speedup() / r.plan.savings}, {"fovea_max_abs", x.fovea_max_abs},
                         {"periphery_psnr_db", std::isfinite(x.periphery_psnr_db) ? nlohmann::json(x.periphery_psnr_db)
                                                                                  : nlohmann::json(nullptr)},
