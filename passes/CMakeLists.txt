@@ -7,7 +7,7 @@ add_library(vrg_passes STATIC
   copy/copy.cpp
   distort/distort.cpp
   distort/timewarp.cpp
-  distort/layer_tiles.cpp
+  foveated_raster/layer_tiles.cpp
   dof/dof.cpp
   foveate/foveate.cpp
   foveated_raster/composite.cpp

@@ -12,7 +12,7 @@
 //
 // With LAYERED, the eye's image is a foveated layer set read in place of its composite (shaders/foveated_layers.glsl):
 // the layers at bindings 4-7, finest first, the set's squares in the push constants. Its workgroups then cover the
-// tiles of a list (binding 8, passes/distort/layer_tiles.hpp), each tile's x | y << 16 in 8x8 tiles of the viewport.
+// tiles of a list (binding 8, passes/foveated_raster/layer_tiles.hpp), each tile's x | y << 16 in 8x8 tiles of the viewport.
 #include "common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 #ifdef LAYERED
@@ -29,8 +29,8 @@ layout(push_constant) uniform Push {
   uint tile_first;  // the list's first entry in `tiles`
   uint tile_count;
 } pc;
-layout(set = 0, binding = 8, std430) readonly buffer Tiles { uint tiles[]; };
-const uint TILE_ROW = 4096;  // workgroups per row of the dispatch (passes/distort: kTileRow)
+#define TILES_BINDING 8
+#include "layer_tiles.glsl"
 #include "foveated_layers.glsl"
 #else
 layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D eye_image;
@@ -67,10 +67,8 @@ float bilinear_channel(vec2 pos, ivec2 size, int c) {
 
 void main() {
 #ifdef LAYERED
-  const uint index = gl_WorkGroupID.y * TILE_ROW + gl_WorkGroupID.x;
-  if (index >= pc.tile_count) return;
-  const uint tile = tiles[pc.tile_first + index];
-  const ivec2 q = ivec2(tile & 0xffffu, tile >> 16) * 8 + ivec2(gl_LocalInvocationID.xy);
+  ivec2 q;
+  if (!tile_pixel(pc.tile_first, pc.tile_count, q)) return;
 #else
   const ivec2 q = ivec2(gl_GlobalInvocationID.xy);  // the pixel in this eye's viewport
 #endif

@@ -15,7 +15,7 @@ layout(constant_id = 42) const float LAYERS_BLEND_PX = 16.0;
 layout(constant_id = 43) const int LAYERS_IMAGE_W = 1;  // the composite's size
 layout(constant_id = 44) const int LAYERS_IMAGE_H = 1;
 // >= 0: every sample of this pipeline reads that layer alone, with weight 1 (a reader that sorted its work by
-// which layers it needs, passes/distort/layer_tiles.hpp); -1: each sample blends what covers it.
+// which layers it needs, passes/foveated_raster/layer_tiles.hpp); -1: each sample blends what covers it.
 layout(constant_id = 45) const int LAYER_ONLY = -1;
 const ivec2 LAYERS_IMAGE = ivec2(LAYERS_IMAGE_W, LAYERS_IMAGE_H);
 

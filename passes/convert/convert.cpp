@@ -1,5 +1,8 @@
-// `convert`: format conversion (for example rgba16f to rgba8 for a preview). One channel to four replicates it
-// to gray with alpha 1; four to one keeps red.
+// `convert`: format conversion (for example rgba16f to rgba8 for a preview or a panel). One channel to four
+// replicates it to gray with alpha 1; four to one keeps red. As the display step of a panel without a lens it can
+// read a foveated layer set in place of its composite (docs/foveation.md, "Reading the layers"), so a foveated
+// frame for a desktop panel needs no full-resolution composite: the same tile lists as the distortion's
+// (passes/foveated_raster/layer_tiles.hpp), each tile sampling the set at its own pixel centres.
 #include <memory>
 #include <optional>
 
@@ -7,6 +10,8 @@
 #include "graph/pass_kernel.hpp"
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
+#include "passes/foveated_raster/layer_input.hpp"
+#include "passes/foveated_raster/layer_tiles.hpp"
 
 namespace vrg::passes {
 namespace {
@@ -17,24 +22,54 @@ class ConvertKernel final : public PassKernel {
  public:
   void prepare(const KernelContext& k) override {
     const Format src = k.resource("src").format;
-    push_ = {format_channels(src) == 1 ? 1 : 0, k.pass.params.flag("clamp") ? 1 : 0};
+    const std::vector<gpu::SpecConstant> spec{{0, format_channels(src) == 1 ? 1 : 0},
+                                              {1, k.pass.params.flag("clamp") ? 1 : 0}};
+    size_ = k.resource("dst").size;
+    if (k.layers_producer("src")) return prepare_layered(k, spec);
     kernel_.emplace(k.gpu, shader_for("convert", src),
-                    std::vector<VkDescriptorType>{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                    uint32_t(sizeof push_), std::vector<gpu::SpecConstant>{}, k.name("convert"));
+                    std::vector<VkDescriptorType>{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, 0,
+                    spec, k.name("convert"));
     kernel_->bind_storage_image(0, k.image("src"));
     kernel_->bind_storage_image(1, k.image("dst"));
-    size_ = k.resource("dst").size;
+  }
+  // A layer set's squares follow the gaze: the tile lists are sorted again, and the slot recorded again.
+  void update(FrameUpdate& u) override {
+    if (layers_ && layers_->update(u.slot, u.inputs)) {
+      u.rerecord = true;
+      tiles_->update(u.slot, layers_->push(u.slot), false);
+    }
   }
   void record(const StepRecording& r) const {
-    kernel_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8), &push_);
+    if (tiles_) return tiles_->dispatch(r.cmd, r.slot, layers_->push(r.slot), layered_);
+    kernel_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8));
   }
 
  private:
-  struct {
-    int32_t single_channel_src, clamp01;
-  } push_{};
+  // The layers at bindings 2-5 (binding 0, the composite's, is unused), the tile lists at 6.
+  void prepare_layered(const KernelContext& k, std::vector<gpu::SpecConstant> spec) {
+    layers_.emplace(k, "src");
+    const size_t n = k.layers("src").size();
+    // One pixel of margin: a bilinear sample at a pixel centre reads the texels up to one pixel away.
+    tiles_.emplace(k.gpu, k.slots, pixel_tile_boxes(size_, 1.0), groups(size_.width, kLayerTile), n,
+                   k.layers_producer("src")->params.number("blend_px"), size_, k.name("tiles"));
+    for (int s = 0; s < k.slots; ++s) tiles_->update(s, layers_->push(s), false);
+    for (const gpu::SpecConstant& c : layers_->spec()) spec.push_back(c);
+    std::vector<VkDescriptorType> bindings(6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+    bindings.push_back(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+    layered_ = list_kernels(k.gpu, "convert_layered_rgba16f", bindings, spec, int(n) - 1, k.name("convert"),
+                            [&](gpu::ComputeKernel& kernel) {
+                              kernel.bind_storage_image(0, layers_->image(0));
+                              kernel.bind_storage_image(1, k.image("dst"));
+                              for (uint32_t i = 0; i < kMaxLayers; ++i) kernel.bind_storage_image(2 + i, layers_->image(i));
+                              kernel.bind_storage_buffer(6, tiles_->buffer());
+                            });
+  }
+
   Extent size_{};
   std::optional<gpu::ComputeKernel> kernel_;
+  std::optional<LayerInput> layers_;
+  std::optional<LayerTiles> tiles_;
+  std::vector<std::unique_ptr<gpu::ComputeKernel>> layered_;
 };
 
 }  // namespace
@@ -44,8 +79,12 @@ PassType convert_pass() {
   s.type = "convert";
   s.summary = "Format conversion between color formats (rgba8 output clamps and rounds).";
   s.inputs = {{"src", Use::storage_read, color_formats(), "the image to convert"}};
+  s.inputs[0].reads_layers = true;
   s.outputs = {{"dst", Use::storage_write, color_formats(), "the converted image (rgba8 unless declared)"}};
-  s.params = {{"clamp", ParamType::boolean, "", 0, 1, ParamValue{false}, "", "clamp values to [0, 1] first"}};
+  s.params = {{"clamp", ParamType::boolean, "", 0, 1, ParamValue{false}, "", "clamp values to [0, 1] first"},
+              {"read_layers", ParamType::boolean, "", 0, 1, ParamValue{true}, "",
+               "when src is a foveated_raster output nothing else needs composited: read its layers directly (the "
+               "display step, docs/foveation.md); false: read the composited image"}};
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
     OutputShape o = like_input(q, "src");
     o.format = Format::rgba8;

@@ -21,7 +21,7 @@
 #include "optics/stereo.hpp"
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
-#include "passes/distort/layer_tiles.hpp"
+#include "passes/foveated_raster/layer_tiles.hpp"
 #include "passes/distort/timewarp.hpp"
 #include "passes/foveated_raster/layer_input.hpp"
 #include "passes/raster/camera.hpp"
@@ -180,12 +180,7 @@ class DistortKernel final : public PassKernel {
       return;
     }
     // A layer set: one dispatch per tile list, blended tiles first (kernel 0), then each single layer's.
-    for (int layer = -1; layer < int(tiles_[e]->layers()); ++layer) {
-      const uint32_t n = tiles_[e]->count(r.slot, layer);
-      if (n == 0) continue;
-      const TiledPush push{layers_[e]->push(r.slot), tiles_[e]->first(r.slot, layer), n};
-      layered_[e][size_t(layer + 1)]->dispatch(r.cmd, std::min(n, kTileRow), groups(n, kTileRow), &push, r.slot);
-    }
+    tiles_[e]->dispatch(r.cmd, r.slot, layers_[e]->push(r.slot), layered_[e]);
   }
 
  private:
@@ -269,15 +264,15 @@ class DistortKernel final : public PassKernel {
                            const std::vector<gpu::SpecConstant>& spec, uint32_t timewarp_binding) {
     const std::string slot = slot_of(e);
     bindings.push_back(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);  // binding 8: the tile lists
-    const uint32_t tiles_x = groups(viewport_.width, kWarpTile), tiles_y = groups(viewport_.height, kWarpTile);
+    const uint32_t tiles_x = groups(viewport_.width, kLayerTile), tiles_y = groups(viewport_.height, kLayerTile);
     // The LUT interpolates the positions between its grid points; a margin covers what that moves them.
     const double margin = lut ? 4.0 : 1.0;
     std::vector<SampleBox> boxes;
     boxes.reserve(size_t(tiles_x) * tiles_y);
     for (uint32_t ty = 0; ty < tiles_y; ++ty)
       for (uint32_t tx = 0; tx < tiles_x; ++tx) {
-        const uint32_t x0 = tx * kWarpTile, y0 = ty * kWarpTile;
-        const uint32_t x1 = std::min(x0 + kWarpTile, viewport_.width) - 1, y1 = std::min(y0 + kWarpTile, viewport_.height) - 1;
+        const uint32_t x0 = tx * kLayerTile, y0 = ty * kLayerTile;
+        const uint32_t x1 = std::min(x0 + kLayerTile, viewport_.width) - 1, y1 = std::min(y0 + kLayerTile, viewport_.height) - 1;
         SampleBox b{1e30, 1e30, -1e30, -1e30};
         auto add = [&](uint32_t x, uint32_t y) {
           for (int c = 0; c < 3; ++c) {
@@ -297,21 +292,15 @@ class DistortKernel final : public PassKernel {
     // with the head, so every tile blends and only the blended kernel is made.
     for (int s = 0; s < k.slots; ++s) tiles_[e]->update(s, layers_[e]->push(s), timewarp_->enabled());
     const int last = timewarp_->enabled() ? -1 : int(n) - 1;
-    for (int layer = -1; layer <= last; ++layer) {
-      std::vector<gpu::SpecConstant> mode = spec;
-      mode.push_back({45, layer});
-      auto kernel = std::make_unique<gpu::ComputeKernel>(
-          k.gpu, shader, bindings, uint32_t(sizeof(TiledPush)), mode,
-          k.name("distort " + slot + (layer < 0 ? std::string(" blended") : " layer" + std::to_string(layer))));
-      kernel->bind_storage_image(0, layers_[e]->image(0));
-      kernel->bind_storage_image(1, k.image("dst"));
-      if (lut) kernel->bind_storage_image(2, k.image("lut"));
-      else kernel->bind_storage_image(3, layers_[e]->image(0));
-      for (uint32_t i = 0; i < kMaxLayers; ++i) kernel->bind_storage_image(4 + i, layers_[e]->image(i));
-      kernel->bind_uniform_ring(timewarp_binding, timewarp_->ring());
-      kernel->bind_storage_buffer(8, tiles_[e]->buffer());
-      layered_[e].push_back(std::move(kernel));
-    }
+    layered_[e] = list_kernels(k.gpu, shader, bindings, spec, last, k.name("distort " + slot), [&](gpu::ComputeKernel& kernel) {
+      kernel.bind_storage_image(0, layers_[e]->image(0));
+      kernel.bind_storage_image(1, k.image("dst"));
+      if (lut) kernel.bind_storage_image(2, k.image("lut"));
+      else kernel.bind_storage_image(3, layers_[e]->image(0));
+      for (uint32_t i = 0; i < kMaxLayers; ++i) kernel.bind_storage_image(4 + i, layers_[e]->image(i));
+      kernel.bind_uniform_ring(timewarp_binding, timewarp_->ring());
+      kernel.bind_storage_buffer(8, tiles_[e]->buffer());
+    });
   }
 
   void record_mesh(const KernelContext& k, VkCommandBuffer cmd, int slot) const {
@@ -353,12 +342,7 @@ class DistortKernel final : public PassKernel {
   std::optional<gpu::Buffer> vertices_, indices_;
   std::optional<gpu::GraphicsPipeline> pipelines_[2];  // one for both eyes, or one per eye with a layer set
   std::optional<LayerInput> layers_[2];
-  // A layer set read by the compute methods: the tile lists, and a kernel per list (passes/distort/layer_tiles.hpp).
-  struct TiledPush {  // shaders/distort.comp with LAYERED
-    LayerSetPush layers;
-    uint32_t first, count;
-  };
-  static constexpr uint32_t kTileRow = 4096;  // TILE_ROW in shaders/distort.comp
+  // A layer set read by the compute methods: the tile lists, and a kernel per list (passes/foveated_raster/layer_tiles.hpp).
   std::optional<LayerTiles> tiles_[2];
   std::vector<std::unique_ptr<gpu::ComputeKernel>> layered_[2];
   uint32_t index_count_ = 0;

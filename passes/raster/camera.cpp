@@ -1,5 +1,7 @@
 #include "passes/raster/camera.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -55,7 +57,7 @@ EyeCamera sub_camera(const EyeCamera& full, vrg::Extent display, double x0, doub
 
 namespace {
 constexpr int kDepthPrepassMinOctaves = 8;  // not yet measured on a GPU: docs/shading.md
-constexpr int kDeferredMinOctaves = 8;      // measured on lavapipe: docs/shading.md, "Deferred shading"
+constexpr int kDeferredMinOctaves = 64;     // measured on lavapipe: docs/shading.md, "Deferred shading"
 
 std::string choice_or_auto(const graph::ParamSet& params, const std::string& name) {
   return params.has(name) ? params.choice(name) : "auto";
@@ -105,7 +107,7 @@ graph::ParamSpec depth_prepass_param() {
 
 graph::ParamSpec deferred_param() {
   return {"deferred", graph::ParamType::choice, "", 0, 0, graph::ParamValue{std::string("auto")}, "",
-          "shade from a G-buffer, each pixel once: auto (on for phong or flat shading with a costly texture), on, off",
+          "shade from a G-buffer, each pixel once: auto (on for phong or flat shading of a backdrop scene with 64 or more octaves), on, off",
           {"auto", "on", "off"}};
 }
 
@@ -114,7 +116,11 @@ bool deferred_shading(const graph::ParamSet& params, const scene::Scene& scene) 
   // Gouraud shades in the vertex shader: there is nothing per pixel to defer.
   if (pass_shading(params, scene) == scene::Shading::gouraud) return false;
   if (choice != "auto") return choice == "on";
-  return choice_or_auto(params, "depth_prepass") != "on" && scene.shading_cost >= kDeferredMinOctaves;
+  // The shading step pays for every pixel it covers, drawn or not (lavapipe runs both sides of a branch), so it
+  // pays only where a backdrop covers every pixel and the texture is costly.
+  const bool covered = std::any_of(scene.objects.begin(), scene.objects.end(),
+                                   [](const scene::Object& o) { return o.shape == scene::Shape::backdrop; });
+  return choice_or_auto(params, "depth_prepass") != "on" && covered && scene.shading_cost >= kDeferredMinOctaves;
 }
 
 ShadingPath shading_path(const graph::ParamSet& params, const scene::Scene& scene, bool cpu_device) {

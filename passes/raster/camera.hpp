@@ -64,9 +64,9 @@ enum class ShadingPath { forward, prepass, deferred };
 
 // How a drawing pass shades, from its `deferred` and `depth_prepass` parameters,
 // auto by default:
-// - deferred (a G-buffer, then a compute step that shades each pixel once) where the fragments are costly: Phong or
-//   flat shading with at least kDeferredMinOctaves octaves of procedural texture. It is decided when the graph is
-//   compiled (it adds a step), from the scene and the parameters alone (deferred_shading).
+// - deferred (a G-buffer, then a compute step that shades each pixel once) where the fragments are costly and
+//   cover the image: Phong or flat shading, a backdrop, and at least 64 octaves of procedural texture. It is
+//   decided when the graph is compiled (it adds a step), from the scene and the parameters alone (deferred_shading).
 // - otherwise a depth prepass where shading each pixel once repays drawing the geometry twice: never on a CPU
 //   device (lavapipe already rejects hidden fragments before shading them), on a GPU for costly fragments.
 // docs/shading.md has the measurements.

@@ -330,6 +330,21 @@ TEST_CASE("foveabench measures layered rendering against full resolution") {
   CHECK(n == j["rows"][0]["layers"].size());
 }
 
+TEST_CASE("foveabench --display-step reads the layers in the display step: no composite, the fovea unchanged") {
+  const fs::path dir = temp_dir("fovea_display");
+  const Result r = foveabench("--m 0.05 --frames 1 --warmup 0 --display-step --set display.resolution=[384,216] --json " +
+                              (dir / "m.json").string());
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(std::ifstream(dir / "m.json"));
+  const auto& m = j["rows"][0]["measured"];
+  CHECK(m["composite_ms"].get<double>() == 0.0);  // the display step reads the layers: nothing composites them
+  CHECK(m["full_display_ms"].get<double>() > 0);
+  CHECK(m["layered_display_ms"].get<double>() > 0);
+  CHECK(m["fovea_max_abs"].get<double>() == 0.0);  // the step's fovea pixels are the full render's, bit for bit
+  CHECK(r.out.find("frame x") != std::string::npos);
+}
+
 TEST_CASE("foveabench --gaze-path measures each frame at its gaze and the fovea stays the full render") {
   const fs::path dir = temp_dir("fovea_gaze");
   // At 10 frames per second frame k is the path's row at t = 0.1·k (configs/motion/gaze_sweep.csv).

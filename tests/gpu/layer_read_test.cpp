@@ -16,7 +16,7 @@
 #include "optics/profile.hpp"
 #include "optics/stereo.hpp"
 #include "passes/builtin.hpp"
-#include "passes/distort/layer_tiles.hpp"
+#include "passes/foveated_raster/layer_tiles.hpp"
 #include "passes/foveated_raster/layers.hpp"
 #include "../support/reference.hpp"
 
@@ -191,4 +191,49 @@ TEST_CASE("a distortion tile reads one layer only where every sample has that la
   CHECK(layer(0, 0, 5, 5) == 0);
   CHECK(layer(-8, -8, 5, 5) == 0);  // clipped to the image first
   CHECK(layer(0, 0, 95, 5) == -1);  // the band inside x = 100
+}
+
+TEST_CASE("the display step (convert) reading the layers matches composite-then-convert") {
+  // A desktop panel has no lens: its display step, `convert`, samples the layer set at its own pixel centres,
+  // where the composite evaluates each layer at the same positions. Inside the fovea beyond the blend band the
+  // pixels are the composite's bit for bit; elsewhere the composite rounds to rgba16f after each layer it blends
+  // and the reader once, so they differ by at most one rgba16f step per blended layer (two here).
+  for (const std::string gaze : {"", ", gaze: [120, 100]"}) {
+    auto graph = [&](bool layers) {
+      return "vrgraph: 1\ndisplay: guenter_1080p_590mm\nscene: {preset: ee267, tessellation: 8, backdrop: true}\n"
+             "resources: {shown: {format: rgba16f}}\npasses:\n"
+             "  - {name: fov, type: foveated_raster, out: {dst: eye}, params: {m: 0.05, s2: 2, s3: 4, blend_px: 8" +
+             gaze + "}}\n  - {name: show, type: convert, in: {src: eye}, out: {dst: shown}, params: {read_layers: " +
+             (layers ? "true" : "false") + "}}\noutputs: [shown]\n";
+    };
+    const std::vector<std::string> small{"display.resolution=[768,432]"};
+    Diagnostics d;
+    const auto plan = graph::compile_graph_text(graph(true), "<g>", small, passes::builtin_registry(), d);
+    REQUIRE(plan);
+    const graph::PlannedResource& eye = plan->resources[size_t(plan->find_resource("eye"))];
+    REQUIRE(eye.layers.size() == 3);
+    CHECK(eye.block < 0);  // never made
+    const graph::PlannedPass& fp = plan->passes.at(size_t(plan->find_pass("fov")));
+    const optics::LayerPlan fovea = passes::foveated_layers(fp.params, *plan->display_profile, eye.size).layers.front();
+    const io::ImageF direct = test::run_graph(graph(true), {}, 1, small).at("shown");
+    const io::ImageF composite = test::run_graph(graph(false), {}, 1, small).at("shown");
+    size_t fovea_values = 0, fovea_differ = 0;
+    double worst = 0;
+    for (uint32_t y = 0; y < direct.height; ++y)
+      for (uint32_t x = 0; x < direct.width; ++x)
+        for (int c = 0; c < 3; ++c) {
+          const double a = direct.at(x, y, c), b = composite.at(x, y, c);
+          worst = std::max(worst, std::fabs(a - b) / test::half_ulp(b));
+          const int band = 8 + 1;
+          if (int(x) >= fovea.x0 + band && int(x) < fovea.x1 - band && int(y) >= fovea.y0 + band && int(y) < fovea.y1 - band) {
+            ++fovea_values;
+            fovea_differ += a != b;
+          }
+        }
+    INFO("gaze" << gaze << ": " << fovea_differ << " of " << fovea_values << " fovea values differ, worst "
+                << worst << " rgba16f steps over the image");
+    CHECK(fovea_values > 3000);
+    CHECK(fovea_differ == 0);
+    CHECK(worst <= 2.0);
+  }
 }

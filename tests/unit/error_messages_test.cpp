@@ -110,6 +110,12 @@ TEST_CASE("every pass-level error message of the built-in passes is reported") {
       {"display: rift_dk1\nscene: {preset: ee267}\npasses:\n  - {name: r, type: raster, out: {color: c}, "
        "params: {size: [64, 64], target: distortion}}\noutputs: [c]\n",
        "give either 'size' or 'target: distortion' (which sets the size), not both"},
+      {"scene: {preset: ee267}\npasses:\n  - {name: r, type: raster, out: {color: c}, "
+       "params: {deferred: on, depth_prepass: on}}\noutputs: [c]\n",
+       "'deferred: on' and 'depth_prepass: on' both shade each pixel once; choose one"},
+      {"display: guenter_1080p_590mm\nscene: {preset: ee267}\npasses:\n  - {name: r, type: foveated_raster, "
+       "out: {dst: c}, params: {deferred: on, shading: gouraud}}\noutputs: [c]\n",
+       "'deferred: on' needs per-pixel shading (phong or flat); gouraud shades at the vertices"},
       {"resources: {g: {size: [64, 64]}}\npasses:\n  - {name: g, type: pattern, out: {dst: g}}\n"
        "  - {name: d, type: distort, in: {left: g, right: g}, out: {dst: x}}\noutputs: [x]\n",
        "a distort pass needs a headset profile ('display:')"},

@@ -24,6 +24,8 @@ struct Options {
   // A moving gaze (the frame loop's gaze path): each frame measured at its own gaze, for one m.
   std::string gaze_path;
   double fps = 60;
+  // A display step (`convert`, rgba16f) after each render, the foveated one reading the layers: no composite.
+  bool display_step = false;
 };
 
 // One frame of a moving-gaze run: its gaze, the full and the layered render's times, and the layered image's
@@ -44,6 +46,8 @@ struct Measurement {
   double periphery_psnr_db = 0, periphery_mean_abs = 0;   // outside the inner layer (NaN when there is none)
   std::vector<double> layer_ms;                           // median per layer render, inner first
   double layers_ms = 0;  // median of all layers' renders: the frame without its composite (a pass reading the layers)
+  // With a display step: its median time after the full render and after the layers (reading them).
+  double full_display_ms = 0, layered_display_ms = 0;
   // The foveate post-process pass on the full-resolution render: its own cost, and its errors against that render.
   double post_ms = 0, post_fovea_max_abs = 0, post_psnr_db = 0, post_mean_abs = 0;
 };
@@ -55,6 +59,11 @@ struct Row {
   double speedup() const { return measured ? measured->full_ms / measured->foveated_ms : 0; }
   // What foveation saves when the consumer reads the layers and the composite is not made.
   double layers_speedup() const { return measured ? measured->full_ms / measured->layers_ms : 0; }
+  // With a display step: the whole frame, render and display step.
+  double frame_speedup() const {
+    return measured ? (measured->full_ms + measured->full_display_ms) / (measured->foveated_ms + measured->layered_display_ms)
+                    : 0;
+  }
 };
 
 }  // namespace vrg::fovea

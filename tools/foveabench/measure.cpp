@@ -20,13 +20,21 @@ std::string number(double v) { return short_number(v, 9); }
 
 enum class Kind { full, layered, post };
 
+// With a display step the render goes to `eye` and the step writes `image` (rgba16f, so the comparison keeps the
+// render's precision); the foveated render's step reads its layers.
 std::string graph_text(const Options& o, double m, Kind kind) {
-  std::string g = "vrgraph: 1\ndisplay: " + o.display + "\nscene: {preset: ee267, tessellation: auto}\npasses:\n";
-  if (kind == Kind::full) return g + "  - {name: full, type: raster, out: {color: image}}\noutputs: [image]\n";
+  std::string g = "vrgraph: 1\ndisplay: " + o.display + "\nscene: {preset: ee267, tessellation: auto}\n";
+  const bool shown = o.display_step && kind != Kind::post;
+  const std::string render = shown ? "eye" : "image";
+  if (shown) g += "resources: {image: {format: rgba16f}}\n";
+  g += "passes:\n";
+  const std::string tail =
+      (shown ? "  - {name: show, type: convert, in: {src: eye}, out: {dst: image}}\n" : "") + std::string("outputs: [image]\n");
+  if (kind == Kind::full) return g + "  - {name: full, type: raster, out: {color: " + render + "}}\n" + tail;
   std::string params = "m: " + number(m) + ", layers: " + std::to_string(o.layers) + ", scheme: " + o.scheme;
   if (o.gaze) params += ", gaze: [" + number(o.gaze->first) + ", " + number(o.gaze->second) + "]";
   if (kind == Kind::layered)
-    return g + "  - {name: fov, type: foveated_raster, out: {dst: image}, params: {" + params + "}}\noutputs: [image]\n";
+    return g + "  - {name: fov, type: foveated_raster, out: {dst: " + render + "}, params: {" + params + "}}\n" + tail;
   return g + "  - {name: full, type: raster, out: {color: full}}\n"
              "  - {name: post, type: foveate, in: {src: full}, out: {dst: image}, params: {" + params +
              "}}\noutputs: [image, full]\n";
@@ -88,7 +96,7 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
   full.upload_inputs({});
   fov.upload_inputs({});
   post.upload_inputs({});
-  std::vector<double> full_ms, fov_ms, composite_ms, post_ms, layers_ms;
+  std::vector<double> full_ms, fov_ms, composite_ms, post_ms, layers_ms, full_show_ms, fov_show_ms;
   std::vector<std::vector<double>> layer_ms(plan.layers.size());
   const graph::PlannedPass& fp = fov_plan.passes.at(0);
   const int post_pass = post_plan.find_pass("post");
@@ -100,6 +108,7 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
     full_ms.push_back(a.pass_ms[0]);
     fov_ms.push_back(b.pass_ms[0]);
     post_ms.push_back(c.pass_ms[size_t(post_pass)]);
+    if (o.display_step) full_show_ms.push_back(a.pass_ms.at(1)), fov_show_ms.push_back(b.pass_ms.at(1));
     double composite = 0;
     std::vector<double> layers(plan.layers.size(), 0.0);
     for (int k = 0; k < fp.step_count; ++k) {
@@ -119,6 +128,10 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
   r.composite_ms = summarize(composite_ms).median;
   r.post_ms = summarize(post_ms).median;
   r.layers_ms = summarize(layers_ms).median;
+  if (o.display_step) {
+    r.full_display_ms = summarize(full_show_ms).median;
+    r.layered_display_ms = summarize(fov_show_ms).median;
+  }
   for (const auto& l : layer_ms) r.layer_ms.push_back(summarize(l).median);
   const io::ImageF reference = full.read_output("image");
   const ImageError layered = compare(reference, fov.read_output("image"), plan, fp.params.number("blend_px"));

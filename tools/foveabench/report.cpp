@@ -60,6 +60,7 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
     std::printf(" %9s %9s %6s %8s %7s %9s %8s %9s | %8s %9s %8s | %-20s %8s | %9s %8s %7s", "full ms", "fov ms", "comp%",
                 "speedup", "meas/an", "fovea max", "PSNR dB", "mean abs", "post ms", "fovea max", "PSNR dB",
                 "layer draws ms", "comp ms", "layers ms", "speedup", "meas/an");
+  if (o.measure && o.display_step) std::printf(" | %9s %9s %8s", "show ms", "fov show", "frame x");
   std::printf("\n");
   for (const Row& r : rows) {
     // m in significant digits: a fixed 4 decimals would print a small m such as 1e-6 as 0.0000.
@@ -75,6 +76,9 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
       std::printf(" | %-20s %8.2f", list(x.layer_ms, 1).c_str(), x.composite_ms);
       // The layers alone: the frame when its consumer reads them and no composite is made.
       std::printf(" | %9.2f %8.2f %7.2f", x.layers_ms, r.layers_speedup(), r.layers_speedup() / r.plan.savings);
+      // The display step after each render, and the whole frame's speedup with it.
+      if (o.display_step)
+        std::printf(" | %9.2f %9.2f %8.2f", x.full_display_ms, x.layered_display_ms, r.frame_speedup());
     }
     std::printf("\n");
   }
@@ -125,7 +129,8 @@ std::string json(const Options& o, const std::vector<Row>& rows, const std::stri
       const Measurement& x = *r.measured;
       jr["measured"] = {{"full_ms", x.full_ms}, {"foveated_ms", x.foveated_ms}, {"composite_ms", x.composite_ms},
                         {"layer_ms", x.layer_ms}, {"speedup", r.speedup()}, {"layers_ms", x.layers_ms},
-                        {"layers_speedup", r.layers_speedup()},
+                        {"layers_speedup", r.layers_speedup()}, {"full_display_ms", x.full_display_ms},
+                        {"layered_display_ms", x.layered_display_ms}, {"frame_speedup", r.frame_speedup()},
                         {"measured_over_analytic", r.speedup() / r.plan.savings}, {"fovea_max_abs", x.fovea_max_abs},
                         {"periphery_psnr_db", std::isfinite(x.periphery_psnr_db) ? nlohmann::json(x.periphery_psnr_db)
                                                                                  : nlohmann::json(nullptr)},

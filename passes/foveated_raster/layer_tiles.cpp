@@ -1,4 +1,4 @@
-#include "passes/distort/layer_tiles.hpp"
+#include "passes/foveated_raster/layer_tiles.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -59,6 +59,44 @@ void LayerTiles::update(int slot, const LayerSetPush& squares, bool blend_all) {
     if (!lists[k].empty()) std::memcpy(out, lists[k].data(), lists[k].size() * sizeof(uint32_t));
     out += lists[k].size();
     at += uint32_t(lists[k].size());
+  }
+}
+
+std::vector<SampleBox> pixel_tile_boxes(Extent size, double margin) {
+  std::vector<SampleBox> out;
+  for (uint32_t y = 0; y < size.height; y += kLayerTile)
+    for (uint32_t x = 0; x < size.width; x += kLayerTile) {
+      // The first and last pixel centres of the tile.
+      const double x1 = std::min(x + kLayerTile, size.width) - 0.5, y1 = std::min(y + kLayerTile, size.height) - 0.5;
+      out.push_back({x + 0.5 - margin, y + 0.5 - margin, x1 + margin, y1 + margin});
+    }
+  return out;
+}
+
+std::vector<std::unique_ptr<gpu::ComputeKernel>> list_kernels(gpu::Context& ctx, const std::string& shader,
+                                                              const std::vector<VkDescriptorType>& bindings,
+                                                              const std::vector<gpu::SpecConstant>& spec, int last_layer,
+                                                              const std::string& name,
+                                                              const std::function<void(gpu::ComputeKernel&)>& bind) {
+  std::vector<std::unique_ptr<gpu::ComputeKernel>> out;
+  for (int layer = -1; layer <= last_layer; ++layer) {
+    std::vector<gpu::SpecConstant> mode = spec;
+    mode.push_back({45, layer});
+    out.push_back(std::make_unique<gpu::ComputeKernel>(
+        ctx, shader, bindings, uint32_t(sizeof(TiledPush)), mode,
+        name + (layer < 0 ? std::string(" blended") : " layer" + std::to_string(layer))));
+    bind(*out.back());
+  }
+  return out;
+}
+
+void LayerTiles::dispatch(VkCommandBuffer cmd, int slot, const LayerSetPush& squares,
+                          const std::vector<std::unique_ptr<gpu::ComputeKernel>>& kernels) const {
+  for (int layer = -1; layer < int(layers_); ++layer) {
+    const uint32_t n = count(slot, layer);
+    if (n == 0) continue;
+    const TiledPush push{squares, first(slot, layer), n};
+    kernels[size_t(layer + 1)]->dispatch(cmd, std::min(n, kTileRow), (n + kTileRow - 1) / kTileRow, &push, slot);
   }
 }
 

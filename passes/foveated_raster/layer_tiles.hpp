@@ -1,0 +1,84 @@
+// A pass reading a foveated layer set (docs/foveation.md, "Reading the layers"), sorted by tile: the distortion and
+// the display step (`convert`). lavapipe runs both sides of every branch (docs/platform.md), so a shader that picks
+// its layers per pixel pays the loads of all of them. Instead each 8x8 tile of the reader's output is sorted, each
+// frame, by what its samples need: one layer only (inside that layer's square beyond its blend band, and clear of
+// every finer square), or the whole set (a tile across a boundary). Each kind is then one dispatch over its tile
+// list, with the layer fixed for its pipeline, so most of the output reads one layer with four loads, as it
+// reads a composite.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <functional>
+#include <memory>
+
+#include "core/format.hpp"
+#include "gpu/compute_kernel.hpp"
+#include "gpu/resources.hpp"
+#include "passes/foveated_raster/layer_input.hpp"
+
+namespace vrg::passes {
+
+inline constexpr uint32_t kLayerTile = 8;    // the readers' workgroup (shaders/distort.comp, convert.comp)
+inline constexpr uint32_t kTileRow = 4096;  // workgroups per row of a list's dispatch (shaders/layer_tiles.glsl)
+
+// Where a tile's samples land in the eye image (all three channels), in the image's pixels; also a layer's square.
+struct SampleBox {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// The layer every sample in `box` reads with weight 1 and nothing finer over it, or -1 when it needs the blend of
+// several (shaders/foveated_layers.glsl: layer_weight). `layers` of the set, `blend_px`, the image's `size`.
+int tile_layer(const SampleBox& box, const LayerSetPush& squares, size_t layers, double blend_px, Extent size);
+
+// The sample boxes of a reader that samples the layer set at its own pixel centres (the display step): each 8x8
+// tile of a `size` output, row by row, with `margin` pixels around it.
+std::vector<SampleBox> pixel_tile_boxes(Extent size, double margin);
+
+// The push constants of a tile list's dispatch (shaders/layer_tiles.glsl readers: distort, convert).
+struct TiledPush {
+  LayerSetPush layers;
+  uint32_t first, count;
+};
+
+// The kernels of a reader's tile lists: the blended list's, then, up to `last_layer`, each layer's alone (the
+// layer fixed as LAYER_ONLY, constant 45 of shaders/foveated_layers.glsl). `spec` holds the reader's other
+// constants, LayerInput::spec() among them; `bind` writes each kernel's descriptors. Push constants: TiledPush.
+std::vector<std::unique_ptr<gpu::ComputeKernel>> list_kernels(gpu::Context& ctx, const std::string& shader,
+                                                              const std::vector<VkDescriptorType>& bindings,
+                                                              const std::vector<gpu::SpecConstant>& spec, int last_layer,
+                                                              const std::string& name,
+                                                              const std::function<void(gpu::ComputeKernel&)>& bind);
+
+class LayerTiles {
+ public:
+  // `boxes`: per tile of a viewport `tiles_x` tiles wide, row by row.
+  LayerTiles(gpu::Context& ctx, int slots, std::vector<SampleBox> boxes, uint32_t tiles_x, size_t layers,
+             double blend_px, Extent image, const std::string& name);
+  // Sorts the tiles for frame slot `slot` by the frame's squares (every tile in the blend list when `blend_all`,
+  // as with a timewarp, which moves the samples). The lists' lengths change with the squares, so a slot whose
+  // squares moved is recorded again.
+  void update(int slot, const LayerSetPush& squares, bool blend_all);
+  // The list of the tiles that read layer `layer` only, or all layers for -1: where it starts in buffer(), in
+  // uint32 entries (each tile x | y << 16), and its length.
+  uint32_t first(int slot, int layer) const { return first_[size_t(slot)][size_t(layer + 1)]; }
+  uint32_t count(int slot, int layer) const { return count_[size_t(slot)][size_t(layer + 1)]; }
+  const gpu::Buffer& buffer() const { return buffer_; }
+  size_t layers() const { return layers_; }
+  // Records slot `slot`'s lists, each a dispatch of `kernels[layer + 1]` (the blended list first) with a TiledPush.
+  void dispatch(VkCommandBuffer cmd, int slot, const LayerSetPush& squares,
+                const std::vector<std::unique_ptr<gpu::ComputeKernel>>& kernels) const;
+
+ private:
+  std::vector<SampleBox> boxes_;
+  uint32_t tiles_x_;
+  size_t layers_;
+  double blend_px_;
+  Extent image_;
+  gpu::Buffer buffer_;
+  std::vector<std::vector<uint32_t>> first_, count_;  // by slot, then layer + 1
+};
+
+}  // namespace vrg::passes
