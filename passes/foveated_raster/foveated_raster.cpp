@@ -29,7 +29,7 @@ std::string view_name(size_t i) { return "layer" + std::to_string(i) + "_view"; 
 // The deferred path's G-buffer of each layer (raster's): position and object, normal and view depth.
 std::string position_name(size_t i) { return "layer" + std::to_string(i) + "_gbuffer_position"; }
 std::string normal_name(size_t i) { return "layer" + std::to_string(i) + "_gbuffer_normal"; }
-bool deferred(const ShapeQuery& q) { return q.scene && deferred_shading(q.params, *q.scene); }
+bool deferred(const ShapeQuery& q) { return q.scene && deferred_shading(q.params, *q.scene, true); }
 
 // Per frame: the head pose moves every layer's camera, the gaze moves the inner layers' squares (their sizes are
 // allocated for any gaze, so nothing is reallocated) and their sub-frusta; culling and tessellation follow each
@@ -58,7 +58,7 @@ class FoveatedRasterKernel final : public PassKernel {
       layer_scenes.push_back(std::move(ls));
     }
     const auto meshes = scene_meshes(k.gpu, s, views, k.name("layers"), levels);
-    const ShadingPath path = shading_path(k.pass.params, *k.plan.scene, k.gpu.is_cpu());
+    const ShadingPath path = shading_path(k.pass.params, *k.plan.scene, k.gpu.is_cpu(), true);
     for (size_t i = 0; i < plan_.layers.size(); ++i) {
       renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, layer_scenes[i], meshes, full_.depth, k.slots,
                                                               view_depth_, path, k.name(color_name(i))));

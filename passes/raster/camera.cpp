@@ -107,24 +107,27 @@ graph::ParamSpec depth_prepass_param() {
 
 graph::ParamSpec deferred_param() {
   return {"deferred", graph::ParamType::choice, "", 0, 0, graph::ParamValue{std::string("auto")}, "",
-          "shade from a G-buffer, each pixel once: auto (on for phong or flat shading of a backdrop scene with 64 or more octaves), on, off",
+          "shade from a G-buffer, each pixel once: auto (on in foveation layers, for phong or flat shading of a backdrop "
+          "scene with 64 or more octaves), on, off",
           {"auto", "on", "off"}};
 }
 
-bool deferred_shading(const graph::ParamSet& params, const scene::Scene& scene) {
+bool deferred_shading(const graph::ParamSet& params, const scene::Scene& scene, bool layers) {
   const std::string choice = choice_or_auto(params, "deferred");
   // Gouraud shades in the vertex shader: there is nothing per pixel to defer.
   if (pass_shading(params, scene) == scene::Shading::gouraud) return false;
   if (choice != "auto") return choice == "on";
   // The shading step pays for every pixel it covers, drawn or not (lavapipe runs both sides of a branch), so it
-  // pays only where a backdrop covers every pixel and the texture is costly.
+  // pays only where a backdrop covers every pixel, the texture is costly and small triangles are a large share of
+  // the pixels (the fovea's square around the objects looked at).
   const bool covered = std::any_of(scene.objects.begin(), scene.objects.end(),
                                    [](const scene::Object& o) { return o.shape == scene::Shape::backdrop; });
-  return choice_or_auto(params, "depth_prepass") != "on" && covered && scene.shading_cost >= kDeferredMinOctaves;
+  return layers && choice_or_auto(params, "depth_prepass") != "on" && covered &&
+         scene.shading_cost >= kDeferredMinOctaves;
 }
 
-ShadingPath shading_path(const graph::ParamSet& params, const scene::Scene& scene, bool cpu_device) {
-  if (deferred_shading(params, scene)) return ShadingPath::deferred;
+ShadingPath shading_path(const graph::ParamSet& params, const scene::Scene& scene, bool cpu_device, bool layers) {
+  if (deferred_shading(params, scene, layers)) return ShadingPath::deferred;
   const std::string choice = choice_or_auto(params, "depth_prepass");
   if (choice != "auto") return choice == "on" ? ShadingPath::prepass : ShadingPath::forward;
   if (cpu_device) return ShadingPath::forward;

@@ -62,18 +62,20 @@ graph::ParamSpec depth_param(const std::string& description);
 // normals, and a compute step shades each pixel of it once, whatever the size of the triangles that cover it).
 enum class ShadingPath { forward, prepass, deferred };
 
-// How a drawing pass shades, from its `deferred` and `depth_prepass` parameters,
+// How a drawing pass shades (SceneRenderer's ShadingPath), from its `deferred` and `depth_prepass` parameters,
 // auto by default:
-// - deferred (a G-buffer, then a compute step that shades each pixel once) where the fragments are costly and
-//   cover the image: Phong or flat shading, a backdrop, and at least 64 octaves of procedural texture. It is
-//   decided when the graph is compiled (it adds a step), from the scene and the parameters alone (deferred_shading).
+// - deferred (a G-buffer, then a compute step that shades each pixel once) where the fragments are costly, cover the
+//   image and include many small triangles: the layers of a foveated render (`layers`: a foveation layer's square
+//   holds the objects the gaze rests on) with Phong or flat shading, a backdrop and at least 64 octaves of
+//   procedural texture. A full render is not deferred by auto: its small triangles are a few percent of its pixels.
+//   It is decided when the graph is compiled (it adds a step), from the scene and the parameters alone.
 // - otherwise a depth prepass where shading each pixel once repays drawing the geometry twice: never on a CPU
 //   device (lavapipe already rejects hidden fragments before shading them), on a GPU for costly fragments.
 // docs/shading.md has the measurements.
 graph::ParamSpec depth_prepass_param();
 graph::ParamSpec deferred_param();
-bool deferred_shading(const graph::ParamSet& params, const scene::Scene& scene);
-ShadingPath shading_path(const graph::ParamSet& params, const scene::Scene& scene, bool cpu_device);
+bool deferred_shading(const graph::ParamSet& params, const scene::Scene& scene, bool layers);
+ShadingPath shading_path(const graph::ParamSet& params, const scene::Scene& scene, bool cpu_device, bool layers);
 // The errors of a pass's `deferred` and `depth_prepass` choices for its scene (empty when they agree).
 std::vector<std::string> shading_path_errors(const graph::ParamSet& params, const scene::Scene& scene);
 

@@ -28,7 +28,7 @@ Extent render_size(const ShapeQuery& q) {
   if (q.params.has("size")) size = {uint32_t(q.params.vec2("size")[0]), uint32_t(q.params.vec2("size")[1])};
   return target_size(q.params, q.profile, size);
 }
-bool deferred(const ShapeQuery& q) { return q.scene && deferred_shading(q.params, *q.scene); }
+bool deferred(const ShapeQuery& q) { return q.scene && deferred_shading(q.params, *q.scene, false); }
 
 // Per frame: the eye's view follows the head pose; culling and tessellation follow the view.
 class RasterKernel final : public PassKernel {
@@ -37,7 +37,7 @@ class RasterKernel final : public PassKernel {
     const scene::Scene s = pass_scene(k.pass, k.plan);
     camera_ = pass_camera(k.pass, k.plan, s);
     size_ = k.resource("color").size;
-    const ShadingPath path = shading_path(k.pass.params, *k.plan.scene, k.gpu.is_cpu());
+    const ShadingPath path = shading_path(k.pass.params, *k.plan.scene, k.gpu.is_cpu(), false);
     const bool view_depth = k.connected("view_depth");
     renderer_.emplace(k.gpu, s, scene_meshes(k.gpu, s, {{camera_, size_}}, k.name("raster")), camera_.depth, k.slots,
                       view_depth, path, k.name("raster"));

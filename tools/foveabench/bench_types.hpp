@@ -45,6 +45,9 @@ struct Measurement {
   double fovea_max_abs = 0;                               // inside the inner layer, outside its blend band
   double periphery_psnr_db = 0, periphery_mean_abs = 0;   // outside the inner layer (NaN when there is none)
   std::vector<double> layer_ms;                           // median per layer render, inner first
+  // Of which its shading step, when it shades deferred (else 0): the rest, its draw, is its geometry and
+  // rasterization, which do not grow with the cost of a pixel.
+  std::vector<double> layer_shading_ms;
   double layers_ms = 0;  // median of all layers' renders: the frame without its composite (a pass reading the layers)
   // With a display step: its median time after the full render and after the layers (reading them).
   double full_display_ms = 0, layered_display_ms = 0;

@@ -97,7 +97,7 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
   fov.upload_inputs({});
   post.upload_inputs({});
   std::vector<double> full_ms, fov_ms, composite_ms, post_ms, layers_ms, full_show_ms, fov_show_ms;
-  std::vector<std::vector<double>> layer_ms(plan.layers.size());
+  std::vector<std::vector<double>> layer_ms(plan.layers.size()), shading_ms(plan.layers.size());
   const graph::PlannedPass& fp = fov_plan.passes.at(0);
   const int post_pass = post_plan.find_pass("post");
   for (int f = 0; f < o.warmup + o.frames; ++f) {
@@ -110,15 +110,16 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
     post_ms.push_back(c.pass_ms[size_t(post_pass)]);
     if (o.display_step) full_show_ms.push_back(a.pass_ms.at(1)), fov_show_ms.push_back(b.pass_ms.at(1));
     double composite = 0;
-    std::vector<double> layers(plan.layers.size(), 0.0);
+    std::vector<double> layers(plan.layers.size(), 0.0), shading(plan.layers.size(), 0.0);
     for (int k = 0; k < fp.step_count; ++k) {
       const size_t st = size_t(fp.first_step + k);
       const std::string& name = fov_plan.steps[st].name;
       size_t i = 0;
       while (i < layers.size() && name != passes::layer_draw_step(i) && name != passes::layer_shading_step(i)) ++i;
       (i < layers.size() ? layers[i] : composite) += b.step_ms[st];
+      if (i < layers.size() && name == passes::layer_shading_step(i)) shading[i] += b.step_ms[st];
     }
-    for (size_t i = 0; i < layers.size(); ++i) layer_ms[i].push_back(layers[i]);
+    for (size_t i = 0; i < layers.size(); ++i) layer_ms[i].push_back(layers[i]), shading_ms[i].push_back(shading[i]);
     layers_ms.push_back(b.pass_ms[0] - composite);
     composite_ms.push_back(composite);
   }
@@ -133,6 +134,7 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
     r.layered_display_ms = summarize(fov_show_ms).median;
   }
   for (const auto& l : layer_ms) r.layer_ms.push_back(summarize(l).median);
+  for (const auto& l : shading_ms) r.layer_shading_ms.push_back(summarize(l).median);
   const io::ImageF reference = full.read_output("image");
   const ImageError layered = compare(reference, fov.read_output("image"), plan, fp.params.number("blend_px"));
   const ImageError pp = compare(post.read_output("full"), post.read_output("image"), plan,

@@ -57,9 +57,9 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
   std::printf("%-8s %-16s %-18s %-24s %-22s %8s", "m", "factors", "bounds (deg)", "squares (px)", "render (px)",
               "savings");
   if (o.measure)
-    std::printf(" %9s %9s %6s %8s %7s %9s %8s %9s | %8s %9s %8s | %-20s %8s | %9s %8s %7s", "full ms", "fov ms", "comp%",
-                "speedup", "meas/an", "fovea max", "PSNR dB", "mean abs", "post ms", "fovea max", "PSNR dB",
-                "layer draws ms", "comp ms", "layers ms", "speedup", "meas/an");
+    std::printf(" %9s %9s %6s %8s %7s %9s %8s %9s | %8s %9s %8s | %-20s %-20s %8s | %9s %8s %7s", "full ms", "fov ms",
+                "comp%", "speedup", "meas/an", "fovea max", "PSNR dB", "mean abs", "post ms", "fovea max", "PSNR dB",
+                "layer draws ms", "of which shading", "comp ms", "layers ms", "speedup", "meas/an");
   if (o.measure && o.display_step) std::printf(" | %9s %9s %8s", "show ms", "fov show", "frame x");
   std::printf("\n");
   for (const Row& r : rows) {
@@ -72,8 +72,10 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
                   100 * x.composite_ms / x.foveated_ms, r.speedup(), r.speedup() / r.plan.savings, x.fovea_max_abs,
                   cell("%.2f", x.periphery_psnr_db).c_str(), cell("%.2g", x.periphery_mean_abs).c_str());
       std::printf(" | %8.2f %9.2g %8s", x.post_ms, x.post_fovea_max_abs, cell("%.2f", x.post_psnr_db).c_str());
-      // Where the layered frame's time goes: each layer's draw, inner first, and the composite of all of them.
-      std::printf(" | %-20s %8.2f", list(x.layer_ms, 1).c_str(), x.composite_ms);
+      // Where the layered frame's time goes: each layer, inner first (of which its deferred shading), and the
+      // composite of all of them.
+      std::printf(" | %-20s %-20s %8.2f", list(x.layer_ms, 1).c_str(), list(x.layer_shading_ms, 1).c_str(),
+                  x.composite_ms);
       // The layers alone: the frame when its consumer reads them and no composite is made.
       std::printf(" | %9.2f %8.2f %7.2f", x.layers_ms, r.layers_speedup(), r.layers_speedup() / r.plan.savings);
       // The display step after each render, and the whole frame's speedup with it.
@@ -88,7 +90,7 @@ std::string csv(const std::vector<Row>& rows) {
   std::string out = "m,layers,sampling_factors,bounds_deg,squares_px,render_px,analytic_savings,full_ms,foveated_ms,"
                     "composite_ms,measured_speedup,measured_over_analytic,fovea_max_abs,periphery_psnr_db,"
                     "periphery_mean_abs,post_ms,post_fovea_max_abs,post_periphery_psnr_db,post_periphery_mean_abs,"
-                    "layers_ms,layers_speedup,layers_over_analytic,layer_draw_ms\n";
+                    "layers_ms,layers_speedup,layers_over_analytic,layer_shading_ms,layer_draw_ms\n";
   for (const Row& r : rows) {
     out += short_number(r.m, 9) + "," + std::to_string(r.plan.layers.size()) + "," + list(factors(r), 3) + "," +
            list(bounds(r), 3) + "," + sizes(r, false) + "," + sizes(r, true) + "," + fixed(r.plan.savings, 4);
@@ -99,9 +101,9 @@ std::string csv(const std::vector<Row>& rows) {
              "," + cell("%.3f", x.periphery_psnr_db, "") + "," + cell("%.6f", x.periphery_mean_abs, "") + "," +
              fixed(x.post_ms, 3) + "," + fixed(x.post_fovea_max_abs, 6) + "," + cell("%.3f", x.post_psnr_db, "") + "," +
              cell("%.6f", x.post_mean_abs, "") + "," + fixed(x.layers_ms, 3) + "," + fixed(r.layers_speedup(), 4) + "," +
-             fixed(r.layers_speedup() / r.plan.savings, 4) + "," + list(x.layer_ms, 3);
+             fixed(r.layers_speedup() / r.plan.savings, 4) + "," + list(x.layer_shading_ms, 3) + "," + list(x.layer_ms, 3);
     } else {
-      out += ",,,,,,,,,,,,,,,,";
+      out += ",,,,,,,,,,,,,,,,,";
     }
     out += "\n";
   }
@@ -128,7 +130,8 @@ std::string json(const Options& o, const std::vector<Row>& rows, const std::stri
     if (r.measured) {
       const Measurement& x = *r.measured;
       jr["measured"] = {{"full_ms", x.full_ms}, {"foveated_ms", x.foveated_ms}, {"composite_ms", x.composite_ms},
-                        {"layer_ms", x.layer_ms}, {"speedup", r.speedup()}, {"layers_ms", x.layers_ms},
+                        {"layer_ms", x.layer_ms}, {"layer_shading_ms", x.layer_shading_ms}, {"speedup", r.speedup()},
+                        {"layers_ms", x.layers_ms},
                         {"layers_speedup", r.layers_speedup()}, {"full_display_ms", x.full_display_ms},
                         {"layered_display_ms", x.layered_display_ms}, {"frame_speedup", r.frame_speedup()},
                         {"measured_over_analytic", r.speedup() / r.plan.savings}, {"fovea_max_abs", x.fovea_max_abs},
