@@ -50,11 +50,14 @@ foreach(pair ${VRG_READ_FORMATS})
   vrg_shader(gaussian_generic_x_${fmt} SOURCE gaussian_generic.comp DEFINES IN_FORMAT=${qual} AXIS_X=1)
   vrg_shader(gaussian_generic_y_${fmt} SOURCE gaussian_generic.comp DEFINES IN_FORMAT=${qual} AXIS_X=0)
 endforeach()
-# Readers of a foveated layer set (shaders/foveated_layers.glsl): foveated_raster's layers are rgba16f.
-vrg_shader(distort_layered_rgba16f SOURCE distort.comp DEFINES IN_FORMAT=rgba16f LAYERED=1)
-vrg_shader(distort_lut_layered_rgba16f SOURCE distort.comp DEFINES IN_FORMAT=rgba16f USE_LUT=1 LAYERED=1)
+# Readers of a foveated layer set (shaders/foveated_layers.glsl): foveated_raster's color layers are rgba16f, its
+# view depth layers r32f.
+foreach(fmt rgba16f r32f)
+  vrg_shader(distort_layered_${fmt} SOURCE distort.comp DEFINES IN_FORMAT=${fmt} LAYERED=1)
+  vrg_shader(distort_lut_layered_${fmt} SOURCE distort.comp DEFINES IN_FORMAT=${fmt} USE_LUT=1 LAYERED=1)
+  vrg_shader(convert_layered_${fmt} SOURCE convert.comp DEFINES IN_FORMAT=${fmt} LAYERED=1)
+endforeach()
 vrg_shader(distort_mesh_layered_frag SOURCE distort_mesh.frag DEFINES LAYERED=1)
-vrg_shader(convert_layered_rgba16f SOURCE convert.comp DEFINES IN_FORMAT=rgba16f LAYERED=1)
 vrg_shader(pattern SOURCE pattern.comp)
 vrg_shader(dof_tiles SOURCE dof_tiles.comp)
 vrg_shader(dof_tiles_distances SOURCE dof_tiles.comp DEFINES WRITE_DISTANCES=1)

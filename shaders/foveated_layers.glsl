@@ -48,7 +48,11 @@ float layer_weight(int i, vec2 pos) {
 vec4 over(vec4 c, int i, vec2 pos) {
   if (i > LAYERS - 2) return c;
   const float w = layer_weight(i, pos);
-  return w > 0.0 ? mix(c, layer_bilinear(i, pos), w) : c;
+  // At full weight the finer layer alone, as the composite writes it: mix(c, f, 1) would round through c, and an
+  // infinite c (the background of an infinite view depth) would make it NaN.
+  if (w <= 0.0) return c;
+  const vec4 f = layer_bilinear(i, pos);
+  return w >= 1.0 ? f : mix(c, f, w);
 }
 
 // pos: image pixels (a pixel's centre at +0.5), inside the image. Every layer index is a constant once the pipeline

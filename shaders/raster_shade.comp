@@ -10,10 +10,10 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1, rgba32f) uniform readonly image2D position_object;  // xyz world position, w object (-1: none)
 layout(set = 0, binding = 2, rgba32f) uniform readonly image2D normal_depth;     // xyz unit normal, w view depth
 layout(set = 0, binding = 3) uniform writeonly image2D color;
-layout(set = 0, binding = 4) uniform writeonly image2D view_depth;  // bound only when VIEW_DEPTH
+layout(set = 0, binding = 4) uniform writeonly image2D view_depth;  // written only when VIEW_DEPTH
 layout(constant_id = 3) const bool VIEW_DEPTH = false;
-// FILL: texels no reader needs (a finer foveation layer covers them: SceneRenderer's hole) get zeros, finite and
-// never shown, without reading the G-buffer (a pipeline of its own: lavapipe would pay a branch's both sides).
+// FILL: texels no reader needs (a finer foveation layer covers them: SceneRenderer's hole) get zeros, never
+// shown, without reading the G-buffer (a pipeline of its own: lavapipe would pay a branch's both sides).
 layout(constant_id = 4) const bool FILL = false;
 layout(push_constant) uniform Push {
   ivec2 origin;  // the drawn area in the images

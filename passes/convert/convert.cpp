@@ -25,7 +25,7 @@ class ConvertKernel final : public PassKernel {
     const std::vector<gpu::SpecConstant> spec{{0, format_channels(src) == 1 ? 1 : 0},
                                               {1, k.pass.params.flag("clamp") ? 1 : 0}};
     size_ = k.resource("dst").size;
-    if (k.layers_producer("src")) return prepare_layered(k, spec);
+    if (k.layers_producer("src")) return prepare_layered(k, src, spec);
     kernel_.emplace(k.gpu, shader_for("convert", src),
                     std::vector<VkDescriptorType>{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, 0,
                     spec, k.name("convert"));
@@ -45,18 +45,20 @@ class ConvertKernel final : public PassKernel {
   }
 
  private:
-  // The layers at bindings 2-5 (binding 0, the composite's, is unused), the tile lists at 6.
-  void prepare_layered(const KernelContext& k, std::vector<gpu::SpecConstant> spec) {
+  // The layers at bindings 2-5, the tile lists at 6 (binding 0, the composite's, is not in the layered shader; it
+  // holds the finest layer so that every binding of the layout has an image).
+  void prepare_layered(const KernelContext& k, Format format, std::vector<gpu::SpecConstant> spec) {
     layers_.emplace(k, "src");
     const size_t n = k.layers("src").size();
-    // One pixel of margin: a bilinear sample at a pixel centre reads the texels up to one pixel away.
-    tiles_.emplace(k.gpu, k.slots, pixel_tile_boxes(size_, 1.0), groups(size_.width, kLayerTile), n,
-                   k.layers_producer("src")->params.number("blend_px"), size_, k.name("tiles"));
+    // The samples are the pixel centres themselves, so the tiles' boxes need no margin: a tile reads one layer
+    // alone when all its samples weigh that layer fully (a bilinear footprint past the square is clamped to it).
+    tiles_.emplace(k.gpu, k.slots, pixel_tile_boxes(size_, 0.0), groups(size_.width, kLayerTile), n,
+                   layers_->blend_px(), size_, k.name("tiles"));
     for (int s = 0; s < k.slots; ++s) tiles_->update(s, layers_->push(s), false);
     for (const gpu::SpecConstant& c : layers_->spec()) spec.push_back(c);
     std::vector<VkDescriptorType> bindings(6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
     bindings.push_back(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-    layered_ = list_kernels(k.gpu, "convert_layered_rgba16f", bindings, spec, int(n) - 1, k.name("convert"),
+    layered_ = list_kernels(k.gpu, shader_for("convert_layered", format), bindings, spec, int(n) - 1, k.name("convert"),
                             [&](gpu::ComputeKernel& kernel) {
                               kernel.bind_storage_image(0, layers_->image(0));
                               kernel.bind_storage_image(1, k.image("dst"));

@@ -285,8 +285,7 @@ class DistortKernel final : public PassKernel {
         boxes.push_back({b.x0 - margin, b.y0 - margin, b.x1 + margin, b.y1 + margin});
       }
     const size_t n = k.layers(slot).size();
-    const graph::PlannedPass& producer = *k.layers_producer(slot);
-    tiles_[e].emplace(k.gpu, k.slots, std::move(boxes), tiles_x, n, producer.params.number("blend_px"),
+    tiles_[e].emplace(k.gpu, k.slots, std::move(boxes), tiles_x, n, layers_[e]->blend_px(),
                       k.resource(slot).size, k.name("tiles " + slot));
     // Sorted here for the rest gaze, again in update() when the squares move. With a timewarp the samples move
     // with the head, so every tile blends and only the blended kernel is made.

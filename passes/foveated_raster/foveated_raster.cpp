@@ -6,6 +6,7 @@
 // and those are composited the same way, for a depth-of-field pass after it.
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "gpu/compute_kernel.hpp"
 #include "gpu/context.hpp"
@@ -26,9 +27,11 @@ using namespace graph;
 std::string color_name(size_t i) { return "layer" + std::to_string(i); }
 std::string depth_name(size_t i) { return "layer" + std::to_string(i) + "_depth"; }
 std::string view_name(size_t i) { return "layer" + std::to_string(i) + "_view"; }
-// The deferred path's G-buffer of each layer (raster's): position and object, normal and view depth.
-std::string position_name(size_t i) { return "layer" + std::to_string(i) + "_gbuffer_position"; }
-std::string normal_name(size_t i) { return "layer" + std::to_string(i) + "_gbuffer_normal"; }
+// What layer i's draw writes: its color, depth and view depth, and deferred a G-buffer (raster's).
+SceneTargets layer_targets(size_t i, bool view_depth) {
+  const std::string n = "layer" + std::to_string(i);
+  return {color_name(i), depth_name(i), view_depth ? view_name(i) : "", n + "_gbuffer_position", n + "_gbuffer_normal"};
+}
 bool deferred(const ShapeQuery& q) { return q.scene && deferred_shading(q.params, *q.scene, true); }
 
 // Per frame: the head pose moves every layer's camera, the gaze moves the inner layers' squares (their sizes are
@@ -62,9 +65,10 @@ class FoveatedRasterKernel final : public PassKernel {
     for (size_t i = 0; i < plan_.layers.size(); ++i) {
       renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, layer_scenes[i], meshes, full_.depth, k.slots,
                                                               view_depth_, path, k.name(color_name(i))));
-      if (renderers_.back()->deferred())
-        renderers_.back()->bind_shading(k.image(position_name(i)), k.image(normal_name(i)), k.image(color_name(i)),
-                                        view_depth_ ? &k.image(view_name(i)) : nullptr);
+      // The steps were planned from the same parameters and scene (deferred(q) below).
+      if (renderers_.back()->deferred() != k.pass.scratch.count(layer_targets(i, view_depth_).position) > 0)
+        throw std::logic_error("foveated_raster: the shading path differs from the planned steps");
+      renderers_.back()->bind(k, layer_targets(i, view_depth_));
     }
     const double blend = k.pass.params.number("blend_px");
     blend_px_ = blend;
@@ -106,14 +110,7 @@ class FoveatedRasterKernel final : public PassKernel {
     last_plan_ = plan;
   }
 
-  void draw(const StepRecording& r, size_t i) const {
-    if (renderers_[i]->deferred())
-      renderers_[i]->record(r.cmd, r.slot, r.k.image(position_name(i)), r.k.image(depth_name(i)),
-                            &r.k.image(normal_name(i)));
-    else
-      renderers_[i]->record(r.cmd, r.slot, r.k.image(color_name(i)), r.k.image(depth_name(i)),
-                            view_depth_ ? &r.k.image(view_name(i)) : nullptr);
-  }
+  void draw(const StepRecording& r, size_t i) const { renderers_[i]->record(r.cmd, r.slot); }
   void shade(const StepRecording& r, size_t i) const { renderers_[i]->record_shading(r.cmd, r.slot); }
   void composite(const StepRecording& r, size_t c) const { composite_->record(r.cmd, c, r.slot); }
   void depth_composite(const StepRecording& r, size_t c) const { depth_composite_->record(r.cmd, c, r.slot); }
@@ -178,7 +175,7 @@ PassType foveated_raster_pass() {
                       "neither draw nor shade the texels of a layer that the next finer layer covers at full weight "
                       "(no reader needs them; docs/foveation.md, \"Hidden texels\")"});
   for (const ParamSpec& p : {eye_param(), shading_param(), depth_param("depth mapping of every layer"), target_param(),
-                             depth_prepass_param(), deferred_param()})
+                             depth_prepass_param(), deferred_param(true)})
     s.params.push_back(p);
   s.output_shape = [](const ShapeQuery& q, const std::string& slot) {
     return OutputShape{slot == "view_depth" ? Format::r32f : Format::rgba16f, true, display_of(q), true};
@@ -205,10 +202,8 @@ PassType foveated_raster_pass() {
         out.push_back({color_name(i), {Format::rgba16f, size}});
         out.push_back({depth_name(i), {Format::d32, size}});
         if (q.connects("view_depth")) out.push_back({view_name(i), {Format::r32f, size}});
-        if (deferred(q)) {
-          out.push_back({position_name(i), {kGBufferFormat, size}});
-          out.push_back({normal_name(i), {kGBufferFormat, size}});
-        }
+        for (ScratchSpec& g : gbuffer_scratch(layer_targets(i, q.connects("view_depth")), deferred(q), size))
+          out.push_back(std::move(g));
       }
     return out;
   };
@@ -220,25 +215,12 @@ PassType foveated_raster_pass() {
     const size_t n = plan ? plan->layers.size() : 0;
     using K = FoveatedRasterKernel;
     // Each layer's draw (deferred: into its G-buffer, then its shading step), inner first.
-    for (size_t i = 0; i < n; ++i) {
-      StepSpec draw{layer_draw_step(i), {{depth_name(i), Use::depth_attachment}}, true,
-                    records<K>([i](K& k, const StepRecording& r) { k.draw(r, i); })};
-      if (!deferred(q)) {
-        draw.uses.push_back({color_name(i), Use::color_attachment});
-        if (q.connects("view_depth")) draw.uses.push_back({view_name(i), Use::color_attachment});
-        steps.push_back(draw);
-        continue;
-      }
-      draw.uses.push_back({position_name(i), Use::color_attachment});
-      draw.uses.push_back({normal_name(i), Use::color_attachment});
-      steps.push_back(draw);
-      StepSpec shade{layer_shading_step(i),
-                     {{position_name(i), Use::storage_read}, {normal_name(i), Use::storage_read},
-                      {color_name(i), Use::storage_write}},
-                     false, records<K>([i](K& k, const StepRecording& r) { k.shade(r, i); })};
-      if (q.connects("view_depth")) shade.uses.push_back({view_name(i), Use::storage_write});
-      steps.push_back(shade);
-    }
+    for (size_t i = 0; i < n; ++i)
+      for (StepSpec& st : scene_steps(layer_targets(i, q.connects("view_depth")), deferred(q), layer_draw_step(i),
+                                      layer_shading_step(i),
+                                      records<K>([i](K& k, const StepRecording& r) { k.draw(r, i); }),
+                                      records<K>([i](K& k, const StepRecording& r) { k.shade(r, i); })))
+        steps.push_back(std::move(st));
     add_composite_steps(steps, n, color_name, [](size_t c) {
       return records<K>([c](K& k, const StepRecording& r) { k.composite(r, c); });
     });

@@ -35,6 +35,7 @@ class LayerInput {
   // The frame's squares into slot `slot`; true when they changed (the push constants recorded there change).
   bool update(int slot, const graph::FrameInputs& inputs);
   const LayerSetPush& push(int slot) const { return pushes_[slot]; }
+  double blend_px() const { return blend_px_; }  // the producing pass's
 
  private:
   std::vector<gpu::Image*> images_;

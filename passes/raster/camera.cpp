@@ -105,10 +105,12 @@ graph::ParamSpec depth_prepass_param() {
           {"auto", "on", "off"}};
 }
 
-graph::ParamSpec deferred_param() {
+graph::ParamSpec deferred_param(bool layers) {
   return {"deferred", graph::ParamType::choice, "", 0, 0, graph::ParamValue{std::string("auto")}, "",
-          "shade from a G-buffer, each pixel once: auto (on in foveation layers, for phong or flat shading of a backdrop "
-          "scene with 64 or more octaves), on, off",
+          layers ? "shade each layer from a G-buffer, each pixel once: auto (on for phong or flat shading of a scene "
+                   "with a backdrop and 64 or more octaves), on, off"
+                 : "shade from a G-buffer, each pixel once: auto (off: a full render gains nothing from it, "
+                   "docs/shading.md), on, off",
           {"auto", "on", "off"}};
 }
 

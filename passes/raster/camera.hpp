@@ -73,7 +73,7 @@ enum class ShadingPath { forward, prepass, deferred };
 //   device (lavapipe already rejects hidden fragments before shading them), on a GPU for costly fragments.
 // docs/shading.md has the measurements.
 graph::ParamSpec depth_prepass_param();
-graph::ParamSpec deferred_param();
+graph::ParamSpec deferred_param(bool layers);
 bool deferred_shading(const graph::ParamSet& params, const scene::Scene& scene, bool layers);
 ShadingPath shading_path(const graph::ParamSet& params, const scene::Scene& scene, bool cpu_device, bool layers);
 // The errors of a pass's `deferred` and `depth_prepass` choices for its scene (empty when they agree).

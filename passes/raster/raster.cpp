@@ -5,6 +5,7 @@
 // (push constants stop at 128 B on lavapipe) and carry the deterministic spin of each object.
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "gpu/context.hpp"
 #include "graph/pass_kernel.hpp"
@@ -18,9 +19,10 @@ namespace {
 
 using namespace graph;
 
-// The deferred path's G-buffer (scratch images of the render's size).
-const char* const kPosition = "gbuffer_position";
-const char* const kNormal = "gbuffer_normal";
+// What the draw writes: the outputs, and deferred a G-buffer of scratch images of the render's size.
+SceneTargets targets(bool view_depth) {
+  return {"color", "depth", view_depth ? "view_depth" : "", "gbuffer_position", "gbuffer_normal"};
+}
 
 // All attachments share one size: the `size` parameter, else the display's per-eye resolution.
 Extent render_size(const ShapeQuery& q) {
@@ -41,22 +43,17 @@ class RasterKernel final : public PassKernel {
     const bool view_depth = k.connected("view_depth");
     renderer_.emplace(k.gpu, s, scene_meshes(k.gpu, s, {{camera_, size_}}, k.name("raster")), camera_.depth, k.slots,
                       view_depth, path, k.name("raster"));
-    if (renderer_->deferred())
-      renderer_->bind_shading(k.image(kPosition), k.image(kNormal), k.image("color"),
-                              view_depth ? &k.image("view_depth") : nullptr);
+    // The steps were planned from the same parameters and scene (deferred(q) below).
+    if (renderer_->deferred() != k.pass.scratch.count(targets(view_depth).position) > 0)
+      throw std::logic_error("raster: the shading path differs from the planned steps");
+    renderer_->bind(k, targets(view_depth));
   }
   void update(FrameUpdate& u) override {
     const EyeCamera cam = u.inputs.head ? with_head_pose(camera_, *u.inputs.head) : camera_;
     u.rerecord |= renderer_->update(u.slot, u.inputs.frame, cam, size_);
     last_slot_ = u.slot;
   }
-  void draw(const StepRecording& r) const {
-    if (renderer_->deferred())
-      renderer_->record(r.cmd, r.slot, r.k.image(kPosition), r.k.image("depth"), &r.k.image(kNormal));
-    else
-      renderer_->record(r.cmd, r.slot, r.k.image("color"), r.k.image("depth"),
-                        r.k.connected("view_depth") ? &r.k.image("view_depth") : nullptr);
-  }
+  void draw(const StepRecording& r) const { renderer_->record(r.cmd, r.slot); }
   void shade(const StepRecording& r) const { renderer_->record_shading(r.cmd, r.slot); }
   std::vector<std::pair<std::string, double>> counters() const override {
     return {{"objects drawn", double(renderer_->drawn_objects(last_slot_))}};
@@ -87,7 +84,7 @@ PassType raster_pass() {
       depth_param("depth mapping: reversed (default), standard, or reversed_infinite (far plane at infinity)"),
       target_param(),
       depth_prepass_param(),
-      deferred_param(),
+      deferred_param(false),
   };
   s.output_shape = [](const ShapeQuery& q, const std::string& slot) {
     const Format f = slot == "depth" ? Format::d32 : slot == "view_depth" ? Format::r32f : Format::rgba16f;
@@ -103,25 +100,13 @@ PassType raster_pass() {
     return errors;
   };
   s.scratch = [](const ShapeQuery& q) {
-    if (!deferred(q)) return std::vector<ScratchSpec>{};
-    return std::vector<ScratchSpec>{{kPosition, {kGBufferFormat, render_size(q)}}, {kNormal, {kGBufferFormat, render_size(q)}}};
+    return gbuffer_scratch(targets(q.connects("view_depth")), deferred(q), render_size(q));
   };
   // Forward: one draw into the outputs. Deferred: the draw into the G-buffer, then the shading into the outputs.
   s.steps = [](const ShapeQuery& q) {
     using K = RasterKernel;
-    const bool view_depth = q.connects("view_depth");
-    StepSpec draw{"draw", {{"depth", Use::depth_attachment}}, true, records<K>(&K::draw)};
-    if (!deferred(q)) {
-      draw.uses.push_back({"color", Use::color_attachment});
-      if (view_depth) draw.uses.push_back({"view_depth", Use::color_attachment});
-      return std::vector<StepSpec>{draw};
-    }
-    draw.uses.push_back({kPosition, Use::color_attachment});
-    draw.uses.push_back({kNormal, Use::color_attachment});
-    StepSpec shade{"shade", {{kPosition, Use::storage_read}, {kNormal, Use::storage_read}, {"color", Use::storage_write}},
-                   false, records<K>(&K::shade)};
-    if (view_depth) shade.uses.push_back({"view_depth", Use::storage_write});
-    return std::vector<StepSpec>{draw, shade};
+    return scene_steps(targets(q.connects("view_depth")), deferred(q), deferred(q) ? "draw" : "main", "shade",
+                       records<K>(&K::draw), records<K>(&K::shade));
   };
   return {s, [] { return std::make_unique<RasterKernel>(); }};
 }

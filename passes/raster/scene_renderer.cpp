@@ -32,6 +32,20 @@ double teapot_radius() {
   return r;
 }
 
+// The part of a render that is drawn: the whole render for an empty area.
+RenderArea drawn_area(const RenderArea& area, Extent size) {
+  return area.empty() ? RenderArea{0, 0, size.width, size.height} : area;
+}
+// `hole` clipped to `area` (the bands around it and the depth clear must stay inside the render area).
+RenderArea inside(const RenderArea& hole, const RenderArea& area) {
+  if (hole.empty()) return {};
+  const int32_t x0 = std::max(hole.x, area.x), y0 = std::max(hole.y, area.y);
+  const int32_t x1 = std::min(hole.x + int32_t(hole.width), area.x + int32_t(area.width));
+  const int32_t y1 = std::min(hole.y + int32_t(hole.height), area.y + int32_t(area.height));
+  if (x1 <= x0 || y1 <= y0) return {};
+  return {x0, y0, uint32_t(x1 - x0), uint32_t(y1 - y0)};
+}
+
 // Push constants of shaders/raster_shade.comp.
 struct ShadePush {
   int32_t origin[2];
@@ -160,11 +174,10 @@ bool SceneRenderer::update(int slot, long long frame, const EyeCamera& cam, Exte
       return std::none_of(inside.begin(), inside.end(), [&](const SceneDraw& i) { return i.object == d.object; });
     });
   }
-  return recorded_.set(slot, {std::move(draws), size, area, hole});
+  return recorded_.set(slot, {std::move(draws), size, area, inside(hole, drawn_area(area, size))});
 }
 
-void SceneRenderer::record(VkCommandBuffer cmd, int slot, const gpu::Image& color_image, const gpu::Image& depth_image,
-                           const gpu::Image* view_depth_image) const {
+void SceneRenderer::record(VkCommandBuffer cmd, int slot) const {
   const Recorded& r = recorded_[slot];
   const bool reversed = depth_ != optics::DepthMode::standard;
   VkRenderingAttachmentInfo color[2]{};
@@ -174,25 +187,25 @@ void SceneRenderer::record(VkCommandBuffer cmd, int slot, const gpu::Image& colo
     c.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   }
-  color[0].imageView = color_image.view();
+  color[0].imageView = color0_->view();
   color[0].clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};
   if (shade_) {
     color[0].clearValue.color = {{0.0f, 0.0f, 0.0f, -1.0f}};  // no object: the shading writes the background
-    color[1].imageView = view_depth_image->view();
+    color[1].imageView = color1_->view();
     color[1].loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;      // read only where an object was drawn
   } else if (view_depth_) {
-    color[1].imageView = view_depth_image->view();
+    color[1].imageView = color1_->view();
     color[1].clearValue.color = {{background_view_depth(), 0.0f, 0.0f, 0.0f}};
   }
   const uint32_t attachments = shade_ || view_depth_ ? 2 : 1;
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = depth_image.view();
+  depth.imageView = depth_image_->view();
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   depth.clearValue.depthStencil = {reversed ? 0.0f : 1.0f, 0};
   if (r.size.width == 0 || r.size.height == 0) return;  // an empty layer this frame: nothing to draw
-  const RenderArea area = r.area.empty() ? RenderArea{0, 0, r.size.width, r.size.height} : r.area;
+  const RenderArea area = drawn_area(r.area, r.size);
   const VkRect2D rect{{area.x, area.y}, {area.width, area.height}};
   auto draw_all = [&](const gpu::GraphicsPipeline& p) {
     for (const SceneDraw& d : r.draws) {
@@ -204,7 +217,9 @@ void SceneRenderer::record(VkCommandBuffer cmd, int slot, const gpu::Image& colo
   const gpu::GraphicsPipeline& first = prepass_ ? *prepass_ : *pipeline_;
   first.begin(cmd, rect, r.size.width, r.size.height, attachments, color, &depth, slot);
   if (!r.hole.empty()) {
-    // A depth that no fragment passes (the test is strict): the hole is neither drawn nor shaded.
+    // A depth that no fragment passes (the test is strict), so the hole is neither drawn nor shaded. After a depth
+    // prepass the shading's equal test would pass a fragment exactly on the near plane; that is harmless, since
+    // no reader takes the hole.
     VkClearAttachment clear{VK_IMAGE_ASPECT_DEPTH_BIT};
     clear.clearValue.depthStencil = {reversed ? 1.0f : 0.0f, 0};
     const VkClearRect hole{{{r.hole.x, r.hole.y}, {r.hole.width, r.hole.height}}, 0, 1};
@@ -230,21 +245,51 @@ float SceneRenderer::background_view_depth() const {
   return depth_ == optics::DepthMode::reversed_infinite ? std::numeric_limits<float>::infinity() : float(far_mm_);
 }
 
-void SceneRenderer::bind_shading(const gpu::Image& position_object, const gpu::Image& normal_depth,
-                                 const gpu::Image& color, const gpu::Image* view_depth) {
-  // Without a view depth output binding 4 is never written (VIEW_DEPTH off) but must hold an image.
-  for (gpu::ComputeKernel* k : {&*shade_, &*fill_}) {
-    k->bind_storage_image(1, position_object);
-    k->bind_storage_image(2, normal_depth);
-    k->bind_storage_image(3, color);
-    k->bind_storage_image(4, view_depth ? *view_depth : color);
+void SceneRenderer::bind(const graph::KernelContext& k, const SceneTargets& t) {
+  const gpu::Image* view_depth = view_depth_ ? &k.image(t.view_depth) : nullptr;
+  depth_image_ = &k.image(t.depth);
+  if (!shade_) {
+    color0_ = &k.image(t.color), color1_ = view_depth;
+    return;
   }
+  color0_ = &k.image(t.position), color1_ = &k.image(t.normal);
+  // Without a view depth output binding 4 is never written (VIEW_DEPTH off) but must hold an image.
+  for (gpu::ComputeKernel* kernel : {&*shade_, &*fill_}) {
+    kernel->bind_storage_image(1, *color0_);
+    kernel->bind_storage_image(2, *color1_);
+    kernel->bind_storage_image(3, k.image(t.color));
+    kernel->bind_storage_image(4, view_depth ? *view_depth : k.image(t.color));
+  }
+}
+
+std::vector<graph::StepSpec> scene_steps(const SceneTargets& t, bool deferred, const std::string& draw_name,
+                                         const std::string& shade_name, graph::StepRecordFn draw,
+                                         graph::StepRecordFn shade) {
+  using graph::Use;
+  graph::StepSpec d{draw_name, {{t.depth, Use::depth_attachment}}, true, std::move(draw)};
+  if (!deferred) {
+    d.uses.push_back({t.color, Use::color_attachment});
+    if (!t.view_depth.empty()) d.uses.push_back({t.view_depth, Use::color_attachment});
+    return {d};
+  }
+  d.uses.push_back({t.position, Use::color_attachment});
+  d.uses.push_back({t.normal, Use::color_attachment});
+  graph::StepSpec sh{shade_name,
+                     {{t.position, Use::storage_read}, {t.normal, Use::storage_read}, {t.color, Use::storage_write}},
+                     false, std::move(shade)};
+  if (!t.view_depth.empty()) sh.uses.push_back({t.view_depth, Use::storage_write});
+  return {d, sh};
+}
+
+std::vector<graph::ScratchSpec> gbuffer_scratch(const SceneTargets& t, bool deferred, Extent size) {
+  if (!deferred) return {};
+  return {{t.position, {kGBufferFormat, size}}, {t.normal, {kGBufferFormat, size}}};
 }
 
 void SceneRenderer::record_shading(VkCommandBuffer cmd, int slot) const {
   const Recorded& r = recorded_[slot];
   if (r.size.width == 0 || r.size.height == 0) return;
-  const RenderArea area = r.area.empty() ? RenderArea{0, 0, r.size.width, r.size.height} : r.area;
+  const RenderArea area = drawn_area(r.area, r.size);
   auto dispatch = [&](const gpu::ComputeKernel& k, int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
     if (x1 <= x0 || y1 <= y0) return;
     const ShadePush push{{x0, y0}, {x1 - x0, y1 - y0}, background_view_depth()};

@@ -57,24 +57,34 @@ struct RenderArea {
 // The G-buffer of the deferred path: two rgba32f images of the render's size.
 inline constexpr Format kGBufferFormat = Format::rgba32f;
 
+// The names of the images one scene draw writes, in its pass (outputs or scratch images).
+struct SceneTargets {
+  std::string color, depth;
+  std::string view_depth;        // empty: not written
+  std::string position, normal;  // the G-buffer, when it shades deferred
+};
+// Its steps: forward one draw (`draw_name`) into color, depth and view depth; deferred the draw into depth and the
+// G-buffer, then the shading (`shade_name`) into color and view depth. The G-buffer's scratch images, deferred.
+std::vector<graph::StepSpec> scene_steps(const SceneTargets& t, bool deferred, const std::string& draw_name,
+                                         const std::string& shade_name, graph::StepRecordFn draw,
+                                         graph::StepRecordFn shade);
+std::vector<graph::ScratchSpec> gbuffer_scratch(const SceneTargets& t, bool deferred, Extent size);
+
 class SceneRenderer {
  public:
   SceneRenderer(gpu::Context& ctx, const scene::Scene& scene, std::shared_ptr<const MeshLibrary> meshes,
                 optics::DepthMode depth, int slots, bool view_depth, ShadingPath path, const std::string& name);
   // The frame's camera and render size (at most the attachments' size) into slot `slot`; true when what the slot
   // records changed (its draw list, size, area or hole). With an area only that part is drawn, and `cull`, the
-  // camera of the part, skips the objects outside it. A hole (inside the area) is a part no reader needs (a finer
-  // foveation layer covers it, optics::hidden_texels): nothing is drawn or shaded there, and it holds finite values
-  // (the clear color forward, zeros deferred).
+  // camera of the part, skips the objects outside it. A hole (clipped to the area) is a part no reader needs (a
+  // finer foveation layer covers it, optics::hidden_texels): nothing is drawn or shaded there, and it holds what no
+  // reader takes (the clear values forward, zeros deferred).
   bool update(int slot, long long frame, const EyeCamera& camera, Extent size, const RenderArea& area = {},
               const EyeCamera* cull = nullptr, const RenderArea& hole = {});
-  // The draw. Deferred, `color` and `view_depth` are the G-buffer's two images (position and object, normal and
-  // view depth); the shading step then writes the render's own.
-  void record(VkCommandBuffer cmd, int slot, const gpu::Image& color, const gpu::Image& depth,
-              const gpu::Image* view_depth) const;
-  // Deferred only: the images the shading step reads and writes (once, before any recording), and the step.
-  void bind_shading(const gpu::Image& position_object, const gpu::Image& normal_depth, const gpu::Image& color,
-                    const gpu::Image* view_depth);
+  // The images it writes, by their names in the pass (`k`'s): once, before any recording.
+  void bind(const graph::KernelContext& k, const SceneTargets& targets);
+  // The draw; deferred, into the G-buffer, and then the shading step.
+  void record(VkCommandBuffer cmd, int slot) const;
   void record_shading(VkCommandBuffer cmd, int slot) const;
   bool deferred() const { return shade_.has_value(); }
   size_t drawn_objects(int slot) const { return recorded_.has(slot) ? recorded_[slot].draws.size() : 0; }
@@ -100,6 +110,8 @@ class SceneRenderer {
   std::optional<gpu::UniformRing> uniforms_;
   std::optional<gpu::GraphicsPipeline> prepass_, pipeline_;
   std::optional<gpu::ComputeKernel> shade_, fill_;
+  // The draw's attachments (bind): the color or G-buffer images, the depth.
+  const gpu::Image *color0_ = nullptr, *color1_ = nullptr, *depth_image_ = nullptr;
 };
 
 }  // namespace vrg::passes

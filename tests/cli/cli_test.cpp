@@ -339,8 +339,9 @@ TEST_CASE("foveabench --display-step reads the layers in the display step: no co
   const auto j = nlohmann::json::parse(std::ifstream(dir / "m.json"));
   const auto& m = j["rows"][0]["measured"];
   CHECK(m["composite_ms"].get<double>() == 0.0);  // the display step reads the layers: nothing composites them
-  CHECK(m["full_display_ms"].get<double>() > 0);
-  CHECK(m["layered_display_ms"].get<double>() > 0);
+  const auto& shown = j["rows"][0]["display_step"];
+  CHECK(shown["full_ms"].get<double>() > 0);
+  CHECK(shown["layered_ms"].get<double>() > 0);
   CHECK(m["fovea_max_abs"].get<double>() == 0.0);  // the step's fovea pixels are the full render's, bit for bit
   CHECK(r.out.find("frame x") != std::string::npos);
 }

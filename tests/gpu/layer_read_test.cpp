@@ -237,3 +237,39 @@ TEST_CASE("the display step (convert) reading the layers matches composite-then-
     CHECK(worst <= 2.0);
   }
 }
+
+TEST_CASE("the display step reads a view depth layer set (r32f) without NaN where the background is infinite") {
+  // foveated_raster's view depth layers are r32f, and with reversed_infinite its background is +inf: where a finer
+  // layer covers a coarser one at full weight the reader takes the finer alone, so an infinite texel under it
+  // cannot turn into NaN. Compared with converting the composited view depth: identical in the fovea, and the
+  // same infinities everywhere.
+  auto graph = [](bool layers) {
+    return std::string("vrgraph: 1\ndisplay: guenter_1080p_590mm\nscene: {preset: ee267, tessellation: 8}\n"
+                       "resources: {shown: {format: rgba16f}}\npasses:\n"
+                       "  - {name: fov, type: foveated_raster, out: {dst: eye, view_depth: z}, params: {m: 0.05, s2: 2, "
+                       "s3: 4, blend_px: 8, depth: reversed_infinite}}\n"
+                       "  - {name: show, type: convert, in: {src: z}, out: {dst: shown}, params: {read_layers: ") +
+           (layers ? "true" : "false") + "}}\noutputs: [eye, shown]\n";
+  };
+  const std::vector<std::string> small{"display.resolution=[768,432]"};
+  const io::ImageF direct = test::run_graph(graph(true), {}, 1, small).at("shown");
+  const io::ImageF composite = test::run_graph(graph(false), {}, 1, small).at("shown");
+  size_t nan = 0, inf_mismatch = 0, infinite = 0;
+  double worst = 0;
+  for (size_t i = 0; i < direct.data.size(); ++i) {
+    const double a = direct.data[i], b = composite.data[i];
+    nan += std::isnan(a);
+    infinite += std::isinf(b);
+    if (std::isinf(a) || std::isinf(b)) {
+      inf_mismatch += a != b;
+      continue;
+    }
+    worst = std::max(worst, std::fabs(a - b) / test::half_ulp(b));
+  }
+  INFO(nan << " NaN, " << infinite << " infinite values (" << inf_mismatch << " not matched), worst finite difference "
+           << worst << " rgba16f steps");
+  CHECK(nan == 0);
+  CHECK(infinite > 1000);  // the background is there
+  CHECK(inf_mismatch == 0);
+  CHECK(worst <= 2.0);
+}

@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
         rows.push_back(std::move(r));
       }
       fovea::print_table(o, rows, device);
-      if (!o.csv.empty()) files.add(o.csv, fovea::csv(rows));
+      if (!o.csv.empty()) files.add(o.csv, fovea::csv(rows, o.display_step));
       if (!o.json.empty()) files.add(o.json, fovea::json(o, rows, device));
       if (!o.plot.empty()) files.add(o.plot, fovea::plot(o, rows));
     }

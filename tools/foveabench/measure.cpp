@@ -40,12 +40,15 @@ std::string graph_text(const Options& o, double m, Kind kind) {
              "}}\noutputs: [image, full]\n";
 }
 
-// --set entries for a pass the graph lacks are left out (fov.* and post.* go to their own graphs).
+// --set entries for a pass the graph lacks are left out (fov.* and post.* go to their own graphs, show.* to the
+// two with a display step).
 std::vector<std::string> sets_for(const Options& o, Kind kind) {
   std::vector<std::string> out;
   for (const std::string& s : o.sets) {
-    const bool fov = s.rfind("fov.", 0) == 0, post = s.rfind("post.", 0) == 0;
-    if ((!fov && !post) || (fov && kind == Kind::layered) || (post && kind == Kind::post)) out.push_back(s);
+    const bool fov = s.rfind("fov.", 0) == 0, post = s.rfind("post.", 0) == 0, show = s.rfind("show.", 0) == 0;
+    if ((!fov && !post && !show) || (fov && kind == Kind::layered) || (post && kind == Kind::post) ||
+        (show && kind != Kind::post))
+      out.push_back(s);
   }
   return out;
 }

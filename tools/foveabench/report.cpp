@@ -86,11 +86,12 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
   }
 }
 
-std::string csv(const std::vector<Row>& rows) {
+std::string csv(const std::vector<Row>& rows, bool display_step) {
   std::string out = "m,layers,sampling_factors,bounds_deg,squares_px,render_px,analytic_savings,full_ms,foveated_ms,"
                     "composite_ms,measured_speedup,measured_over_analytic,fovea_max_abs,periphery_psnr_db,"
                     "periphery_mean_abs,post_ms,post_fovea_max_abs,post_periphery_psnr_db,post_periphery_mean_abs,"
-                    "layers_ms,layers_speedup,layers_over_analytic,layer_shading_ms,layer_draw_ms\n";
+                    "layers_ms,layers_speedup,layers_over_analytic,full_display_ms,layered_display_ms,frame_speedup,"
+                    "layer_shading_ms,layer_draw_ms\n";
   for (const Row& r : rows) {
     out += short_number(r.m, 9) + "," + std::to_string(r.plan.layers.size()) + "," + list(factors(r), 3) + "," +
            list(bounds(r), 3) + "," + sizes(r, false) + "," + sizes(r, true) + "," + fixed(r.plan.savings, 4);
@@ -101,9 +102,13 @@ std::string csv(const std::vector<Row>& rows) {
              "," + cell("%.3f", x.periphery_psnr_db, "") + "," + cell("%.6f", x.periphery_mean_abs, "") + "," +
              fixed(x.post_ms, 3) + "," + fixed(x.post_fovea_max_abs, 6) + "," + cell("%.3f", x.post_psnr_db, "") + "," +
              cell("%.6f", x.post_mean_abs, "") + "," + fixed(x.layers_ms, 3) + "," + fixed(r.layers_speedup(), 4) + "," +
-             fixed(r.layers_speedup() / r.plan.savings, 4) + "," + list(x.layer_shading_ms, 3) + "," + list(x.layer_ms, 3);
+             fixed(r.layers_speedup() / r.plan.savings, 4) + "," +
+             (display_step ? fixed(x.full_display_ms, 3) + "," + fixed(x.layered_display_ms, 3) + "," +
+                                 fixed(r.frame_speedup(), 4)
+                           : std::string(",,")) +
+             "," + list(x.layer_shading_ms, 3) + "," + list(x.layer_ms, 3);
     } else {
-      out += ",,,,,,,,,,,,,,,,,";
+      out += ",,,,,,,,,,,,,,,,,,,,";
     }
     out += "\n";
   }
@@ -131,14 +136,15 @@ std::string json(const Options& o, const std::vector<Row>& rows, const std::stri
       const Measurement& x = *r.measured;
       jr["measured"] = {{"full_ms", x.full_ms}, {"foveated_ms", x.foveated_ms}, {"composite_ms", x.composite_ms},
                         {"layer_ms", x.layer_ms}, {"layer_shading_ms", x.layer_shading_ms}, {"speedup", r.speedup()},
-                        {"layers_ms", x.layers_ms},
-                        {"layers_speedup", r.layers_speedup()}, {"full_display_ms", x.full_display_ms},
-                        {"layered_display_ms", x.layered_display_ms}, {"frame_speedup", r.frame_speedup()},
+                        {"layers_ms", x.layers_ms}, {"layers_speedup", r.layers_speedup()},
                         {"measured_over_analytic", r.speedup() / r.plan.savings}, {"fovea_max_abs", x.fovea_max_abs},
                         {"periphery_psnr_db", std::isfinite(x.periphery_psnr_db) ? nlohmann::json(x.periphery_psnr_db)
                                                                                  : nlohmann::json(nullptr)},
                         {"periphery_mean_abs", std::isfinite(x.periphery_mean_abs) ? nlohmann::json(x.periphery_mean_abs)
                                                                                    : nlohmann::json(nullptr)}};
+      if (o.display_step)
+        jr["display_step"] = {{"full_ms", x.full_display_ms}, {"layered_ms", x.layered_display_ms},
+                              {"frame_speedup", r.frame_speedup()}};
       jr["post_process"] = {{"ms", x.post_ms}, {"fovea_max_abs", x.post_fovea_max_abs},
                             {"periphery_psnr_db", std::isfinite(x.post_psnr_db) ? nlohmann::json(x.post_psnr_db)
                                                                                 : nlohmann::json(nullptr)},

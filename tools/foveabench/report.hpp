@@ -9,7 +9,7 @@
 namespace vrg::fovea {
 
 void print_table(const Options& o, const std::vector<Row>& rows, const std::string& device);
-std::string csv(const std::vector<Row>& rows);
+std::string csv(const std::vector<Row>& rows, bool display_step);
 std::string json(const Options& o, const std::vector<Row>& rows, const std::string& device);
 std::string plot(const Options& o, const std::vector<Row>& rows);  // SVG
 
