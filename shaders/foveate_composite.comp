@@ -14,6 +14,7 @@ layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D layer;
 #endif
 layout(set = 0, binding = 1, DST_FORMAT) uniform image2D dst;
 layout(push_constant) uniform Push {
+  ivec4 area;      // the part of the square this dispatch covers (passes/foveated_raster/composite.cpp)
   ivec4 rect;      // x0, y0, x1, y1 of the layer's square in display pixels
   ivec2 origin;    // exact != 0: where the square starts in `layer` (a full-size source image)
   float blend_px;  // 0 for the outermost layer: it is written, not blended
@@ -23,8 +24,8 @@ layout(push_constant) uniform Push {
 
 void main() {
   const ivec2 display = imageSize(dst);
-  const ivec2 p = pc.rect.xy + ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(p, pc.rect.zw))) return;
+  const ivec2 p = pc.area.xy + ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(p, pc.area.zw))) return;
   const ivec2 size = pc.size;
   const ivec2 extent = pc.rect.zw - pc.rect.xy;
   vec4 c;
@@ -33,14 +34,17 @@ void main() {
   } else if (size == extent) {
     c = imageLoad(layer, p - pc.rect.xy);
   } else {
-    const vec2 t = (vec2(p - pc.rect.xy) + 0.5) * vec2(size) / vec2(extent) - 0.5;
+    // Texels per pixel once, then a product per pixel: the blocked upsample and the layer readers compute the
+    // same (shaders/foveate_upsample.comp, foveated_layers.glsl), so any of them may produce any pixel.
+    const vec2 scale = vec2(size) / vec2(extent);
+    const vec2 t = (vec2(p - pc.rect.xy) + 0.5) * scale - 0.5;
     const ivec2 i = ivec2(floor(t));
     const vec2 f = t - vec2(i);
     const vec4 a = imageLoad(layer, clamp_to_image(i, size));
     const vec4 b = imageLoad(layer, clamp_to_image(i + ivec2(1, 0), size));
     const vec4 d = imageLoad(layer, clamp_to_image(i + ivec2(0, 1), size));
     const vec4 e = imageLoad(layer, clamp_to_image(i + ivec2(1, 1), size));
-    c = mix(mix(a, b, f.x), mix(d, e, f.x), f.y);
+    c = mix(mix(a, d, f.y), mix(b, e, f.y), f.x);  // vertical first, as the blocked upsample does
   }
   if (pc.blend_px > 0.0) {
     const float d = inner_edge_distance(vec2(p) + 0.5, pc.rect, display);

@@ -27,13 +27,14 @@ vec4 layer_bilinear(int i, vec2 pos) {
     t = pos - 0.5;
     lo = r.xy, hi = r.zw - 1;
   } else {
-    t = (pos - vec2(r.xy)) * vec2(pc.layer_size[i]) / vec2(r.zw - r.xy) - 0.5;
+    const vec2 scale = vec2(pc.layer_size[i]) / vec2(r.zw - r.xy);  // as shaders/foveate_composite.comp
+    t = (pos - vec2(r.xy)) * scale - 0.5;
   }
   const ivec2 a = ivec2(floor(t));
   const vec2 f = t - vec2(a);
   const vec4 c00 = layer_texel(i, clamp(a, lo, hi)), c10 = layer_texel(i, clamp(a + ivec2(1, 0), lo, hi));
   const vec4 c01 = layer_texel(i, clamp(a + ivec2(0, 1), lo, hi)), c11 = layer_texel(i, clamp(a + ivec2(1, 1), lo, hi));
-  return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y);
+  return mix(mix(c00, c01, f.y), mix(c10, c11, f.y), f.x);  // vertical first, as the composite does
 }
 
 // How much inner layer i covers `pos`: 0 outside its square, rising across the blend band inside its edges to 1.

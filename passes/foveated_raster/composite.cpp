@@ -1,5 +1,6 @@
 #include "passes/foveated_raster/composite.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "passes/common.hpp"
@@ -8,14 +9,48 @@ namespace vrg::passes {
 
 namespace {
 constexpr uint32_t kUpsampleBlock = 8;  // BLOCK in shaders/foveate_upsample.comp
+
+using Rect = std::array<int32_t, 4>;  // x0, y0, x1, y1
+bool empty(const Rect& r) { return r[2] <= r[0] || r[3] <= r[1]; }
+
+// The pixels of a layer's square that its composite writes without reading what is under it: those whose centre
+// lies blend_px or more inside each edge that is not the image's border (shaders/common.glsl, inner_edge_distance).
+Rect unblended(const optics::LayerPlan& l, double blend_px, Extent image) {
+  if (l.empty()) return {};
+  Rect r{l.x0, l.y0, l.x1, l.y1};
+  // Centre p + 1/2 at least blend_px inside: p >= x0 + blend - 1/2, and p <= x1 - blend - 1/2.
+  if (l.x0 > 0) r[0] = int32_t(std::ceil(l.x0 + blend_px - 0.5));
+  if (l.y0 > 0) r[1] = int32_t(std::ceil(l.y0 + blend_px - 0.5));
+  if (l.x1 < int(image.width)) r[2] = int32_t(std::floor(l.x1 - blend_px - 0.5)) + 1;
+  if (l.y1 < int(image.height)) r[3] = int32_t(std::floor(l.y1 - blend_px - 0.5)) + 1;
+  return r;
 }
+
+// `a` less `b`, as up to four rectangles: the bands above and below `b`, then beside it.
+std::vector<Rect> subtract(const Rect& a, const Rect& b) {
+  if (empty(b)) return {a};
+  const Rect c{std::max(a[0], b[0]), std::max(a[1], b[1]), std::min(a[2], b[2]), std::min(a[3], b[3])};
+  if (empty(c)) return {a};
+  std::vector<Rect> out;
+  for (const Rect& r : {Rect{a[0], a[1], a[2], c[1]}, Rect{a[0], c[3], a[2], a[3]}, Rect{a[0], c[1], c[0], c[3]},
+                        Rect{c[2], c[1], a[2], c[3]}})
+    if (!empty(r)) out.push_back(r);
+  return out;
+}
+
+// Push constants of shaders/foveate_upsample.comp.
+struct BlockedPush {
+  int32_t area[4], rect[4], size[2];
+};
+
+}  // namespace
 
 LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::FoveationPlan& plan, double blend_px,
                                const std::function<std::string(size_t)>& image,
                                const std::function<bool(size_t)>& full_size, const std::string& target) {
   size_ = k.resource(target).size;
   blend_px_ = float(blend_px);
-  pushes_.resize(k.slots);
+  parts_.resize(k.slots);
   const size_t n = plan.layers.size();
   const std::vector<VkDescriptorType> two(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
   for (size_t c = 0; c < n; ++c) {
@@ -23,53 +58,83 @@ LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::Fove
     const optics::LayerPlan& l = plan.layers[i];
     const bool exact = full_size(i);
     exact_.push_back(exact);
-    if (c == 0 && !exact && l.render_px.width < size_.width) {
-      const int window = int(std::ceil(kUpsampleBlock * double(l.render_px.width) / size_.width)) + 2;
-      upsample_.emplace(k.gpu, shader_for("foveate_upsample", k.resource(image(i)).format), two, 0u,
-                        std::vector<gpu::SpecConstant>{{0, window}}, k.name("upsample layer" + std::to_string(i)));
-      upsample_->bind_storage_image(0, k.image(image(i)));
-      upsample_->bind_storage_image(1, k.image(target));
-      kernels_.emplace_back(nullptr);  // the upsample stands in for it
-      continue;
-    }
+    const std::string format = std::string(format_name(k.resource(image(i)).format));
     // The blend reads `target` back, so its format qualifier must be the target's own.
-    const std::string shader = k.resource(target).format == Format::r32f
-                                   ? std::string("foveate_composite_into_r32f")
-                                   : shader_for("foveate_composite", k.resource(image(i)).format);
-    kernels_.push_back(std::make_unique<gpu::ComputeKernel>(
-        k.gpu, shader, two, uint32_t(sizeof(CompositePush)),
-        std::vector<gpu::SpecConstant>{}, k.name("composite layer" + std::to_string(i))));
+    const std::string shader = k.resource(target).format == Format::r32f ? std::string("foveate_composite_into_r32f")
+                                                                          : "foveate_composite_" + format;
+    kernels_.push_back(std::make_unique<gpu::ComputeKernel>(k.gpu, shader, two, uint32_t(sizeof(CompositePush)),
+                                                            std::vector<gpu::SpecConstant>{},
+                                                            k.name("composite layer" + std::to_string(i))));
     kernels_.back()->bind_storage_image(0, k.image(image(i)));
     kernels_.back()->bind_storage_image(1, k.image(target));
+    // A layer coarser than the image is upsampled register-blocked where nothing is blended. Its texels per
+    // pixel, ceil(e/s)/e at most 1/s + 1/e, stay below 1/s + 1/8 for squares of 8 px and more at any gaze.
+    if (exact || l.sampling_factor <= 1.0) {
+      blocked_.emplace_back(nullptr);
+      continue;
+    }
+    const int window = int(std::ceil(kUpsampleBlock * (1.0 / l.sampling_factor + 1.0 / 8))) + 3;
+    blocked_.push_back(std::make_unique<gpu::ComputeKernel>(k.gpu, "foveate_upsample_" + format, two,
+                                                            uint32_t(sizeof(BlockedPush)),
+                                                            std::vector<gpu::SpecConstant>{{0, window}},
+                                                            k.name("upsample layer" + std::to_string(i))));
+    blocked_.back()->bind_storage_image(0, k.image(image(i)));
+    blocked_.back()->bind_storage_image(1, k.image(target));
   }
   for (int slot = 0; slot < k.slots; ++slot) set_plan(slot, plan);
 }
 
-std::vector<CompositePush> LayerComposite::pushes_for(const optics::FoveationPlan& plan) const {
-  std::vector<CompositePush> out;
+std::vector<std::vector<LayerComposite::Part>> LayerComposite::parts_for(const optics::FoveationPlan& plan) const {
+  std::vector<std::vector<Part>> out;
   const size_t n = plan.layers.size();
   for (size_t c = 0; c < n; ++c) {
-    const optics::LayerPlan& l = plan.layers[n - 1 - c];
-    out.push_back({{l.x0, l.y0, l.x1, l.y1},
-                   {l.x0, l.y0},
-                   c == 0 ? 0.0f : blend_px_,
-                   exact_[c] ? 1 : 0,
-                   {int32_t(l.render_px.width), int32_t(l.render_px.height)}});
+    const size_t i = n - 1 - c;
+    const optics::LayerPlan& l = plan.layers[i];
+    std::vector<Part> parts;
+    if (l.empty()) {  // off the image this frame
+      out.push_back(parts);
+      continue;
+    }
+    const CompositePush base{{}, {l.x0, l.y0, l.x1, l.y1}, {l.x0, l.y0}, c == 0 ? 0.0f : blend_px_,
+                             exact_[c] ? 1 : 0, {int32_t(l.render_px.width), int32_t(l.render_px.height)}};
+    auto add = [&](const Rect& r, bool blocked) {
+      Part p{base, blocked};
+      std::copy(r.begin(), r.end(), p.push.area);
+      parts.push_back(p);
+    };
+    const Rect square{l.x0, l.y0, l.x1, l.y1};
+    // The next finer layer writes its own unblended part without reading what is under it.
+    const Rect next = i > 0 ? unblended(plan.layers[i - 1], blend_px_, size_) : Rect{};
+    const bool blocked = blocked_[c] && l.render_px.width < uint32_t(l.x1 - l.x0) &&
+                         l.render_px.height < uint32_t(l.y1 - l.y0) && l.x1 - l.x0 >= 8 && l.y1 - l.y0 >= 8;
+    if (!blocked) {
+      for (const Rect& r : subtract(square, next)) add(r, false);  // the general kernel blends where it must
+    } else {
+      // The band blended by the general kernel (the outermost layer has none), the rest upsampled.
+      const Rect own = c == 0 ? square : unblended(l, blend_px_, size_);
+      if (c > 0)
+        for (const Rect& r : subtract(square, own)) add(r, false);
+      for (const Rect& r : empty(own) ? std::vector<Rect>{} : subtract(own, next)) add(r, true);
+    }
+    out.push_back(std::move(parts));
   }
   return out;
 }
 
-bool LayerComposite::set_plan(int slot, const optics::FoveationPlan& plan) { return pushes_.set(slot, pushes_for(plan)); }
+bool LayerComposite::set_plan(int slot, const optics::FoveationPlan& plan) { return parts_.set(slot, parts_for(plan)); }
 
 void LayerComposite::record(VkCommandBuffer cmd, size_t c, int slot) const {
-  if (c == 0 && upsample_) {
-    upsample_->dispatch(cmd, groups(groups(size_.width, kUpsampleBlock), 8), groups(size_.height, 8));
-    return;
+  for (const Part& p : parts_[slot][c]) {
+    const uint32_t w = uint32_t(p.push.area[2] - p.push.area[0]), h = uint32_t(p.push.area[3] - p.push.area[1]);
+    if (!p.blocked) {
+      kernels_[c]->dispatch(cmd, groups(w, 8), groups(h, 8), &p.push);
+      continue;
+    }
+    const BlockedPush push{{p.push.area[0], p.push.area[1], p.push.area[2], p.push.area[3]},
+                           {p.push.rect[0], p.push.rect[1], p.push.rect[2], p.push.rect[3]},
+                           {p.push.size[0], p.push.size[1]}};
+    blocked_[c]->dispatch(cmd, groups(groups(w, kUpsampleBlock), 8), groups(h, 8), &push);
   }
-  const CompositePush& push = pushes_[slot][c];
-  if (push.rect[2] <= push.rect[0] || push.rect[3] <= push.rect[1]) return;  // a layer empty this frame
-  kernels_[c]->dispatch(cmd, groups(uint32_t(push.rect[2] - push.rect[0]), 8),
-                        groups(uint32_t(push.rect[3] - push.rect[1]), 8), &push);
 }
 
 }  // namespace vrg::passes

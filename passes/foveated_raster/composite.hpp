@@ -1,6 +1,8 @@
 // The composite of foveation layers into a full-resolution image, shared by foveated_raster (rendered layers) and
 // foveate (layers made from the image): the outermost layer first, over the whole image (the register-blocked
 // upsample when it is smaller than the image), then each inner layer over its square, blended across blend_px.
+// Each square is written in parts: its blend band by the general kernel, the rest by the register-blocked upsample
+// where the layer is coarser than the image, and nothing where the next finer layer writes without blending.
 #pragma once
 
 #include <functional>
@@ -30,12 +32,20 @@ class LayerComposite {
   void record(VkCommandBuffer cmd, size_t c, int slot) const;
 
  private:
-  std::vector<CompositePush> pushes_for(const optics::FoveationPlan& plan) const;
-  std::vector<std::unique_ptr<gpu::ComputeKernel>> kernels_;
-  graph::PerSlot<std::vector<CompositePush>> pushes_;
+  // One dispatch of a composite step over a part of its layer's square: the general kernel
+  // (shaders/foveate_composite.comp, which blends), or the register-blocked upsample
+  // (shaders/foveate_upsample.comp, which only writes).
+  struct Part {
+    CompositePush push;
+    bool blocked = false;
+    bool operator==(const Part&) const = default;
+  };
+  std::vector<std::vector<Part>> parts_for(const optics::FoveationPlan& plan) const;
+  // By composite step: the general kernel, and the blocked one for a layer coarser than the image (else null).
+  std::vector<std::unique_ptr<gpu::ComputeKernel>> kernels_, blocked_;
+  graph::PerSlot<std::vector<std::vector<Part>>> parts_;
   std::vector<bool> exact_;  // by composite step
   float blend_px_ = 0;
-  std::optional<gpu::ComputeKernel> upsample_;
   Extent size_{};
 };
 

@@ -41,6 +41,7 @@ std::string layer_shading_step(size_t i);
 
 // Push constants of shaders/foveate_composite.comp, shared by both foveation passes.
 struct CompositePush {
+  int32_t area[4];    // the part of the square this dispatch covers: x0, y0, x1, y1
   int32_t rect[4];    // the layer's square in display pixels
   int32_t origin[2];  // exact: where the square starts in the layer image
   float blend_px;     // 0: write (the outermost layer), else blend over what is there

@@ -195,9 +195,10 @@ TEST_CASE("a distortion tile reads one layer only where every sample has that la
 
 TEST_CASE("the display step (convert) reading the layers matches composite-then-convert") {
   // A desktop panel has no lens: its display step, `convert`, samples the layer set at its own pixel centres,
-  // where the composite evaluates each layer at the same positions. Inside the fovea beyond the blend band the
-  // pixels are the composite's bit for bit; elsewhere the composite rounds to rgba16f after each layer it blends
-  // and the reader once, so they differ by at most one rgba16f step per blended layer (two here).
+  // where the composite evaluates each layer at the same positions with the same arithmetic (vertical, then
+  // horizontal). Outside the blend bands every pixel is the composite's bit for bit; in a band the composite rounds
+  // to rgba16f after each layer it blends and the reader once, so they differ by at most one rgba16f step per
+  // blended layer (two here).
   for (const std::string gaze : {"", ", gaze: [120, 100]"}) {
     auto graph = [&](bool layers) {
       return "vrgraph: 1\ndisplay: guenter_1080p_590mm\nscene: {preset: ee267, tessellation: 8, backdrop: true}\n"
@@ -214,26 +215,36 @@ TEST_CASE("the display step (convert) reading the layers matches composite-then-
     REQUIRE(eye.layers.size() == 3);
     CHECK(eye.block < 0);  // never made
     const graph::PlannedPass& fp = plan->passes.at(size_t(plan->find_pass("fov")));
-    const optics::LayerPlan fovea = passes::foveated_layers(fp.params, *plan->display_profile, eye.size).layers.front();
+    const optics::FoveationPlan layers = passes::foveated_layers(fp.params, *plan->display_profile, eye.size);
+    // Inside an inner layer's square within its blend band (one pixel wider): edges on the image border included,
+    // which only leaves out a few more pixels.
+    auto in_band = [&](int x, int y) {
+      for (size_t i = 0; i + 1 < layers.layers.size(); ++i) {
+        const optics::LayerPlan& l = layers.layers[i];
+        const bool inside = x >= l.x0 && x < l.x1 && y >= l.y0 && y < l.y1;
+        const int band = 8 + 1;
+        const bool core = x >= l.x0 + band && x < l.x1 - band && y >= l.y0 + band && y < l.y1 - band;
+        if (inside && !core) return true;
+      }
+      return false;
+    };
     const io::ImageF direct = test::run_graph(graph(true), {}, 1, small).at("shown");
     const io::ImageF composite = test::run_graph(graph(false), {}, 1, small).at("shown");
-    size_t fovea_values = 0, fovea_differ = 0;
+    size_t outside = 0, outside_differ = 0;
     double worst = 0;
     for (uint32_t y = 0; y < direct.height; ++y)
       for (uint32_t x = 0; x < direct.width; ++x)
         for (int c = 0; c < 3; ++c) {
           const double a = direct.at(x, y, c), b = composite.at(x, y, c);
           worst = std::max(worst, std::fabs(a - b) / test::half_ulp(b));
-          const int band = 8 + 1;
-          if (int(x) >= fovea.x0 + band && int(x) < fovea.x1 - band && int(y) >= fovea.y0 + band && int(y) < fovea.y1 - band) {
-            ++fovea_values;
-            fovea_differ += a != b;
-          }
+          if (in_band(int(x), int(y))) continue;
+          ++outside;
+          outside_differ += a != b;
         }
-    INFO("gaze" << gaze << ": " << fovea_differ << " of " << fovea_values << " fovea values differ, worst "
-                << worst << " rgba16f steps over the image");
-    CHECK(fovea_values > 3000);
-    CHECK(fovea_differ == 0);
+    INFO("gaze" << gaze << ": " << outside_differ << " of " << outside << " values outside the blend bands differ, "
+                << "worst " << worst << " rgba16f steps over the image");
+    CHECK(outside > direct.data.size() / 2);
+    CHECK(outside_differ == 0);
     CHECK(worst <= 2.0);
   }
 }
