@@ -6,8 +6,12 @@
 // With LAYERED the source is a foveated layer set read in place of its composite (shaders/foveated_layers.glsl,
 // docs/foveation.md, "Reading the layers"): the display step of a panel without a lens. The layers are at bindings
 // 2-5, finest first, and the workgroups cover the 8x8 tiles of one list (shaders/layer_tiles.glsl); each output
-// pixel is the set's sample at its centre, which is the composite's pixel bit for bit inside the fovea.
+// pixel is the set's sample at its centre, which is the composite's pixel bit for bit outside its blend bands.
+// A list whose tiles read one coarse layer alone (ROW_WINDOW > 0) has each invocation write a row of a tile from a
+// window of layer texels, as shaders/foveate_upsample.comp does, with the same arithmetic as layer_bilinear: a
+// workgroup covers 8 tiles of the list, invocation (x, y) row y of the x-th.
 #include "common.glsl"
+layout(constant_id = 46) const int ROW_WINDOW = 0;  // > 0: the rows' window, in texels
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1) uniform writeonly image2D dst;
 layout(constant_id = 0) const bool SINGLE_CHANNEL_SRC = false;
@@ -33,8 +37,54 @@ layout(push_constant) uniform Push {
 layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D src;
 #endif
 
+#ifdef LAYERED
+// One row of 8 pixels of a tile from layer LAYER_ONLY (ROW_WINDOW > 0).
+void layer_row() {
+  const uint index = (gl_WorkGroupID.y * TILE_ROW + gl_WorkGroupID.x) * 8 + gl_LocalInvocationID.x;
+  if (index >= pc.tile_count) return;
+  const uint tile = tiles[pc.tile_first + index];
+  const ivec2 out_size = imageSize(dst);
+  const int x0 = int(tile & 0xffffu) * 8, y = int(tile >> 16) * 8 + int(gl_LocalInvocationID.y);
+  if (y >= out_size.y) return;
+  const int l = max(LAYER_ONLY, 0);
+  const ivec4 r = pc.layer_rect[l];
+  const ivec2 size = pc.layer_size[l];
+  const vec2 scale = vec2(size) / vec2(r.zw - r.xy);  // as layer_bilinear
+  const float ty = (float(y - r.y) + 0.5) * scale.y - 0.5;
+  const int iy = int(floor(ty));
+  const float fy = ty - float(iy);
+  const int first = int(floor((float(x0 - r.x) + 0.5) * scale.x - 0.5));
+  vec4 row[ROW_WINDOW > 0 ? ROW_WINDOW : 1];
+  for (int j = 0; j < ROW_WINDOW; ++j)
+    row[j] = mix(layer_texel(l, clamp(ivec2(first + j, iy), ivec2(0), size - 1)),
+                 layer_texel(l, clamp(ivec2(first + j, iy + 1), ivec2(0), size - 1)), fy);
+  for (int k = 0; k < 8; ++k) {
+    const int x = x0 + k;
+    if (x >= out_size.x) break;
+    const float tx = (float(x - r.x) + 0.5) * scale.x - 0.5;
+    const int ix = int(floor(tx));
+    const int i = ix - first;
+    const float fx = tx - float(ix);
+    vec4 left = row[0], right = row[1];
+    for (int j = 1; j < ROW_WINDOW - 1; ++j)
+      if (i == j) {
+        left = row[j];
+        right = row[j + 1];
+      }
+    vec4 v = mix(left, right, fx);
+    if (SINGLE_CHANNEL_SRC) v = vec4(v.rrr, 1.0);
+    if (CLAMP01) v = clamp(v, 0.0, 1.0);
+    imageStore(dst, ivec2(x, y), v);
+  }
+}
+#endif
+
 void main() {
 #ifdef LAYERED
+  if (ROW_WINDOW > 0) {
+    layer_row();
+    return;
+  }
   ivec2 p;
   if (!tile_pixel(pc.tile_first, pc.tile_count, p)) return;
   if (any(greaterThanEqual(p, imageSize(dst)))) return;

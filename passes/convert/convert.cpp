@@ -3,6 +3,7 @@
 // read a foveated layer set in place of its composite (docs/foveation.md, "Reading the layers"), so a foveated
 // frame for a desktop panel needs no full-resolution composite: the same tile lists as the distortion's
 // (passes/foveated_raster/layer_tiles.hpp), each tile sampling the set at its own pixel centres.
+#include <cmath>
 #include <memory>
 #include <optional>
 
@@ -40,7 +41,9 @@ class ConvertKernel final : public PassKernel {
     }
   }
   void record(const StepRecording& r) const {
-    if (tiles_) return tiles_->dispatch(r.cmd, r.slot, layers_->push(r.slot), layered_);
+    if (tiles_)
+      return tiles_->dispatch(r.cmd, r.slot, layers_->push(r.slot), layered_,
+                              [this](int layer) { return rows(layer) ? kLayerTile : 1u; });
     kernel_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8));
   }
 
@@ -64,7 +67,19 @@ class ConvertKernel final : public PassKernel {
                               kernel.bind_storage_image(1, k.image("dst"));
                               for (uint32_t i = 0; i < kMaxLayers; ++i) kernel.bind_storage_image(2 + i, layers_->image(i));
                               kernel.bind_storage_buffer(6, tiles_->buffer());
-                            });
+                            },
+                            [&](int layer) { return row_spec(layer); });
+  }
+
+  // A list of tiles that read one coarse layer alone writes rows from a window of its texels (shaders/convert.comp,
+  // ROW_WINDOW), 8 tiles per workgroup: the layer's texels per pixel, ceil(e/s)/e, stay below 1/s + 1/8 for squares
+  // of 8 px or more, and a row of 8 pixels then spans at most ceil(8·that) + 2 texels. Every other list: one pixel
+  // per invocation, a tile per workgroup.
+  bool rows(int layer) const { return layer >= 0 && !(layer == 0 && layers_->fovea_full()); }
+  std::vector<gpu::SpecConstant> row_spec(int layer) const {
+    if (!rows(layer)) return {{46, 0}};
+    const double s = layers_->rest_plan().layers[size_t(layer)].sampling_factor;
+    return {{46, int32_t(std::ceil(8 * (1.0 / s + 1.0 / 8))) + 3}};
   }
 
   Extent size_{};

@@ -36,6 +36,8 @@ class LayerInput {
   bool update(int slot, const graph::FrameInputs& inputs);
   const LayerSetPush& push(int slot) const { return pushes_[slot]; }
   double blend_px() const { return blend_px_; }  // the producing pass's
+  const optics::FoveationPlan& rest_plan() const { return rest_; }  // the layers at the rest gaze
+  bool fovea_full() const { return fovea_full_; }  // layer 0 is a full-size image read at image pixels
 
  private:
   std::vector<gpu::Image*> images_;

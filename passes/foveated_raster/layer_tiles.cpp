@@ -73,15 +73,17 @@ std::vector<SampleBox> pixel_tile_boxes(Extent size, double margin) {
   return out;
 }
 
-std::vector<std::unique_ptr<gpu::ComputeKernel>> list_kernels(gpu::Context& ctx, const std::string& shader,
-                                                              const std::vector<VkDescriptorType>& bindings,
-                                                              const std::vector<gpu::SpecConstant>& spec, int last_layer,
-                                                              const std::string& name,
-                                                              const std::function<void(gpu::ComputeKernel&)>& bind) {
+std::vector<std::unique_ptr<gpu::ComputeKernel>> list_kernels(
+    gpu::Context& ctx, const std::string& shader, const std::vector<VkDescriptorType>& bindings,
+    const std::vector<gpu::SpecConstant>& spec, int last_layer, const std::string& name,
+    const std::function<void(gpu::ComputeKernel&)>& bind,
+    const std::function<std::vector<gpu::SpecConstant>(int layer)>& more) {
   std::vector<std::unique_ptr<gpu::ComputeKernel>> out;
   for (int layer = -1; layer <= last_layer; ++layer) {
     std::vector<gpu::SpecConstant> mode = spec;
     mode.push_back({45, layer});
+    if (more)
+      for (const gpu::SpecConstant& c : more(layer)) mode.push_back(c);
     out.push_back(std::make_unique<gpu::ComputeKernel>(
         ctx, shader, bindings, uint32_t(sizeof(TiledPush)), mode,
         name + (layer < 0 ? std::string(" blended") : " layer" + std::to_string(layer))));
@@ -91,12 +93,15 @@ std::vector<std::unique_ptr<gpu::ComputeKernel>> list_kernels(gpu::Context& ctx,
 }
 
 void LayerTiles::dispatch(VkCommandBuffer cmd, int slot, const LayerSetPush& squares,
-                          const std::vector<std::unique_ptr<gpu::ComputeKernel>>& kernels) const {
+                          const std::vector<std::unique_ptr<gpu::ComputeKernel>>& kernels,
+                          const std::function<uint32_t(int layer)>& tiles_per_group) const {
   for (int layer = -1; layer < int(layers_); ++layer) {
     const uint32_t n = count(slot, layer);
     if (n == 0) continue;
     const TiledPush push{squares, first(slot, layer), n};
-    kernels[size_t(layer + 1)]->dispatch(cmd, std::min(n, kTileRow), (n + kTileRow - 1) / kTileRow, &push, slot);
+    const uint32_t per = tiles_per_group ? tiles_per_group(layer) : 1, groups = (n + per - 1) / per;
+    kernels[size_t(layer + 1)]->dispatch(cmd, std::min(groups, kTileRow), (groups + kTileRow - 1) / kTileRow, &push,
+                                         slot);
   }
 }
 

@@ -45,12 +45,13 @@ struct TiledPush {
 
 // The kernels of a reader's tile lists: the blended list's, then, up to `last_layer`, each layer's alone (the
 // layer fixed as LAYER_ONLY, constant 45 of shaders/foveated_layers.glsl). `spec` holds the reader's other
-// constants, LayerInput::spec() among them; `bind` writes each kernel's descriptors. Push constants: TiledPush.
-std::vector<std::unique_ptr<gpu::ComputeKernel>> list_kernels(gpu::Context& ctx, const std::string& shader,
-                                                              const std::vector<VkDescriptorType>& bindings,
-                                                              const std::vector<gpu::SpecConstant>& spec, int last_layer,
-                                                              const std::string& name,
-                                                              const std::function<void(gpu::ComputeKernel&)>& bind);
+// constants, LayerInput::spec() among them, and `more(layer)` any that differ by list; `bind` writes each kernel's
+// descriptors. Push constants: TiledPush.
+std::vector<std::unique_ptr<gpu::ComputeKernel>> list_kernels(
+    gpu::Context& ctx, const std::string& shader, const std::vector<VkDescriptorType>& bindings,
+    const std::vector<gpu::SpecConstant>& spec, int last_layer, const std::string& name,
+    const std::function<void(gpu::ComputeKernel&)>& bind,
+    const std::function<std::vector<gpu::SpecConstant>(int layer)>& more = nullptr);
 
 class LayerTiles {
  public:
@@ -67,9 +68,11 @@ class LayerTiles {
   uint32_t count(int slot, int layer) const { return count_[size_t(slot)][size_t(layer + 1)]; }
   const gpu::Buffer& buffer() const { return buffer_; }
   size_t layers() const { return layers_; }
-  // Records slot `slot`'s lists, each a dispatch of `kernels[layer + 1]` (the blended list first) with a TiledPush.
+  // Records slot `slot`'s lists, each a dispatch of `kernels[layer + 1]` (the blended list first) with a TiledPush:
+  // one workgroup per tile, or per `tiles_per_group(layer)` tiles.
   void dispatch(VkCommandBuffer cmd, int slot, const LayerSetPush& squares,
-                const std::vector<std::unique_ptr<gpu::ComputeKernel>>& kernels) const;
+                const std::vector<std::unique_ptr<gpu::ComputeKernel>>& kernels,
+                const std::function<uint32_t(int layer)>& tiles_per_group = nullptr) const;
 
  private:
   std::vector<SampleBox> boxes_;
