@@ -96,7 +96,7 @@ void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std:
                          const std::string& label) {
   for (size_t c = 0; c < layers; ++c) {
     const size_t i = layers - 1 - c;
-    steps.push_back({label + " layer" + std::to_string(i),
+    steps.push_back({composite_step(i, label),
                      {{image(i), Use::storage_read}, {target, c == 0 ? Use::storage_write : Use::storage_read_write}},
                      false,
                      record(c)});
@@ -110,5 +110,6 @@ void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std:
 
 std::string layer_draw_step(size_t i) { return "layer" + std::to_string(i); }
 std::string layer_shading_step(size_t i) { return layer_draw_step(i) + " shading"; }
+std::string composite_step(size_t i, const std::string& label) { return label + " layer" + std::to_string(i); }
 
 }  // namespace vrg::passes

@@ -38,6 +38,8 @@ bool fovea_full_size(const optics::FoveationPlan& plan, size_t i);
 // tools that time each layer: foveabench).
 std::string layer_draw_step(size_t i);
 std::string layer_shading_step(size_t i);
+// The name of the step that composites layer i into an output (`label`: "composite", or the view depth's).
+std::string composite_step(size_t i, const std::string& label = "composite");
 
 // Push constants of shaders/foveate_composite.comp, shared by both foveation passes.
 struct CompositePush {

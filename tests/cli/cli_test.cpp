@@ -324,6 +324,12 @@ TEST_CASE("foveabench measures layered rendering against full resolution") {
   std::getline(csv, header);
   std::getline(csv, row);
   CHECK(header.substr(header.rfind(',') + 1) == "layer_draw_ms");
+  // Each layer's composite step, inner first, adds up to the composite's time.
+  const auto& comp = m["composite_layer_ms"];
+  REQUIRE(comp.size() == j["rows"][0]["layers"].size());
+  double sum = 0;
+  for (const auto& c : comp) sum += c.get<double>();
+  CHECK(sum == Approx(m["composite_ms"].get<double>()).epsilon(1e-9));
   std::stringstream draws(row.substr(row.rfind(',') + 1));
   size_t n = 0;
   for (std::string ms; std::getline(draws, ms, '/'); ++n) CHECK(std::stod(ms) > 0);
@@ -339,6 +345,7 @@ TEST_CASE("foveabench --display-step reads the layers in the display step: no co
   const auto j = nlohmann::json::parse(std::ifstream(dir / "m.json"));
   const auto& m = j["rows"][0]["measured"];
   CHECK(m["composite_ms"].get<double>() == 0.0);  // the display step reads the layers: nothing composites them
+  CHECK(m["composite_layer_ms"].empty());
   const auto& shown = j["rows"][0]["display_step"];
   CHECK(shown["full_ms"].get<double>() > 0);
   CHECK(shown["layered_ms"].get<double>() > 0);

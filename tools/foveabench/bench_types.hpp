@@ -48,6 +48,7 @@ struct Measurement {
   // Of which its shading step, when it shades deferred (else 0): the rest, its draw, is its geometry and
   // rasterization, which do not grow with the cost of a pixel.
   std::vector<double> layer_shading_ms;
+  std::vector<double> composite_layer_ms;  // median per layer's composite step, inner first (empty: none)
   double layers_ms = 0;  // median of all layers' renders: the frame without its composite (a pass reading the layers)
   // With a display step: its median time after the full render and after the layers (reading them).
   double full_display_ms = 0, layered_display_ms = 0;

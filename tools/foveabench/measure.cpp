@@ -100,7 +100,8 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
   fov.upload_inputs({});
   post.upload_inputs({});
   std::vector<double> full_ms, fov_ms, composite_ms, post_ms, layers_ms, full_show_ms, fov_show_ms;
-  std::vector<std::vector<double>> layer_ms(plan.layers.size()), shading_ms(plan.layers.size());
+  std::vector<std::vector<double>> layer_ms(plan.layers.size()), shading_ms(plan.layers.size()),
+      composite_layer_ms(plan.layers.size());
   const graph::PlannedPass& fp = fov_plan.passes.at(0);
   const int post_pass = post_plan.find_pass("post");
   for (int f = 0; f < o.warmup + o.frames; ++f) {
@@ -113,7 +114,8 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
     post_ms.push_back(c.pass_ms[size_t(post_pass)]);
     if (o.display_step) full_show_ms.push_back(a.pass_ms.at(1)), fov_show_ms.push_back(b.pass_ms.at(1));
     double composite = 0;
-    std::vector<double> layers(plan.layers.size(), 0.0), shading(plan.layers.size(), 0.0);
+    std::vector<double> layers(plan.layers.size(), 0.0), shading(plan.layers.size(), 0.0),
+        composites(plan.layers.size(), 0.0);
     for (int k = 0; k < fp.step_count; ++k) {
       const size_t st = size_t(fp.first_step + k);
       const std::string& name = fov_plan.steps[st].name;
@@ -121,7 +123,10 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
       while (i < layers.size() && name != passes::layer_draw_step(i) && name != passes::layer_shading_step(i)) ++i;
       (i < layers.size() ? layers[i] : composite) += b.step_ms[st];
       if (i < layers.size() && name == passes::layer_shading_step(i)) shading[i] += b.step_ms[st];
+      for (size_t c = 0; c < layers.size(); ++c)
+        if (name == passes::composite_step(c)) composites[c] += b.step_ms[st];
     }
+    for (size_t c = 0; c < layers.size(); ++c) composite_layer_ms[c].push_back(composites[c]);
     for (size_t i = 0; i < layers.size(); ++i) layer_ms[i].push_back(layers[i]), shading_ms[i].push_back(shading[i]);
     layers_ms.push_back(b.pass_ms[0] - composite);
     composite_ms.push_back(composite);
@@ -138,6 +143,8 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
   }
   for (const auto& l : layer_ms) r.layer_ms.push_back(summarize(l).median);
   for (const auto& l : shading_ms) r.layer_shading_ms.push_back(summarize(l).median);
+  if (composite_ms.empty() || summarize(composite_ms).median > 0)
+    for (const auto& l : composite_layer_ms) r.composite_layer_ms.push_back(summarize(l).median);
   const io::ImageF reference = full.read_output("image");
   const ImageError layered = compare(reference, fov.read_output("image"), plan, fp.params.number("blend_px"));
   const ImageError pp = compare(post.read_output("full"), post.read_output("image"), plan,

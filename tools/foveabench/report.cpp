@@ -57,9 +57,10 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
   std::printf("%-8s %-16s %-18s %-24s %-22s %8s", "m", "factors", "bounds (deg)", "squares (px)", "render (px)",
               "savings");
   if (o.measure)
-    std::printf(" %9s %9s %6s %8s %7s %9s %8s %9s | %8s %9s %8s | %-20s %-20s %8s | %9s %8s %7s", "full ms", "fov ms",
-                "comp%", "speedup", "meas/an", "fovea max", "PSNR dB", "mean abs", "post ms", "fovea max", "PSNR dB",
-                "layer draws ms", "of which shading", "comp ms", "layers ms", "speedup", "meas/an");
+    std::printf(" %9s %9s %6s %8s %7s %9s %8s %9s | %8s %9s %8s | %-20s %-20s %8s %-18s | %9s %8s %7s", "full ms",
+                "fov ms", "comp%", "speedup", "meas/an", "fovea max", "PSNR dB", "mean abs", "post ms", "fovea max",
+                "PSNR dB", "layer draws ms", "of which shading", "comp ms", "comp per layer", "layers ms", "speedup",
+                "meas/an");
   if (o.measure && o.display_step) std::printf(" | %9s %9s %8s", "show ms", "fov show", "frame x");
   std::printf("\n");
   for (const Row& r : rows) {
@@ -74,8 +75,8 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
       std::printf(" | %8.2f %9.2g %8s", x.post_ms, x.post_fovea_max_abs, cell("%.2f", x.post_psnr_db).c_str());
       // Where the layered frame's time goes: each layer, inner first (of which its deferred shading), and the
       // composite of all of them.
-      std::printf(" | %-20s %-20s %8.2f", list(x.layer_ms, 1).c_str(), list(x.layer_shading_ms, 1).c_str(),
-                  x.composite_ms);
+      std::printf(" | %-20s %-20s %8.2f %-18s", list(x.layer_ms, 1).c_str(), list(x.layer_shading_ms, 1).c_str(),
+                  x.composite_ms, x.composite_layer_ms.empty() ? "-" : list(x.composite_layer_ms, 2).c_str());
       // The layers alone: the frame when its consumer reads them and no composite is made.
       std::printf(" | %9.2f %8.2f %7.2f", x.layers_ms, r.layers_speedup(), r.layers_speedup() / r.plan.savings);
       // The display step after each render, and the whole frame's speedup with it.
@@ -91,7 +92,7 @@ std::string csv(const std::vector<Row>& rows, bool display_step) {
                     "composite_ms,measured_speedup,measured_over_analytic,fovea_max_abs,periphery_psnr_db,"
                     "periphery_mean_abs,post_ms,post_fovea_max_abs,post_periphery_psnr_db,post_periphery_mean_abs,"
                     "layers_ms,layers_speedup,layers_over_analytic,full_display_ms,layered_display_ms,frame_speedup,"
-                    "layer_shading_ms,layer_draw_ms\n";
+                    "composite_layer_ms,layer_shading_ms,layer_draw_ms\n";
   for (const Row& r : rows) {
     out += short_number(r.m, 9) + "," + std::to_string(r.plan.layers.size()) + "," + list(factors(r), 3) + "," +
            list(bounds(r), 3) + "," + sizes(r, false) + "," + sizes(r, true) + "," + fixed(r.plan.savings, 4);
@@ -106,9 +107,9 @@ std::string csv(const std::vector<Row>& rows, bool display_step) {
              (display_step ? fixed(x.full_display_ms, 3) + "," + fixed(x.layered_display_ms, 3) + "," +
                                  fixed(r.frame_speedup(), 4)
                            : std::string(",,")) +
-             "," + list(x.layer_shading_ms, 3) + "," + list(x.layer_ms, 3);
+             "," + list(x.composite_layer_ms, 3) + "," + list(x.layer_shading_ms, 3) + "," + list(x.layer_ms, 3);
     } else {
-      out += ",,,,,,,,,,,,,,,,,,,,";
+      out += ",,,,,,,,,,,,,,,,,,,,,";
     }
     out += "\n";
   }
@@ -135,7 +136,8 @@ std::string json(const Options& o, const std::vector<Row>& rows, const std::stri
     if (r.measured) {
       const Measurement& x = *r.measured;
       jr["measured"] = {{"full_ms", x.full_ms}, {"foveated_ms", x.foveated_ms}, {"composite_ms", x.composite_ms},
-                        {"layer_ms", x.layer_ms}, {"layer_shading_ms", x.layer_shading_ms}, {"speedup", r.speedup()},
+                        {"layer_ms", x.layer_ms}, {"layer_shading_ms", x.layer_shading_ms},
+                        {"composite_layer_ms", x.composite_layer_ms}, {"speedup", r.speedup()},
                         {"layers_ms", x.layers_ms}, {"layers_speedup", r.layers_speedup()},
                         {"measured_over_analytic", r.speedup() / r.plan.savings}, {"fovea_max_abs", x.fovea_max_abs},
                         {"periphery_psnr_db", std::isfinite(x.periphery_psnr_db) ? nlohmann::json(x.periphery_psnr_db)
