@@ -130,6 +130,9 @@ struct PassSchema {
   StepFloorFn floor_bytes;  // steps with a floor of their own (StepSpec::floor_bytes) use that instead
   // Cross-parameter checks; each returned string is an error at the pass.
   std::function<std::vector<std::string>(const ShapeQuery&)> check;  // optional
+  // Choices the pass made from its parameters that a user may want told (Plan::notes, printed by `vrgraph check`),
+  // each without the pass's name, which is put before it.
+  std::function<std::vector<std::string>(const ShapeQuery&)> notes;  // optional
 
   const SlotSpec* find_input(const std::string& slot) const;
   const SlotSpec* find_output(const std::string& slot) const;

@@ -287,6 +287,8 @@ void shape_resources(Build& b) {
     for (const auto& [slot, res] : p.out) q.outputs.insert(slot);
     if (schema.check)
       for (const std::string& e : schema.check(q)) b.diag.error(p.desc->loc, "pass '" + p.desc->name + "': " + e);
+    if (schema.notes)
+      for (const std::string& n : schema.notes(q)) b.plan.notes.push_back("pass '" + p.desc->name + "' " + n);
     const int pass_index = int(b.plan.passes.size());
     PlannedPass pp;
     pp.name = p.desc->name;

@@ -187,6 +187,14 @@ PassType foveated_raster_pass() {
       for (std::string& e : shading_path_errors(q.params, *q.scene)) errors.push_back(std::move(e));
     return errors;
   };
+  s.notes = [](const ShapeQuery& q) {
+    std::vector<std::string> out;
+    const bool chosen = !q.params.has("deferred") || q.params.choice("deferred") == "auto";
+    if (deferred(q) && chosen)
+      out.push_back("shades its layers deferred (deferred: auto, for phong or flat shading with a backdrop and 64 or "
+                    "more octaves; docs/shading.md)");
+    return out;
+  };
   // A reader whose slot takes layers (distort) reads the layers themselves when nothing needs the composite.
   s.layers = [](const ShapeQuery& q, const std::string& slot) {
     std::vector<std::string> out;

@@ -11,6 +11,7 @@
 #include "gpu/context.hpp"
 #include "graph/context.hpp"
 #include "optics/profile.hpp"
+#include "passes/builtin.hpp"
 #include "passes/raster/camera.hpp"
 #include "scene/scene.hpp"
 #include "scene/teapot.hpp"
@@ -280,5 +281,41 @@ TEST_CASE("deferred shading draws what forward shading draws, in raster and in e
       CHECK(worst <= 1.0);
       CHECK(identical * 100 >= x.data.size() * 99);  // at most 1 value in 100 one step apart
     }
+  }
+}
+
+TEST_CASE("deferred: auto shades foveation layers deferred only for a covered, costly scene, and says so") {
+  // The rule (docs/shading.md): phong or flat shading, a backdrop and at least 64 octaves, in foveation layers only.
+  // `vrgraph check` prints the plan's note; the steps show the shading step.
+  struct Case {
+    std::string scene, params;
+    bool deferred;
+  };
+  const Case cases[] = {{"backdrop: true, shading_cost: 64", "", true},
+                        {"backdrop: true, shading_cost: 63", "", false},
+                        {"backdrop: false, shading_cost: 64", "", false},
+                        {"backdrop: true, shading_cost: 64", ", shading: gouraud", false},
+                        {"backdrop: true, shading_cost: 64", ", deferred: off", false},
+                        {"backdrop: false, shading_cost: 0", ", deferred: on", true}};
+  for (const Case& c : cases) {
+    const std::string g = "vrgraph: 1\ndisplay: guenter_1080p_590mm\nscene: {preset: ee267, " + c.scene +
+                          "}\npasses:\n  - {name: f, type: foveated_raster, out: {dst: x}, params: {m: 0.0275" +
+                          c.params + "}}\n  - {name: r, type: raster, out: {color: y}" +
+                          (c.params.empty() ? std::string("") : ", params: {" + c.params.substr(2) + "}") +
+                          "}\noutputs: [x, y]\n";
+    Diagnostics d;
+    const auto plan = graph::compile_graph_text(g, "<g>", {}, passes::builtin_registry(), d);
+    INFO(g << d.format());
+    REQUIRE(plan);
+    bool shading_step = false, raster_shades = false, noted = false;
+    for (const graph::PlannedStep& s : plan->steps) {
+      shading_step |= s.pass == plan->find_pass("f") && s.name == "layer0 shading";
+      raster_shades |= s.pass == plan->find_pass("r") && s.name == "shade";
+    }
+    for (const std::string& n : plan->notes) noted |= n.find("pass 'f' shades its layers deferred") != std::string::npos;
+    CHECK(shading_step == c.deferred);
+    // A full render is deferred only when asked.
+    CHECK(raster_shades == (c.params == ", deferred: on"));
+    CHECK(noted == (c.deferred && c.params.empty()));
   }
 }
