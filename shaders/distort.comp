@@ -16,22 +16,9 @@
 #include "common.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 #ifdef LAYERED
-layout(set = 0, binding = 4, IN_FORMAT) uniform readonly image2D layer0;
-layout(set = 0, binding = 5, IN_FORMAT) uniform readonly image2D layer1;
-layout(set = 0, binding = 6, IN_FORMAT) uniform readonly image2D layer2;
-layout(set = 0, binding = 7, IN_FORMAT) uniform readonly image2D layer3;
-vec4 layer_texel(int i, ivec2 p) {
-  return i == 0 ? imageLoad(layer0, p) : i == 1 ? imageLoad(layer1, p) : i == 2 ? imageLoad(layer2, p) : imageLoad(layer3, p);
-}
-#include "layer_set.glsl"
-layout(push_constant) uniform Push {
-  LAYER_SET_MEMBERS
-  uint tile_first;  // the list's first entry in `tiles`
-  uint tile_count;
-} pc;
+#define LAYER_BINDING 4
 #define TILES_BINDING 8
-#include "layer_tiles.glsl"
-#include "foveated_layers.glsl"
+#include "layer_reader.glsl"
 #else
 layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D eye_image;
 #endif
