@@ -27,14 +27,27 @@ const std::string kWaitForFrames =
     "for i in $(seq 300); do W=$(xwininfo -root -tree | grep '\"hmdview\"' | tail -1 | awk '{print $1}');"
     " [ -n \"$W\" ] && grep -q ' fps ' out.txt && break; sleep 0.2; done\n";
 
-// Runs a shell script under a virtual X server (the way the README says to try hmdview without a desktop).
+// What a script prints when the virtual X server it was given does not answer.
+const std::string kNoServer = "the virtual X server did not answer";
+
+// Runs a shell script under a virtual X server (the way the README says to try hmdview without a desktop). The
+// script starts once the server answers. A server that never does is the test machine's trouble, not hmdview's:
+// under load two xvfb-run -a can still pick one display number, and the second's clients then reach the first's
+// server without its cookie. So that case is tried once more, on another number.
 Result under_xvfb(const fs::path& dir, const std::string& script) {
-  write_text(dir / "run.sh", "#!/bin/bash\nset -u\ncd " + dir.string() + "\n" + script);
+  write_text(dir / "run.sh", "#!/bin/bash\nset -u\ncd " + dir.string() +
+                                 "\nfor i in $(seq 100); do xdpyinfo >/dev/null 2>&1 && break; sleep 0.1; done\n"
+                                 "xdpyinfo >/dev/null 2>&1 || { echo '" + kNoServer + "'; exit 97; }\n" + script);
   fs::permissions(dir / "run.sh", fs::perms::owner_all);
   // Each test process starts its search for a free server number at its own place: tests run in parallel, and
   // two xvfb-run -a starting at the same number can race for it.
-  const std::string server = std::to_string(100 + ::getpid() % 800);
-  return run_tool("timeout 300 xvfb-run -a -n " + server + " -s \"-screen 0 1280x1024x24\"", (dir / "run.sh").string());
+  Result r{};
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const std::string server = std::to_string(100 + (::getpid() + 400 * attempt) % 800);
+    r = run_tool("timeout 300 xvfb-run -a -n " + server + " -s \"-screen 0 1280x1024x24\"", (dir / "run.sh").string());
+    if (r.out.find(kNoServer) == std::string::npos && r.out.find("Failed to open display") == std::string::npos) break;
+  }
+  return r;
 }
 
 struct Png {
