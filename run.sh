@@ -12,7 +12,7 @@ PACKAGES=(
   glslang-tools glslang-dev spirv-tools
   libglm-dev libglfw3-dev libopenexr-dev libhidapi-dev libyaml-cpp-dev
   catch2 libstb-dev libcli11-dev nlohmann-json3-dev
-  xvfb xauth xdotool twm xfonts-base
+  xvfb xauth xdotool x11-utils twm xfonts-base
 )
 
 install_missing() {

@@ -133,6 +133,10 @@ TEST_CASE("ambiguous bindings are exit-2 errors naming both places") {
   const Result f = foveabench("--no-measure --m 0.02 --csv " + d + "t.out --json " + d + "t.out");
   CHECK(f.status == 2);
   CHECK(f.out.find("'" + d + "t.out' is also written by --csv " + d + "t.out") != std::string::npos);
+  // show.* sets the display step's pass, which only --display-step adds.
+  const Result s = foveabench("--no-measure --m 0.02 --set show.clamp=true");
+  CHECK(s.status == 2);
+  CHECK(s.out.find("--set show.clamp=true: error: the graph has no pass named 'show'") != std::string::npos);
 }
 
 TEST_CASE("names and paths that are not UTF-8 or hold terminal escapes are escaped in text and in JSON") {
