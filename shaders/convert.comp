@@ -8,7 +8,7 @@
 // 2-5, finest first, and the workgroups cover the 8x8 tiles of one list (shaders/layer_tiles.glsl); each output
 // pixel is the set's sample at its centre, which is the composite's pixel bit for bit outside its blend bands.
 // A list whose tiles read one coarse layer alone (ROW_WINDOW > 0) has each invocation write a row of a tile from a
-// window of layer texels, as shaders/foveate_upsample.comp does, with the same arithmetic as layer_bilinear: a
+// window of layer texels (shaders/upsample_row.glsl, with the same arithmetic as layer_bilinear): a
 // workgroup covers 8 tiles of the list, invocation (x, y) row y of the x-th.
 #include "common.glsl"
 layout(constant_id = 46) const int ROW_WINDOW = 0;  // > 0: the rows' window, in texels
@@ -26,43 +26,24 @@ layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D src;
 
 #ifdef LAYERED
 // One row of 8 pixels of a tile from layer LAYER_ONLY (ROW_WINDOW > 0).
+#define UPSAMPLE_WINDOW (ROW_WINDOW > 0 ? ROW_WINDOW : 1)
+vec4 row_texel(ivec2 p) { return layer_texel(max(LAYER_ONLY, 0), p); }
+void row_store(ivec2 p, vec4 v) {
+  if (SINGLE_CHANNEL_SRC) v = vec4(v.rrr, 1.0);
+  if (CLAMP01) v = clamp(v, 0.0, 1.0);
+  imageStore(dst, p, v);
+}
+#include "upsample_row.glsl"
+
 void layer_row() {
   const uint index = (gl_WorkGroupID.y * TILE_ROW + gl_WorkGroupID.x) * 8 + gl_LocalInvocationID.x;
   if (index >= pc.tile_count) return;
   const uint tile = tiles[pc.tile_first + index];
   const ivec2 out_size = imageSize(dst);
-  const int x0 = int(tile & 0xffffu) * 8, y = int(tile >> 16) * 8 + int(gl_LocalInvocationID.y);
+  const int y = int(tile >> 16) * 8 + int(gl_LocalInvocationID.y);
   if (y >= out_size.y) return;
   const int l = max(LAYER_ONLY, 0);
-  const ivec4 r = pc.layer_rect[l];
-  const ivec2 size = pc.layer_size[l];
-  const vec2 scale = vec2(size) / vec2(r.zw - r.xy);  // as layer_bilinear
-  const float ty = (float(y - r.y) + 0.5) * scale.y - 0.5;
-  const int iy = int(floor(ty));
-  const float fy = ty - float(iy);
-  const int first = int(floor((float(x0 - r.x) + 0.5) * scale.x - 0.5));
-  vec4 row[ROW_WINDOW > 0 ? ROW_WINDOW : 1];
-  for (int j = 0; j < ROW_WINDOW; ++j)
-    row[j] = mix(layer_texel(l, clamp(ivec2(first + j, iy), ivec2(0), size - 1)),
-                 layer_texel(l, clamp(ivec2(first + j, iy + 1), ivec2(0), size - 1)), fy);
-  for (int k = 0; k < 8; ++k) {
-    const int x = x0 + k;
-    if (x >= out_size.x) break;
-    const float tx = (float(x - r.x) + 0.5) * scale.x - 0.5;
-    const int ix = int(floor(tx));
-    const int i = ix - first;
-    const float fx = tx - float(ix);
-    vec4 left = row[0], right = row[1];
-    for (int j = 1; j < ROW_WINDOW - 1; ++j)
-      if (i == j) {
-        left = row[j];
-        right = row[j + 1];
-      }
-    vec4 v = mix(left, right, fx);
-    if (SINGLE_CHANNEL_SRC) v = vec4(v.rrr, 1.0);
-    if (CLAMP01) v = clamp(v, 0.0, 1.0);
-    imageStore(dst, ivec2(x, y), v);
-  }
+  upsample_row(int(tile & 0xffffu) * 8, out_size.x, y, pc.layer_rect[l], pc.layer_size[l]);
 }
 #endif
 

@@ -133,14 +133,25 @@ Buffer Buffer::with_data(Context& ctx, const void* bytes, VkDeviceSize size, VkB
   return b;
 }
 
-VkBufferMemoryBarrier2 whole_buffer_barrier(VkBuffer buffer, VkPipelineStageFlags2 src_stages, VkAccessFlags2 src_access,
-                                            VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access) {
-  VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+namespace {
+// The fields a buffer and an image barrier share: the two scopes, no queue family transfer.
+template <typename Barrier>
+Barrier scoped_barrier(VkStructureType type, VkPipelineStageFlags2 src_stages, VkAccessFlags2 src_access,
+                       VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access) {
+  Barrier b{type};
   b.srcStageMask = src_stages;
   b.srcAccessMask = src_access;
   b.dstStageMask = dst_stages;
   b.dstAccessMask = dst_access;
   b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  return b;
+}
+}  // namespace
+
+VkBufferMemoryBarrier2 whole_buffer_barrier(VkBuffer buffer, VkPipelineStageFlags2 src_stages, VkAccessFlags2 src_access,
+                                            VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access) {
+  auto b = scoped_barrier<VkBufferMemoryBarrier2>(VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2, src_stages, src_access,
+                                                  dst_stages, dst_access);
   b.buffer = buffer;
   b.size = VK_WHOLE_SIZE;
   return b;
@@ -149,14 +160,10 @@ VkBufferMemoryBarrier2 whole_buffer_barrier(VkBuffer buffer, VkPipelineStageFlag
 VkImageMemoryBarrier2 whole_image_barrier(VkImage image, VkImageAspectFlags aspect, VkPipelineStageFlags2 src_stages,
                                           VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stages,
                                           VkAccessFlags2 dst_access, VkImageLayout from, VkImageLayout to) {
-  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.srcStageMask = src_stages;
-  b.srcAccessMask = src_access;
-  b.dstStageMask = dst_stages;
-  b.dstAccessMask = dst_access;
+  auto b = scoped_barrier<VkImageMemoryBarrier2>(VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2, src_stages, src_access,
+                                                 dst_stages, dst_access);
   b.oldLayout = from;
   b.newLayout = to;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.image = image;
   b.subresourceRange = {aspect, 0, 1, 0, 1};
   return b;

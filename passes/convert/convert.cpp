@@ -3,7 +3,6 @@
 // read a foveated layer set in place of its composite (docs/foveation.md, "Reading the layers"), so a foveated
 // frame for a desktop panel needs no full-resolution composite: the same tile lists as the distortion's
 // (passes/foveated_raster/layer_tiles.hpp), each tile sampling the set at its own pixel centres.
-#include <cmath>
 #include <memory>
 #include <optional>
 
@@ -12,6 +11,7 @@
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
 #include "passes/foveated_raster/layer_input.hpp"
+#include "passes/foveated_raster/layers.hpp"
 #include "passes/foveated_raster/layer_tiles.hpp"
 
 namespace vrg::passes {
@@ -72,14 +72,12 @@ class ConvertKernel final : public PassKernel {
   }
 
   // A list of tiles that read one coarse layer alone writes rows from a window of its texels (shaders/convert.comp,
-  // ROW_WINDOW), 8 tiles per workgroup: the layer's texels per pixel, ceil(e/s)/e, stay below 1/s + 1/8 for squares
-  // of 8 px or more, and a row of 8 pixels then spans at most ceil(8·that) + 2 texels. Every other list: one pixel
-  // per invocation, a tile per workgroup.
+  // ROW_WINDOW; upsample_window), 8 tiles per workgroup. Every other list: one pixel per invocation, a tile per
+  // workgroup.
   bool rows(int layer) const { return layer >= 0 && !(layer == 0 && layers_->fovea_full()); }
   std::vector<gpu::SpecConstant> row_spec(int layer) const {
     if (!rows(layer)) return {{46, 0}};
-    const double s = layers_->rest_plan().layers[size_t(layer)].sampling_factor;
-    return {{46, int32_t(std::ceil(8 * (1.0 / s + 1.0 / 8))) + 3}};
+    return {{46, upsample_window(layers_->rest_plan().layers[size_t(layer)].sampling_factor)}};
   }
 
   Extent size_{};

@@ -67,13 +67,12 @@ LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::Fove
                                                             k.name("composite layer" + std::to_string(i))));
     kernels_.back()->bind_storage_image(0, k.image(image(i)));
     kernels_.back()->bind_storage_image(1, k.image(target));
-    // A layer coarser than the image is upsampled register-blocked where nothing is blended. Its texels per
-    // pixel, ceil(e/s)/e at most 1/s + 1/e, stay below 1/s + 1/8 for squares of 8 px and more at any gaze.
+    // A layer coarser than the image is upsampled register-blocked where nothing is blended (upsample_window).
     if (exact || l.sampling_factor <= 1.0) {
       blocked_.emplace_back(nullptr);
       continue;
     }
-    const int window = int(std::ceil(kUpsampleBlock * (1.0 / l.sampling_factor + 1.0 / 8))) + 3;
+    const int window = upsample_window(l.sampling_factor);
     blocked_.push_back(std::make_unique<gpu::ComputeKernel>(k.gpu, "foveate_upsample_" + format, two,
                                                             uint32_t(sizeof(BlockedPush)),
                                                             std::vector<gpu::SpecConstant>{{0, window}},

@@ -1,5 +1,6 @@
 #include "passes/foveated_raster/layers.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "core/diagnostics.hpp"
@@ -107,6 +108,8 @@ void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std:
       };
   }
 }
+
+int upsample_window(double sampling_factor) { return int(std::ceil(8 * (1.0 / sampling_factor + 1.0 / 8))) + 3; }
 
 std::string layer_draw_step(size_t i) { return "layer" + std::to_string(i); }
 std::string layer_shading_step(size_t i) { return layer_draw_step(i) + " shading"; }

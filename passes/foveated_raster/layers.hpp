@@ -41,6 +41,11 @@ std::string layer_shading_step(size_t i);
 // The name of the step that composites layer i into an output (`label`: "composite", or the view depth's).
 std::string composite_step(size_t i, const std::string& label = "composite");
 
+// The window, in texels, of a register-blocked row of 8 pixels upsampled from a layer of `sampling_factor`
+// (shaders/upsample_row.glsl). Its texels per pixel, ceil(e/s)/e, stay below 1/s + 1/8 for squares of 8 px or more
+// at any gaze, and 8 pixels then span at most ceil(8·that) + 2 texels; one more for safety.
+int upsample_window(double sampling_factor);
+
 // Push constants of shaders/foveate_composite.comp, shared by both foveation passes.
 struct CompositePush {
   int32_t area[4];    // the part of the square this dispatch covers: x0, y0, x1, y1

@@ -104,6 +104,24 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
       composite_layer_ms(plan.layers.size());
   const graph::PlannedPass& fp = fov_plan.passes.at(0);
   const int post_pass = post_plan.find_pass("post");
+  // What each step of the foveated pass is, by its name (passes/foveated_raster/layers.hpp): a layer's draw or
+  // shading, or the composite of a layer.
+  struct StepRole {
+    size_t layer = 0;
+    bool composite = false, shading = false;
+  };
+  std::vector<StepRole> roles;
+  for (int k = 0; k < fp.step_count; ++k) {
+    const std::string& name = fov_plan.steps[size_t(fp.first_step + k)].name;
+    StepRole role{0, true, false};
+    for (size_t i = 0; i < plan.layers.size(); ++i) {
+      if (name == passes::layer_draw_step(i) || name == passes::layer_shading_step(i))
+        role = {i, false, name == passes::layer_shading_step(i)};
+      else if (name == passes::composite_step(i))
+        role = {i, true, false};
+    }
+    roles.push_back(role);
+  }
   for (int f = 0; f < o.warmup + o.frames; ++f) {
     const graph::FrameTiming a = full.run_frame();
     const graph::FrameTiming b = fov.run_frame();
@@ -117,14 +135,15 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
     std::vector<double> layers(plan.layers.size(), 0.0), shading(plan.layers.size(), 0.0),
         composites(plan.layers.size(), 0.0);
     for (int k = 0; k < fp.step_count; ++k) {
-      const size_t st = size_t(fp.first_step + k);
-      const std::string& name = fov_plan.steps[st].name;
-      size_t i = 0;
-      while (i < layers.size() && name != passes::layer_draw_step(i) && name != passes::layer_shading_step(i)) ++i;
-      (i < layers.size() ? layers[i] : composite) += b.step_ms[st];
-      if (i < layers.size() && name == passes::layer_shading_step(i)) shading[i] += b.step_ms[st];
-      for (size_t c = 0; c < layers.size(); ++c)
-        if (name == passes::composite_step(c)) composites[c] += b.step_ms[st];
+      const double ms = b.step_ms[size_t(fp.first_step + k)];
+      const StepRole& role = roles[size_t(k)];
+      if (role.composite) {
+        composite += ms;
+        composites[role.layer] += ms;
+      } else {
+        layers[role.layer] += ms;
+        if (role.shading) shading[role.layer] += ms;
+      }
     }
     for (size_t c = 0; c < layers.size(); ++c) composite_layer_ms[c].push_back(composites[c]);
     for (size_t i = 0; i < layers.size(); ++i) layer_ms[i].push_back(layers[i]), shading_ms[i].push_back(shading[i]);
