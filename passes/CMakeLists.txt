@@ -13,6 +13,7 @@ add_library(vrg_passes STATIC
   foveated_raster/composite.cpp
   foveated_raster/foveated_raster.cpp
   foveated_raster/layer_input.cpp
+  foveated_raster/layer_resolve.cpp
   foveated_raster/layers.cpp
   gaussian/gaussian.cpp
   gaussian/separable_blur.cpp

@@ -58,6 +58,15 @@ foreach(fmt rgba16f r32f)
   vrg_shader(convert_layered_${fmt} SOURCE convert.comp DEFINES IN_FORMAT=${fmt} LAYERED=1)
 endforeach()
 vrg_shader(distort_mesh_layered_frag SOURCE distort_mesh.frag DEFINES LAYERED=1)
+# Depth of field over a view depth layer set (shaders/dof.glsl, LAYERED_DEPTH), and the sharp copy its gather reads
+# when the color is one (in dof's output formats).
+# The layers follow each shader's own bindings (passes/dof: with_depth_layers).
+vrg_shader(dof_focus_layered SOURCE dof_focus.comp DEFINES LAYERED_DEPTH=1 IN_FORMAT=r32f LAYER_BINDING=3)
+vrg_shader(dof_tiles_layered SOURCE dof_tiles.comp DEFINES LAYERED_DEPTH=1 IN_FORMAT=r32f LAYER_BINDING=4 TILES_BINDING=8)
+vrg_shader(dof_distances_layered SOURCE dof_distances.comp DEFINES LAYERED_DEPTH=1 IN_FORMAT=r32f LAYER_BINDING=3)
+foreach(fmt rgba16f rgba32f)
+  vrg_shader(dof_sharp_${fmt} SOURCE dof_sharp.comp DEFINES IN_FORMAT=${fmt})
+endforeach()
 vrg_shader(pattern SOURCE pattern.comp)
 vrg_shader(dof_tiles SOURCE dof_tiles.comp)
 vrg_shader(dof_tiles_distances SOURCE dof_tiles.comp DEFINES WRITE_DISTANCES=1)

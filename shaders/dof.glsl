@@ -1,6 +1,20 @@
 // Shared by the depth-of-field shaders (docs/dof.md): inverse distance from the depth slot, and the
 // circle of confusion in pixels. The numbers come from engine/optics (dof.cpp, depth.cpp) through push constants.
-layout(set = 0, binding = 0) uniform sampler2D depth_tex;  // d32 depth buffer or r32f linear depth (mm)
+//
+// The depth slot is a d32 depth buffer or an r32f linear depth (mm) at binding 0, or with LAYERED_DEPTH the r32f
+// view depth layers of a foveated_raster pass (docs/foveation.md, "Reading the layers") from binding LAYER_BINDING
+// (the includer's: after its own; binding 0 then holds a layer so that it has an image), each
+// pixel's depth being the set's sample at its centre, which is the composited view depth's pixel bit for bit
+// outside the blend bands. A shader that reads no depth defines DOF_NO_DEPTH.
+#if defined(LAYERED_DEPTH)
+#include "layer_reader.glsl"
+float depth_at(ivec2 p) { return layered_sample(vec2(p) + 0.5).r; }
+ivec2 depth_size() { return LAYERS_IMAGE; }
+#elif !defined(DOF_NO_DEPTH)
+layout(set = 0, binding = 0) uniform sampler2D depth_tex;
+float depth_at(ivec2 p) { return texelFetch(depth_tex, p, 0).r; }
+ivec2 depth_size() { return textureSize(depth_tex, 0); }
+#endif
 // Everything fixed for a pipeline is a specialization constant, not a push constant: lavapipe evaluates a branch on
 // a push constant even when no lane takes it (the Euclidean branch cost the tiles step 4 ms at 1080p), and reads a
 // push constant again for every 8 pixels, which the gather paid on every tap (docs/platform.md). The numbers come
@@ -31,6 +45,7 @@ float inverse_depth(float d) {
   return (inv > 0.0 && !isinf(inv)) ? inv : 0.0;
 }
 
+#ifndef DOF_NO_DEPTH
 // 1/distance of pixel p: axial, or along the pixel's ray (z·sqrt(1 + x² + y²) in tan-angle x, y).
 float inverse_distance_at(ivec2 p, ivec2 size) {
   float scale = 1.0;
@@ -41,16 +56,17 @@ float inverse_distance_at(ivec2 p, ivec2 size) {
     precise const float y = TAN_TOP * (1.0 - uv.y) + TAN_BOTTOM * uv.y;
     scale = inversesqrt(1.0 + x * x + y * y);
   }
-  return inverse_depth(texelFetch(depth_tex, p, 0).r) * scale;
+  return inverse_depth(depth_at(p)) * scale;
 }
 
 // 1/d_f for this frame: the focus_mm given (focus_px.x < 0), or the distance under the gaze pixel focus_px
 // (full-resolution coordinates).
 float target_inverse_focus(ivec2 focus_px) {
   if (focus_px.x < 0) return FIXED_INV_FOCUS;
-  const ivec2 size = textureSize(depth_tex, 0);
+  const ivec2 size = depth_size();
   return inverse_distance_at(clamp(focus_px, ivec2(0), size - 1), size);
 }
+#endif
 
 #ifdef FOCUS_BINDING
 // The focus the frame uses, after temporal smoothing (dof_focus.comp writes it into a 1x1 history image).

@@ -12,7 +12,7 @@ layout(local_size_x = 16, local_size_y = 16) in;
 layout(set = 0, binding = 1) uniform writeonly image2D inv_distances;  // r32f, one texel per pixel
 
 void main() {
-  const ivec2 size = textureSize(depth_tex, 0);
+  const ivec2 size = depth_size();
   const ivec2 tiles = (size + 15) / 16;
   const ivec2 t = workgroup_tile(list_words(tiles));
   if (t.x < 0) return;  // a group of the last row past the end of the list

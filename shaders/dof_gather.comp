@@ -13,20 +13,21 @@
 // for the one with SPIRAL on, so a pixel takes min(disc, spiral) taps, growing with the area of its circle of
 // confusion up to the spiral's count, and no tile costs more than the disc would.
 #include "common.glsl"
-#define FOCUS_BINDING 6
+#define FOCUS_BINDING 5
+#define DOF_NO_DEPTH  // the inverse distances come from the tiles or distances step
 #include "dof.glsl"
-#define TILE_LIST_BINDING 7
+#define TILE_LIST_BINDING 6
 #include "dof_tiles.glsl"
 // One workgroup is one tile: 16x16 pixels, or 8x8 at half resolution.
 layout(constant_id = 0) const int TILE = 16;
 layout(local_size_x_id = 0, local_size_y_id = 0) in;
-layout(set = 0, binding = 1, IN_FORMAT) uniform readonly image2D color;
-layout(set = 0, binding = 2, r32f) uniform readonly image2D near_tiles;
-layout(set = 0, binding = 3) uniform writeonly image2D dst;
-layout(set = 0, binding = 4, r32f) uniform readonly image2D inv_distances;  // 1/distance, from the tiles step
+layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D color;
+layout(set = 0, binding = 1, r32f) uniform readonly image2D near_tiles;
+layout(set = 0, binding = 2) uniform writeonly image2D dst;
+layout(set = 0, binding = 3, r32f) uniform readonly image2D inv_distances;  // 1/distance, from the tiles step
 // Spiral offsets in pixels for a unit radius (xy), precomputed on the CPU: tap i at angle 2.39996·i (the golden
 // angle) and radius sqrt((i + 0.5)/N), so the taps cover the disc evenly.
-layout(set = 0, binding = 5, std140) uniform Spiral { vec4 unit_offset[1024]; } spiral;
+layout(set = 0, binding = 4, std140) uniform Spiral { vec4 unit_offset[1024]; } spiral;
 
 float weight(float c) { const float r = max(c, 0.5); return 1.0 / (3.14159265 * r * r); }
 

@@ -11,6 +11,10 @@
 // classification alone 0.24 (docs/platform.md). With WRITE_DISTANCES (half
 // resolution) it writes every pixel's inverse distance (mm⁻¹, 0 for far) as r32f for the half-resolution steps; at
 // full resolution dof_distances.comp writes them only where the gather reads them.
+//
+// With LAYERED_DEPTH the depth is a foveated layer set (shaders/dof.glsl), and a workgroup is one 64x16 block of a
+// list passes/dof sorted by the layers the block's pixels read (passes/foveated_raster/layer_tiles.hpp), so most
+// blocks read one layer with four loads a pixel instead of blending the whole set (TILES_BINDING: the lists).
 #include "common.glsl"
 #define FOCUS_BINDING 3
 #include "dof.glsl"
@@ -21,9 +25,16 @@ layout(set = 0, binding = 2) uniform writeonly image2D inv_distances;  // r32f, 
 #endif
 
 void main() {
+#ifdef LAYERED_DEPTH
+  const uint index = gl_WorkGroupID.y * TILE_ROW + gl_WorkGroupID.x;
+  if (index >= pc.tile_count) return;
+  const uint block = tiles[pc.tile_first + index];  // x | y << 16, in blocks of 64x16 pixels
+  const ivec2 c = ivec2(int(block & 0xffffu) * 64 + int(gl_LocalInvocationID.x), int(block >> 16));
+#else
   const ivec2 c = ivec2(gl_GlobalInvocationID.xy);
+#endif
   if (any(greaterThanEqual(c, imageSize(columns)))) return;
-  const ivec2 size = textureSize(depth_tex, 0);
+  const ivec2 size = depth_size();
   const float inv_focus = inverse_focus();
   const int rows = min(16, size.y - c.y * 16);
   float worst = 0.0;

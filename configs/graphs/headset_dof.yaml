@@ -1,7 +1,7 @@
 # The headset graph with depth of field (docs/foveation.md, stereo.md, distortion.md, dof.md): each eye of the Rift CV1 drawn by
-# layered foveated rendering on the distortion render target, with its linear view depth composited from the
-# layers like the color; depth of field for a 4 mm pupil focused on what the eye looks at (the image centre); then
-# the panel, barrel pre-warped per channel. configs/graphs/headset.yaml renders every pixel and foveates after;
+# layered foveated rendering on the distortion render target, with its linear view depth; depth of field for a 4 mm
+# pupil focused on what the eye looks at (the image centre), reading the color and view depth layers directly, so
+# neither is composited (`vrgraph check` says so); then the panel, barrel pre-warped per channel. configs/graphs/headset.yaml renders every pixel and foveates after;
 # configs/graphs/headset_layered.yaml is this graph without depth of field.
 vrgraph: 1
 display: rift_cv1

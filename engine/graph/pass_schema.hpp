@@ -37,11 +37,17 @@ struct SlotSpec {
   // The slot may read a foveated layer set (PassSchema::layers of the image's producer) instead of the composited
   // image, when the pass's boolean parameter `read_layers` is on (docs/foveation.md, "Reading the layers").
   bool reads_layers = false;
+  // Optional, with reads_layers: a further condition on the pass's parameters (a mode of the pass that needs the
+  // image itself, such as dof's half_res).
+  std::function<bool(const ParamSet&)> layers_if;
 };
 
 struct ImageShape {
   Format format = Format::rgba16f;
   Extent size{};
+  // An input read as a foveated layer set (SlotSpec::reads_layers): the image itself is never made, so the steps
+  // read the layers (storage images) instead.
+  bool layers = false;
 };
 
 // What a pass says about one of its outputs.

@@ -123,7 +123,7 @@ bool check_inputs(Build& b, const ResolvedPass& p, std::map<std::string, ImageSh
       b.diag.error(p.in_loc.at(slot), "format mismatch: slot '" + slot + "' of pass '" + p.desc->name + "' accepts " +
                                           formats_string(spec.formats) + ", but '" + res + "' is " +
                                           std::string(format_name(pr.format)));
-    shapes[slot] = {pr.format, pr.size};
+    shapes[slot] = {pr.format, pr.size, pr.layered()};
   }
   return complete;
 }
@@ -179,7 +179,8 @@ std::vector<std::string> layer_readers(const Build& b, const std::string& res) {
     for (const auto& [slot, name] : r.in) {
       if (name != res) continue;
       const SlotSpec* spec = r.type->schema.find_input(slot);
-      const bool layers = spec && spec->reads_layers && r.params.has("read_layers") && r.params.flag("read_layers");
+      const bool layers = spec && spec->reads_layers && r.params.has("read_layers") && r.params.flag("read_layers") &&
+                          (!spec->layers_if || spec->layers_if(r.params));
       if (!layers) return {};
       if (std::find(readers.begin(), readers.end(), r.desc->name) == readers.end()) readers.push_back(r.desc->name);
     }

@@ -10,6 +10,12 @@
 // Distances: `distance: axial` (the view depth) or `euclidean` (along the pixel's ray). The circle of confusion is
 // the angular form of optics/dof.hpp, seen on the display profile's screen (its pixel pitch and distance; for a
 // headset the magnified pixel on the virtual image).
+//
+// Both inputs may be a foveated layer set (docs/foveation.md, "Reading the layers"; read_layers, at full
+// resolution), so a foveated eye needs no composite of its color or view depth. The depth steps then sample the
+// view depth layers at each pixel's centre (shaders/dof.glsl, LAYERED_DEPTH; the classification by 64x16 blocks
+// sorted by the layers they read), and the copy step resolves the color layers into the output
+// (passes/foveated_raster/layer_resolve.hpp), which the sharp step copies over the tiles the gathers read.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -27,6 +33,9 @@
 #include "optics/profile.hpp"
 #include "passes/builtin.hpp"
 #include "passes/common.hpp"
+#include "passes/foveated_raster/layer_input.hpp"
+#include "passes/foveated_raster/layer_resolve.hpp"
+#include "passes/foveated_raster/layer_tiles.hpp"
 #include "passes/raster/camera.hpp"
 #include "scene/scene.hpp"
 
@@ -67,6 +76,27 @@ Extent columns_of(Extent e) { return {e.width, groups(e.height, kTile)}; }
 uint64_t list_bytes(Extent e) { return 16 + 4 * uint64_t(tiles_of(e).pixels()); }
 uint64_t tile_list_bytes(Extent e) { return 3 * list_bytes(e); }
 
+// The classification's blocks where the depth is a layer set: a workgroup of shaders/dof_tiles.comp, 64 columns of
+// one tile row, sorted by the layers their pixel centres read.
+constexpr uint32_t kBlockWidth = 64;
+std::vector<SampleBox> block_boxes(Extent e) {
+  std::vector<SampleBox> out;
+  for (uint32_t y = 0; y < e.height; y += kTile)
+    for (uint32_t x = 0; x < e.width; x += kBlockWidth)
+      out.push_back({x + 0.5, y + 0.5, std::min(x + kBlockWidth, e.width) - 0.5, std::min(y + kTile, e.height) - 0.5});
+  return out;
+}
+
+// A layered depth shader's bindings (shaders/dof.glsl, shaders/CMakeLists.txt): its `own`, the depth's binding 0
+// a storage image (it holds a layer, so that it has an image), then the four view depth layers, and with `lists`
+// the block lists.
+std::vector<VkDescriptorType> with_depth_layers(std::vector<VkDescriptorType> own, bool lists) {
+  own[0] = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+  own.insert(own.end(), kMaxLayers, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+  if (lists) own.push_back(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  return own;
+}
+
 // The disc's edge (reach + 0.5) from which it holds more than `taps` taps besides the centre (shaders/dof_dilate.comp:
 // below it a tile is gathered over the disc instead of the spiral). The taps test float32 distances, so these are
 // too.
@@ -89,9 +119,12 @@ constexpr double kSpiralTapCost = 1.5;
 // The sharp color reaches the output by vkCmdCopyImage where the formats match: on lavapipe a transfer copy of an
 // image costs about a fifth of a compute copy (docs/platform.md). Another output format needs the compute copy's
 // conversion.
-bool copies_by_transfer(Format color, Format dst) { return color == dst; }
+bool copies_by_transfer(const ImageShape& color, Format dst) { return !color.layers && color.format == dst; }
 
 Format dst_format(const ParamSet& p) { return p.choice("output_format") == "rgba32f" ? Format::rgba32f : Format::rgba16f; }
+
+// Half resolution reads the color and the distances at every pixel, so it takes composited inputs.
+bool reads_layers(const ParamSet& p) { return !p.flag("half_res"); }
 
 class DofKernel final : public PassKernel {
  public:
@@ -127,17 +160,35 @@ class DofKernel final : public PassKernel {
     const std::array<float, 4> tan = target_tan_bounds(p, display, eye);
     std::copy(tan.begin(), tan.end(), u.tan_frustum);
     const std::vector<gpu::SpecConstant> spec = u.spec();
-
-    sampler_.emplace(k.gpu, k.name("depth sampler"));
+    std::vector<gpu::SpecConstant> layered_spec = spec;
+    if (k.layers_producer("depth")) {
+      depth_layers_.emplace(k, "depth");
+      for (const gpu::SpecConstant& c : depth_layers_->spec()) layered_spec.push_back(c);
+      depth_blocks_.emplace(k.gpu, k.slots, block_boxes(size), groups(size.width, kBlockWidth), k.layers("depth").size(),
+                            depth_layers_->blend_px(), size, k.name("blocks"));
+      for (int s = 0; s < k.slots; ++s) depth_blocks_->update(s, depth_layers_->push(s), false);
+    } else {
+      sampler_.emplace(k.gpu, k.name("depth sampler"));
+    }
+    // Binds the depth slot: the image at binding 0, or its layers after the kernel's `own` bindings
+    // (with_depth_layers).
+    auto bind_depth = [&](gpu::ComputeKernel& kernel, uint32_t own) {
+      if (!depth_layers_) return kernel.bind_sampled_image(0, k.image("depth"), sampler_->handle());
+      kernel.bind_storage_image(0, depth_layers_->image(0));
+      for (uint32_t i = 0; i < kMaxLayers; ++i) kernel.bind_storage_image(own + i, depth_layers_->image(i));
+    };
+    const bool layered_depth = depth_layers_.has_value();
+    const uint32_t depth_push = layered_depth ? uint32_t(sizeof(TiledPush)) : 0u;
 
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     // The frame's focus, smoothed over frames in a 1x1 history (shaders/dof_focus.comp); every later step reads it.
     frame_.emplace(k.gpu, sizeof(FrameBlock), k.slots, k.name("frame"));
     smoothing_ = float(p.number("focus_smoothing"));
-    focus_.emplace(k.gpu, "dof_focus",
-                   std::vector<VkDescriptorType>{sampled, storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC}, 0u, spec,
-                   k.name("focus"));
-    focus_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
+    const std::vector<VkDescriptorType> focus_bindings{sampled, storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC};
+    focus_.emplace(k.gpu, layered_depth ? "dof_focus_layered" : "dof_focus",
+                   layered_depth ? with_depth_layers(focus_bindings, false) : focus_bindings, depth_push,
+                   layered_depth ? layered_spec : spec, k.name("focus"));
+    bind_depth(*focus_, 3);
     focus_->bind_storage_image(1, k.image("focus"));
     focus_->bind_uniform_ring(2, *frame_);
     const Format color_format = k.resource("color").format;
@@ -145,14 +196,32 @@ class DofKernel final : public PassKernel {
     // At full resolution the copy step copies the sharp color through (the gather overwrites the tiles that blur)
     // and the distances step writes the distances the gather reads; at half resolution the tiles step writes every
     // distance and the upsample writes every pixel.
-    tiles_.emplace(k.gpu, half_ ? "dof_tiles_distances" : "dof_tiles",
-                   std::vector<VkDescriptorType>{sampled, storage, storage, storage}, 0u, spec, k.name("tiles"));
-    tiles_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
-    tiles_->bind_storage_image(1, k.image("columns"));
-    if (half_) tiles_->bind_storage_image(2, k.image("inv_distances"));
-    tiles_->bind_storage_image(3, k.image("focus"));
-    transfer_copy_ = copies_by_transfer(color_format, k.resource("dst").format);
-    if (!half_ && !transfer_copy_) {
+    const std::vector<VkDescriptorType> tiles_bindings{sampled, storage, storage, storage};
+    auto bind_tiles = [&](gpu::ComputeKernel& kernel) {
+      bind_depth(kernel, 4);
+      kernel.bind_storage_image(1, k.image("columns"));
+      if (half_) kernel.bind_storage_image(2, k.image("inv_distances"));
+      kernel.bind_storage_image(3, k.image("focus"));
+      if (depth_blocks_) kernel.bind_storage_buffer(8, depth_blocks_->buffer());
+    };
+    if (layered_depth) {  // a kernel per block list (the blended blocks', then each layer's alone)
+      tile_kernels_ = list_kernels(k.gpu, "dof_tiles_layered", with_depth_layers(tiles_bindings, true), layered_spec,
+                                   int(depth_blocks_->layers()) - 1, k.name("tiles"), bind_tiles);
+    } else {
+      tiles_.emplace(k.gpu, half_ ? "dof_tiles_distances" : "dof_tiles", tiles_bindings, 0u, spec, k.name("tiles"));
+      bind_tiles(*tiles_);
+    }
+    const bool layered_color = k.layers_producer("color") != nullptr;
+    transfer_copy_ = copies_by_transfer({color_format, size, layered_color}, k.resource("dst").format);
+    if (layered_color) {
+      color_layers_.emplace(k, "color", k.image("dst"), std::vector<gpu::SpecConstant>{{0, 0}, {1, 0}});
+      sharp_.emplace(k.gpu, shader_for("dof_sharp", k.resource("dst").format),
+                     std::vector<VkDescriptorType>{storage, storage, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, 0u,
+                     std::vector<gpu::SpecConstant>{}, k.name("sharp"));
+      sharp_->bind_storage_image(0, k.image("dst"));
+      sharp_->bind_storage_image(1, k.image("sharp"));
+      sharp_->bind_storage_buffer(2, k.buffer("tile_list"));
+    } else if (!half_ && !transfer_copy_) {
       copy_.emplace(k.gpu, shader_for("copy", color_format), std::vector<VkDescriptorType>{storage, storage}, 0u,
                     std::vector<gpu::SpecConstant>{}, k.name("copy"));
       copy_->bind_storage_image(0, k.image("color"));
@@ -173,9 +242,11 @@ class DofKernel final : public PassKernel {
     dilate_->bind_storage_image(1, k.image("near_tiles"));
     dilate_->bind_storage_buffer(2, k.buffer("tile_list"));
     if (!half_) {
-      distances_.emplace(k.gpu, "dof_distances", std::vector<VkDescriptorType>{sampled, storage, list}, 0u, spec,
-                         k.name("distances"));
-      distances_->bind_sampled_image(0, k.image("depth"), sampler_->handle());
+      const std::vector<VkDescriptorType> distances_bindings{sampled, storage, list};
+      distances_.emplace(k.gpu, layered_depth ? "dof_distances_layered" : "dof_distances",
+                         layered_depth ? with_depth_layers(distances_bindings, false) : distances_bindings, depth_push,
+                         layered_depth ? layered_spec : spec, k.name("distances"));
+      bind_depth(*distances_, 3);
       distances_->bind_storage_image(1, k.image("inv_distances"));
       distances_->bind_storage_buffer(2, k.buffer("tile_list"));
     }
@@ -190,7 +261,8 @@ class DofKernel final : public PassKernel {
     const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     // At half resolution the gather reads the half-size images, in half-size pixels: a tile is 8x8 of them, and
     // radii are half as many pixels.
-    const Format gathered = half_ ? Format::rgba16f : color_format;
+    // The sharp copy of a layered color has the output's format.
+    const Format gathered = half_ ? Format::rgba16f : layered_color ? k.resource("dst").format : color_format;
     DofConstants g = u;
     if (half_) g.px_per_radian *= 0.5f, g.max_radius_px *= 0.5f;
     // The disc's tiles and, with a spiral, the spiral's: a pipeline each (shaders/dof_gather.comp).
@@ -200,16 +272,15 @@ class DofKernel final : public PassKernel {
       gather_spec.insert(gather_spec.end(), {{0, int32_t(half_ ? kTile / 2 : kTile)}, {3, spiral ? 1 : 0}, {4, taps}});
       std::optional<gpu::ComputeKernel>& kernel = spiral ? gather_spiral_ : gather_;
       kernel.emplace(k.gpu, shader_for("dof_gather", gathered),
-                     std::vector<VkDescriptorType>{sampled, storage, storage, storage, storage, uniform, storage, list}, 0u,
+                     std::vector<VkDescriptorType>{storage, storage, storage, storage, uniform, storage, list}, 0u,
                      gather_spec, k.name(spiral ? "gather spiral" : "gather"));
-      kernel->bind_sampled_image(0, k.image("depth"), sampler_->handle());
-      kernel->bind_storage_image(1, k.image(half_ ? "half_color" : "color"));
-      kernel->bind_storage_image(2, k.image("near_tiles"));
-      kernel->bind_storage_image(3, k.image(half_ ? "half_dof" : "dst"));
-      kernel->bind_storage_image(4, k.image(half_ ? "half_inv_distances" : "inv_distances"));
-      kernel->bind_uniform_buffer(5, *spiral_);
-      kernel->bind_storage_image(6, k.image("focus"));
-      kernel->bind_storage_buffer(7, k.buffer("tile_list"));
+      kernel->bind_storage_image(0, k.image(half_ ? "half_color" : layered_color ? "sharp" : "color"));
+      kernel->bind_storage_image(1, k.image("near_tiles"));
+      kernel->bind_storage_image(2, k.image(half_ ? "half_dof" : "dst"));
+      kernel->bind_storage_image(3, k.image(half_ ? "half_inv_distances" : "inv_distances"));
+      kernel->bind_uniform_buffer(4, *spiral_);
+      kernel->bind_storage_image(5, k.image("focus"));
+      kernel->bind_storage_buffer(6, k.buffer("tile_list"));
     }
     tile_list_ = &k.buffer("tile_list");
     if (half_) {
@@ -235,6 +306,12 @@ class DofKernel final : public PassKernel {
 
   // The focus follows the frame's gaze (a normalised point of the eye's image) unless focus_mm fixes it.
   void update(FrameUpdate& f) override {
+    // A layer set's squares follow the gaze: the block lists are sorted again, and the slot recorded again.
+    if (depth_layers_ && depth_layers_->update(f.slot, f.inputs)) {
+      depth_blocks_->update(f.slot, depth_layers_->push(f.slot), false);
+      f.rerecord = true;
+    }
+    if (color_layers_ && color_layers_->update(f.slot, f.inputs)) f.rerecord = true;
     glm::dvec2 g = rest_gaze_px_;
     if (const auto& gaze = f.inputs.gaze[size_t(eye_index_)]; gaze && !fixed_focus_)
       g = {gaze->x * size_.width, gaze->y * size_.height};
@@ -243,8 +320,12 @@ class DofKernel final : public PassKernel {
     frame_->write(f.slot, b);
   }
 
-  void focus(const StepRecording& r) const { focus_->dispatch(r.cmd, 1, 1, nullptr, r.slot); }
+  void focus(const StepRecording& r) const {
+    const TiledPush push = depth_push(r.slot);
+    focus_->dispatch(r.cmd, 1, 1, depth_layers_ ? &push : nullptr, r.slot);
+  }
   void tiles(const StepRecording& r) const {  // workgroups of 64x1 columns (shaders/dof_tiles.comp)
+    if (depth_layers_) return depth_blocks_->dispatch(r.cmd, r.slot, depth_layers_->push(r.slot), tile_kernels_);
     const Extent c = columns_of(size_);
     tiles_->dispatch(r.cmd, groups(c.width, 64), c.height);
   }
@@ -257,6 +338,7 @@ class DofKernel final : public PassKernel {
     dilate_->dispatch(r.cmd, groups(t.width, 8), groups(t.height, 8));
   }
   void copy(const StepRecording& r) const {
+    if (color_layers_) return color_layers_->record(r.cmd, r.slot);
     if (!transfer_copy_) {
       copy_->dispatch(r.cmd, groups(size_.width, 8), groups(size_.height, 8));
       return;
@@ -268,7 +350,11 @@ class DofKernel final : public PassKernel {
     vkCmdCopyImage(r.cmd, r.k.image("color").handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.k.image("dst").handle(),
                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
   }
-  void distances(const StepRecording& r) const { distances_->dispatch_indirect(r.cmd, *tile_list_, list_bytes(size_)); }
+  void distances(const StepRecording& r) const {
+    const TiledPush push = depth_push(r.slot);
+    distances_->dispatch_indirect(r.cmd, *tile_list_, list_bytes(size_), depth_layers_ ? &push : nullptr, r.slot);
+  }
+  void sharp(const StepRecording& r) const { sharp_->dispatch_indirect(r.cmd, *tile_list_, list_bytes(size_)); }
   void gather(const StepRecording& r) const { gather_->dispatch_indirect(r.cmd, *tile_list_, 0); }
   void gather_spiral(const StepRecording& r) const {
     gather_spiral_->dispatch_indirect(r.cmd, *tile_list_, 2 * list_bytes(size_));
@@ -281,13 +367,21 @@ class DofKernel final : public PassKernel {
   }
 
  private:
+  // The push constants of a layered depth shader dispatched by dof's own tile lists (no list of layer_tiles).
+  TiledPush depth_push(int slot) const { return {depth_layers_ ? depth_layers_->push(slot) : LayerSetPush{}, 0, 0}; }
+
   Extent size_{}, half_size_{};
   bool half_ = false;
   std::optional<gpu::Sampler> sampler_;  // before the kernels whose descriptors name it
   bool spiral_taps_ = false;  // samples: spiral (a second gather, over the spiral's tiles)
   bool transfer_copy_ = false;  // the copy step is vkCmdCopyImage (copies_by_transfer)
   std::optional<gpu::ComputeKernel> focus_, tiles_, copy_, reduce_, dilate_, distances_, gather_, gather_spiral_, downsample_,
-      upsample_;
+      upsample_, sharp_;
+  // The inputs read as layers: the view depth's set and its classification blocks, the color's resolve.
+  std::optional<LayerInput> depth_layers_;
+  std::optional<LayerTiles> depth_blocks_;
+  std::vector<std::unique_ptr<gpu::ComputeKernel>> tile_kernels_;  // by block list (layered depth)
+  std::optional<LayerResolve> color_layers_;
   std::optional<gpu::Buffer> spiral_;
   std::optional<gpu::UniformRing> frame_;
   const gpu::Buffer* tile_list_ = nullptr;  // the graph's (scratch buffer "tile_list")
@@ -306,7 +400,9 @@ PassType dof_pass() {
   SlotSpec depth{"depth", Use::sampled_read, {Format::d32, Format::r32f},
                  "a d32 depth buffer (with depth_mapping, near_mm, far_mm) or r32f linear view depth in mm"};
   depth.same_size_as = "color";
-  s.inputs = {{"color", Use::storage_read, color_formats(), "the sharp image"}, depth};
+  SlotSpec color{"color", Use::storage_read, color_formats(), "the sharp image"};
+  for (SlotSpec* slot : {&color, &depth}) slot->reads_layers = true, slot->layers_if = reads_layers;
+  s.inputs = {color, depth};
   s.outputs = {{"dst", Use::storage_write, {Format::rgba16f, Format::rgba32f},
                 "the image with depth of field (rgba16f, or rgba32f with output_format)"}};
   s.params = {
@@ -334,6 +430,9 @@ PassType dof_pass() {
       {"output_format", ParamType::choice, "", 0, 0, ParamValue{std::string("rgba16f")}, "",
        "format of dst; rgba32f keeps the float32 gather unrounded (the exact reference of `vrgraph tradeoff`)",
        {"rgba16f", "rgba32f"}},
+      {"read_layers", ParamType::boolean, "", 0, 1, ParamValue{true}, "",
+       "when color or depth is a foveated_raster output nothing else needs composited, read its layers directly "
+       "(docs/foveation.md; not with half_res); false: read the composited image"},
   };
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
     return OutputShape{dst_format(q.params), true, q.inputs.at("color").size, true};
@@ -348,6 +447,7 @@ PassType dof_pass() {
     std::vector<ScratchSpec> out{{"columns", {Format::r32f, columns_of(size)}}, {"tiles", {Format::r32f, t}},
                                  {"near_tiles", {Format::r32f, t}},   {"inv_distances", {Format::r32f, size}},
                                  {"focus", {Format::r32f, {1, 1}}, true}};
+    if (q.inputs.at("color").layers) out.push_back({"sharp", {dst_format(q.params), size}});  // dof_sharp.comp
     ScratchSpec list{"tile_list", {}};
     list.buffer_bytes = tile_list_bytes(size);
     out.push_back(list);
@@ -375,30 +475,35 @@ PassType dof_pass() {
       return StepSpec{std::move(name), std::move(uses), false, records<DofKernel>(m)};
     };
     const bool half = q.params.flag("half_res"), spiral = q.params.choice("samples") == "spiral";
-    std::vector<StepUse> tiles{{"depth", Use::sampled_read}, {"focus", Use::storage_read}, {"columns", Use::storage_write}};
+    // A layer set is read by imageLoad, an image by sampled fetches.
+    const Use depth_read = q.inputs.at("depth").layers ? Use::storage_read : Use::sampled_read;
+    const bool layered_color = q.inputs.at("color").layers;
+    std::vector<StepUse> tiles{{"depth", depth_read}, {"focus", Use::storage_read}, {"columns", Use::storage_write}};
     if (half) tiles.push_back({"inv_distances", Use::storage_write});
     std::vector<StepSpec> steps{
-        step("focus", {{"depth", Use::sampled_read}, {"focus", Use::storage_read_write}}, &DofKernel::focus),
+        step("focus", {{"depth", depth_read}, {"focus", Use::storage_read_write}}, &DofKernel::focus),
         step("tiles", tiles, &DofKernel::tiles),
         step("reduce", {{"columns", Use::storage_read}, {"tiles", Use::storage_write}, {"tile_list", Use::buffer_write}},
              &DofKernel::reduce),
         step("dilate", {{"tiles", Use::storage_read}, {"near_tiles", Use::storage_write},
                         {"tile_list", Use::buffer_read_write}}, &DofKernel::dilate)};
     if (!half) {
-      const bool transfer = copies_by_transfer(q.inputs.at("color").format, dst_format(q.params));
+      const bool transfer = copies_by_transfer(q.inputs.at("color"), dst_format(q.params));
       steps.insert(steps.begin() + 2, step("copy", {{"color", transfer ? Use::transfer_read : Use::storage_read},
                                                     {"dst", transfer ? Use::transfer_write : Use::storage_write}},
                                            &DofKernel::copy));
-      steps.push_back(step("distances", {{"depth", Use::sampled_read}, {"tile_list", Use::indirect_read},
+      steps.push_back(step("distances", {{"depth", depth_read}, {"tile_list", Use::indirect_read},
                                          {"inv_distances", Use::storage_write}}, &DofKernel::distances));
+      if (layered_color)
+        steps.push_back(step("sharp", {{"dst", Use::storage_read}, {"tile_list", Use::indirect_read},
+                                       {"sharp", Use::storage_write}}, &DofKernel::sharp));
     } else {
       steps.push_back(step("half", {{"color", Use::storage_read}, {"inv_distances", Use::storage_read},
                                     {"half_color", Use::storage_write}, {"half_inv_distances", Use::storage_write}},
                            &DofKernel::half));
     }
     // The gather reads the color and inverse distances at the resolution it works at, and writes there.
-    const std::vector<StepUse> gather{{"depth", Use::sampled_read},
-                                      {half ? "half_color" : "color", Use::storage_read},
+    const std::vector<StepUse> gather{{half ? "half_color" : layered_color ? "sharp" : "color", Use::storage_read},
                                       {"near_tiles", Use::storage_read},
                                       {half ? "half_inv_distances" : "inv_distances", Use::storage_read},
                                       {"focus", Use::storage_read},

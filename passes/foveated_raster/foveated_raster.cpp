@@ -66,7 +66,7 @@ class FoveatedRasterKernel final : public PassKernel {
       renderers_.emplace_back(std::make_unique<SceneRenderer>(k.gpu, layer_scenes[i], meshes, full_.depth, k.slots,
                                                               view_depth_, path, k.name(color_name(i))));
       // The steps were planned from the same parameters and scene (deferred(q) below).
-      if (renderers_.back()->deferred() != k.pass.scratch.count(layer_targets(i, view_depth_).position) > 0)
+      if (renderers_.back()->deferred() != (k.pass.scratch.count(layer_targets(i, view_depth_).position) > 0))
         throw std::logic_error("foveated_raster: the shading path differs from the planned steps");
       renderers_.back()->bind(k, layer_targets(i, view_depth_));
     }

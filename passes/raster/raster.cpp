@@ -44,7 +44,7 @@ class RasterKernel final : public PassKernel {
     renderer_.emplace(k.gpu, s, scene_meshes(k.gpu, s, {{camera_, size_}}, k.name("raster")), camera_.depth, k.slots,
                       view_depth, path, k.name("raster"));
     // The steps were planned from the same parameters and scene (deferred(q) below).
-    if (renderer_->deferred() != k.pass.scratch.count(targets(view_depth).position) > 0)
+    if (renderer_->deferred() != (k.pass.scratch.count(targets(view_depth).position) > 0))
       throw std::logic_error("raster: the shading path differs from the planned steps");
     renderer_->bind(k, targets(view_depth));
   }

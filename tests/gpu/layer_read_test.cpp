@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "gpu_fixture.hpp"
@@ -108,6 +109,38 @@ Errors compare(const std::string& method, const std::string& gaze_set) {
       }
   e.direct_mean /= double(elsewhere), e.composite_mean /= double(elsewhere);
   return e;
+}
+
+// Whether (x, y) lies near an edge of an inner layer's square: at most `outside` pixels outside it and less than
+// `inside` inside it (edges on the image border included, which only leaves out a few more pixels).
+bool near_square_edge(const optics::FoveationPlan& plan, int x, int y, int outside, int inside) {
+  for (size_t i = 0; i + 1 < plan.layers.size(); ++i) {
+    const optics::LayerPlan& l = plan.layers[i];
+    const bool near = x >= l.x0 - outside && x < l.x1 + outside && y >= l.y0 - outside && y < l.y1 + outside;
+    const bool core = x >= l.x0 + inside && x < l.x1 - inside && y >= l.y0 + inside && y < l.y1 - inside;
+    if (near && !core) return true;
+  }
+  return false;
+}
+
+// Reading the layers (`a`) against compositing first (`b`), color channels: the values not excluded, how many of
+// them differ, and the largest difference over the whole image in rgba16f steps.
+struct Agreement {
+  size_t compared = 0, differ = 0;
+  double worst_steps = 0;
+};
+Agreement agreement(const io::ImageF& a, const io::ImageF& b, const std::function<bool(int x, int y)>& excluded) {
+  Agreement g;
+  for (uint32_t y = 0; y < a.height; ++y)
+    for (uint32_t x = 0; x < a.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double u = a.at(x, y, c), v = b.at(x, y, c);
+        g.worst_steps = std::max(g.worst_steps, std::fabs(u - v) / test::half_ulp(v));
+        if (excluded(int(x), int(y))) continue;
+        ++g.compared;
+        g.differ += u != v;
+      }
+  return g;
 }
 
 }  // namespace
@@ -216,36 +249,15 @@ TEST_CASE("the display step (convert) reading the layers matches composite-then-
     CHECK(eye.block < 0);  // never made
     const graph::PlannedPass& fp = plan->passes.at(size_t(plan->find_pass("fov")));
     const optics::FoveationPlan layers = passes::foveated_layers(fp.params, *plan->display_profile, eye.size);
-    // Inside an inner layer's square within its blend band (one pixel wider): edges on the image border included,
-    // which only leaves out a few more pixels.
-    auto in_band = [&](int x, int y) {
-      for (size_t i = 0; i + 1 < layers.layers.size(); ++i) {
-        const optics::LayerPlan& l = layers.layers[i];
-        const bool inside = x >= l.x0 && x < l.x1 && y >= l.y0 && y < l.y1;
-        const int band = 8 + 1;
-        const bool core = x >= l.x0 + band && x < l.x1 - band && y >= l.y0 + band && y < l.y1 - band;
-        if (inside && !core) return true;
-      }
-      return false;
-    };
     const io::ImageF direct = test::run_graph(graph(true), {}, 1, small).at("shown");
     const io::ImageF composite = test::run_graph(graph(false), {}, 1, small).at("shown");
-    size_t outside = 0, outside_differ = 0;
-    double worst = 0;
-    for (uint32_t y = 0; y < direct.height; ++y)
-      for (uint32_t x = 0; x < direct.width; ++x)
-        for (int c = 0; c < 3; ++c) {
-          const double a = direct.at(x, y, c), b = composite.at(x, y, c);
-          worst = std::max(worst, std::fabs(a - b) / test::half_ulp(b));
-          if (in_band(int(x), int(y))) continue;
-          ++outside;
-          outside_differ += a != b;
-        }
-    INFO("gaze" << gaze << ": " << outside_differ << " of " << outside << " values outside the blend bands differ, "
-                << "worst " << worst << " rgba16f steps over the image");
-    CHECK(outside > direct.data.size() / 2);
-    CHECK(outside_differ == 0);
-    CHECK(worst <= 2.0);
+    // Away from each inner square's blend band (one pixel wider).
+    const Agreement g = agreement(direct, composite, [&](int x, int y) { return near_square_edge(layers, x, y, 0, 8 + 1); });
+    INFO("gaze" << gaze << ": " << g.differ << " of " << g.compared << " values outside the blend bands differ, "
+                << "worst " << g.worst_steps << " rgba16f steps over the image");
+    CHECK(g.compared > direct.data.size() / 2);
+    CHECK(g.differ == 0);
+    CHECK(g.worst_steps <= 2.0);
   }
 }
 
@@ -283,4 +295,69 @@ TEST_CASE("the display step reads a view depth layer set (r32f) without NaN wher
   CHECK(infinite > 1000);  // the background is there
   CHECK(inf_mismatch == 0);
   CHECK(worst <= 2.0);
+}
+
+namespace {
+
+// A foveated eye with its view depth, and depth of field on it: `dof_params` added to the dof pass's.
+std::string dof_layers_graph(const std::string& fov_params, const std::string& dof_params, int pupil_mm = 8) {
+  return "vrgraph: 1\ndisplay: rift_cv1\nscene: {preset: ee267, tessellation: 8, backdrop: true}\npasses:\n"
+         "  - {name: fov, type: foveated_raster, out: {dst: sharp, view_depth: z}, params: {eye: left, target: "
+         "distortion, m: 0.05, s2: 2, s3: 4, blend_px: 6" + fov_params + "}}\n"
+         "  - {name: blur, type: dof, in: {color: sharp, depth: z}, out: {dst: eye}, params: {eye: left, target: "
+         "distortion, pupil_mm: " + std::to_string(pupil_mm) + dof_params + "}}\noutputs: [eye]\n";
+}
+
+}  // namespace
+
+TEST_CASE("dof reading the layers matches composite-then-dof") {
+  // dof's steps read the layer sets at pixel centres where the composite writes its pixels, with the same
+  // arithmetic: the sharp color and the view depth are the composite's bit for bit outside the blend bands. A
+  // blurred pixel takes in neighbours up to max_radius_px away, and the tile classification reaches two 16-pixel
+  // tiles, so outside the bands widened by that the result must be the same bit for bit; in and near a band the
+  // composite rounds after each layer it blends and the reader once, so they may differ by a step or two.
+  const std::string samples = GENERATE(std::string("disc"), std::string("spiral"));
+  const std::string gaze = GENERATE(std::string(""), std::string(", gaze: [90, 110]"));
+  const std::string dof = ", samples: " + samples + ", distance: euclidean, focus_mm: 150";
+  const std::vector<std::string> small{"display.resolution=[432,240]"};
+  Diagnostics d;
+  const auto plan = graph::compile_graph_text(dof_layers_graph(gaze, dof), "<g>", small, passes::builtin_registry(), d);
+  REQUIRE(plan);
+  const graph::PlannedPass& fp = plan->passes.at(size_t(plan->find_pass("fov")));
+  const Extent size = plan->resources[size_t(fp.outputs.at("dst"))].size;
+  const optics::FoveationPlan layers = passes::foveated_layers(fp.params, *plan->display_profile, size);
+  REQUIRE(layers.layers.size() >= 2);
+  for (const char* name : {"sharp", "z"}) {
+    const graph::PlannedResource& r = plan->resources[size_t(plan->find_resource(name))];
+    CHECK(r.layers.size() == layers.layers.size());
+    CHECK(r.block < 0);  // never made
+  }
+  const int reach = 6 + 11 + 2 * 16 + 1;  // the band, the largest radius, two tiles, the bilinear footprint
+  const io::ImageF direct = test::run_graph(dof_layers_graph(gaze, dof), {}, 1, small).at("eye");
+  const io::ImageF composite = test::run_graph(dof_layers_graph(gaze, dof + ", read_layers: false"), {}, 1, small).at("eye");
+  const io::ImageF sharp = test::run_graph(dof_layers_graph(gaze, dof, 0), {}, 1, small).at("eye");
+  const Agreement g = agreement(direct, composite, [&](int x, int y) { return near_square_edge(layers, x, y, reach, reach); });
+  size_t blurred = 0;
+  for (size_t i = 0; i < composite.data.size(); ++i) blurred += i % 4 != 3 && composite.data[i] != sharp.data[i];
+  INFO(samples << gaze << ": " << g.differ << " of " << g.compared << " values away from the blend bands differ, "
+               << "worst " << g.worst_steps << " rgba16f steps over the image; " << blurred << " values blurred");
+  CHECK(g.compared > direct.data.size() / 8);
+  CHECK(blurred > direct.data.size() / 20);  // the depth of field is at work
+  CHECK(g.differ == 0);
+  CHECK(g.worst_steps <= 2.0);
+}
+
+TEST_CASE("dof at half resolution reads composited images, and read_layers: false keeps them") {
+  const std::vector<std::string> small{"display.resolution=[432,240]"};
+  for (const std::string params : {", half_res: true", ", read_layers: false"}) {
+    Diagnostics d;
+    const auto plan = graph::compile_graph_text(dof_layers_graph("", params), "<g>", small, passes::builtin_registry(), d);
+    REQUIRE(plan);
+    for (const char* name : {"sharp", "z"}) {
+      INFO(params << ": " << name);
+      const graph::PlannedResource& r = plan->resources[size_t(plan->find_resource(name))];
+      CHECK(r.layers.empty());
+      CHECK(r.block >= 0);
+    }
+  }
 }

@@ -1,0 +1,51 @@
+#include "passes/foveated_raster/layer_resolve.hpp"
+
+#include "passes/common.hpp"
+#include "passes/foveated_raster/layers.hpp"
+
+namespace vrg::passes {
+
+// The samples are the pixel centres themselves, so the tiles' boxes need no margin: a tile reads one layer alone
+// when all its samples weigh that layer fully (a bilinear footprint past the square is clamped to it).
+LayerResolve::LayerResolve(const graph::KernelContext& k, const std::string& slot, const gpu::Image& dst,
+                           std::vector<gpu::SpecConstant> spec)
+    : layers_(k, slot),
+      tiles_(k.gpu, k.slots, pixel_tile_boxes(k.resource(slot).size, 0.0),
+             groups(k.resource(slot).size.width, kLayerTile), k.layers(slot).size(), layers_.blend_px(),
+             k.resource(slot).size, k.name("tiles")) {
+  for (int s = 0; s < k.slots; ++s) tiles_.update(s, layers_.push(s), false);
+  for (const gpu::SpecConstant& c : layers_.spec()) spec.push_back(c);
+  // The layers at bindings 2-5, the tile lists at 6 (binding 0, the composite's, is not in the layered shader; it
+  // holds the finest layer so that every binding of the layout has an image).
+  std::vector<VkDescriptorType> bindings(6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+  bindings.push_back(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  const size_t n = tiles_.layers();
+  kernels_ = list_kernels(
+      k.gpu, shader_for("convert_layered", k.resource(slot).format), bindings, spec, int(n) - 1, k.name("resolve"),
+      [&](gpu::ComputeKernel& kernel) {
+        kernel.bind_storage_image(0, layers_.image(0));
+        kernel.bind_storage_image(1, dst);
+        for (uint32_t i = 0; i < kMaxLayers; ++i) kernel.bind_storage_image(2 + i, layers_.image(i));
+        kernel.bind_storage_buffer(6, tiles_.buffer());
+      },
+      // A list of tiles that read one coarse layer alone writes rows from a window of its texels (shaders/convert.comp,
+      // ROW_WINDOW; upsample_window). Every other list: one pixel per invocation.
+      [&](int layer) {
+        const int window = rows(layer) ? upsample_window(layers_.rest_plan().layers[size_t(layer)].sampling_factor) : 0;
+        return std::vector<gpu::SpecConstant>{{46, window}};
+      });
+}
+
+bool LayerResolve::rows(int layer) const { return layer >= 0 && !(layer == 0 && layers_.fovea_full()); }
+
+bool LayerResolve::update(int slot, const graph::FrameInputs& inputs) {
+  if (!layers_.update(slot, inputs)) return false;
+  tiles_.update(slot, layers_.push(slot), false);
+  return true;
+}
+
+void LayerResolve::record(VkCommandBuffer cmd, int slot) const {
+  tiles_.dispatch(cmd, slot, layers_.push(slot), kernels_, [this](int layer) { return rows(layer) ? kLayerTile : 1u; });
+}
+
+}  // namespace vrg::passes
