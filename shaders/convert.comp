@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 // Format conversion. A single-channel source is replicated to gray with alpha 1; a single-channel destination keeps
 // red. CLAMP01 clamps to [0, 1] first (UNORM stores clamp anyway).
 //
@@ -12,6 +13,8 @@
 // workgroup covers 8 tiles of the list, invocation (x, y) row y of the x-th.
 #include "common.glsl"
 layout(constant_id = 46) const int ROW_WINDOW = 0;  // > 0: the rows' window, in texels
+layout(constant_id = 47) const float ROW_TEXELS_MIN = 0.0;  // and the texels per pixel's bounds at any gaze
+layout(constant_id = 48) const float ROW_TEXELS_MAX = 1.0;
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1) uniform writeonly image2D dst;
 layout(constant_id = 0) const bool SINGLE_CHANNEL_SRC = false;
@@ -27,6 +30,8 @@ layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D src;
 #ifdef LAYERED
 // One row of 8 pixels of a tile from layer LAYER_ONLY (ROW_WINDOW > 0).
 #define UPSAMPLE_WINDOW (ROW_WINDOW > 0 ? ROW_WINDOW : 1)
+#define UPSAMPLE_TEXELS_MIN ROW_TEXELS_MIN
+#define UPSAMPLE_TEXELS_MAX ROW_TEXELS_MAX
 vec4 row_texel(ivec2 p) { return layer_texel(max(LAYER_ONLY, 0), p); }
 void row_store(ivec2 p, vec4 v) {
   if (SINGLE_CHANNEL_SRC) v = vec4(v.rrr, 1.0);

@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 // A coarse foveation layer upsampled over a rectangle of the image (docs/foveation.md): each invocation writes a
 // row of BLOCK pixels (shaders/upsample_row.glsl). The composite dispatches it over the parts of a square that it
 // writes without blending (passes/foveated_raster/composite.cpp).
@@ -7,6 +8,8 @@
 #define BLOCK 8
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(constant_id = 0) const int WINDOW = 4;  // ceil(BLOCK·texels per pixel) + 3
+layout(constant_id = 1) const float TEXELS_MIN = 0.0;  // the texels per pixel's bounds at any gaze
+layout(constant_id = 2) const float TEXELS_MAX = 1.0;
 layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D layer;
 layout(set = 0, binding = 1) uniform writeonly image2D dst;
 layout(push_constant) uniform Push {
@@ -16,6 +19,8 @@ layout(push_constant) uniform Push {
 } pc;
 
 #define UPSAMPLE_WINDOW WINDOW
+#define UPSAMPLE_TEXELS_MIN TEXELS_MIN
+#define UPSAMPLE_TEXELS_MAX TEXELS_MAX
 vec4 row_texel(ivec2 p) { return imageLoad(layer, p); }
 void row_store(ivec2 p, vec4 v) { imageStore(dst, p, v); }
 #include "upsample_row.glsl"

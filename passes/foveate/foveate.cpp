@@ -105,8 +105,7 @@ PassType foveate_pass() {
   s.params.push_back({"kernel", ParamType::choice, "", 0, 0, ParamValue{std::string("gaussian")}, "",
                       "gaussian (half response at the layer's resolvable frequency) or ee267 (binomial kernels)",
                       {"gaussian", "ee267"}});
-  s.params.push_back({"blend_px", ParamType::number, "px", 0, 1024, ParamValue{16.0}, "",
-                      "width of the blend band inside each inner layer's boundary"});
+  for (const ParamSpec& c : composite_params()) s.params.push_back(c);
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
     return OutputShape{Format::rgba16f, true, q.inputs.at("src").size, true};
   };

@@ -67,15 +67,18 @@ LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::Fove
                                                             k.name("composite layer" + std::to_string(i))));
     kernels_.back()->bind_storage_image(0, k.image(image(i)));
     kernels_.back()->bind_storage_image(1, k.image(target));
-    // A layer coarser than the image is upsampled register-blocked where nothing is blended (upsample_window).
-    if (exact || l.sampling_factor <= 1.0) {
+    // A layer coarser than the image is upsampled register-blocked where nothing is blended (upsample_row), unless
+    // the pass asks for the general kernel everywhere (`upsample: general`, which gives the same values).
+    if (exact || l.sampling_factor <= 1.0 || k.pass.params.choice("upsample") == "general") {
       blocked_.emplace_back(nullptr);
       continue;
     }
-    const int window = upsample_window(l.sampling_factor);
+    const UpsampleRow u = upsample_row(l.sampling_factor);
     blocked_.push_back(std::make_unique<gpu::ComputeKernel>(k.gpu, "foveate_upsample_" + format, two,
                                                             uint32_t(sizeof(BlockedPush)),
-                                                            std::vector<gpu::SpecConstant>{{0, window}},
+                                                            std::vector<gpu::SpecConstant>{{0, u.window},
+                                                                gpu::SpecConstant::of_float(1, u.texels_min),
+                                                                gpu::SpecConstant::of_float(2, u.texels_max)},
                                                             k.name("upsample layer" + std::to_string(i))));
     blocked_.back()->bind_storage_image(0, k.image(image(i)));
     blocked_.back()->bind_storage_image(1, k.image(target));

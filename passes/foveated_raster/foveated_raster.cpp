@@ -164,8 +164,7 @@ PassType foveated_raster_pass() {
                {"view_depth", Use::storage_write, {Format::r32f},
                 "linear axial view depth in mm, composited from the layers like the color", true}};
   s.params = foveation_params();
-  s.params.push_back({"blend_px", ParamType::number, "px", 0, 1024, ParamValue{16.0}, "",
-                      "width of the blend band inside each inner layer's boundary"});
+  for (const ParamSpec& c : composite_params()) s.params.push_back(c);
   s.params.push_back({"layer_tessellation", ParamType::choice, "", 0, 0, ParamValue{std::string("same")}, "",
                       "a fixed scene tessellation in each layer: same (the scene's in every layer) or scaled (divided "
                       "by the layer's sampling factor, so triangle edges span as many layer pixels as full-resolution "

@@ -29,10 +29,12 @@ LayerResolve::LayerResolve(const graph::KernelContext& k, const std::string& slo
         kernel.bind_storage_buffer(6, tiles_.buffer());
       },
       // A list of tiles that read one coarse layer alone writes rows from a window of its texels (shaders/convert.comp,
-      // ROW_WINDOW; upsample_window). Every other list: one pixel per invocation.
+      // ROW_WINDOW; upsample_row). Every other list: one pixel per invocation.
       [&](int layer) {
-        const int window = rows(layer) ? upsample_window(layers_.rest_plan().layers[size_t(layer)].sampling_factor) : 0;
-        return std::vector<gpu::SpecConstant>{{46, window}};
+        if (!rows(layer)) return std::vector<gpu::SpecConstant>{{46, 0}};
+        const UpsampleRow u = upsample_row(layers_.rest_plan().layers[size_t(layer)].sampling_factor);
+        return std::vector<gpu::SpecConstant>{{46, u.window}, gpu::SpecConstant::of_float(47, u.texels_min),
+                                              gpu::SpecConstant::of_float(48, u.texels_max)};
       });
 }
 

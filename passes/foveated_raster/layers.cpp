@@ -27,6 +27,15 @@ std::vector<ParamSpec> foveation_params() {
   };
 }
 
+std::vector<graph::ParamSpec> composite_params() {
+  return {{"blend_px", ParamType::number, "px", 0, 1024, ParamValue{16.0}, "",
+           "width of the blend band inside each inner layer's boundary"},
+          {"upsample", ParamType::choice, "", 0, 0, ParamValue{std::string("blocked")}, "",
+           "how the composite upsamples a coarse layer where it blends nothing: blocked (rows of 8 pixels from a "
+           "window of texels) or general (the blending kernel at every pixel: the same values, slower)",
+           {"blocked", "general"}}};
+}
+
 optics::FoveationGeometry foveated_geometry(const ParamSet& p, const optics::DisplayProfile& profile, Extent display) {
   const double gx = p.has("gaze") ? p.vec2("gaze")[0] : display.width / 2.0;
   const double gy = p.has("gaze") ? p.vec2("gaze")[1] : display.height / 2.0;
@@ -109,7 +118,12 @@ void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std:
   }
 }
 
-int upsample_window(double sampling_factor) { return int(std::ceil(8 * (1.0 / sampling_factor + 1.0 / 8))) + 3; }
+UpsampleRow upsample_row(double sampling_factor) {
+  const double lo = 1.0 / sampling_factor, hi = lo + 1.0 / 8;
+  // The last pixel's left texel lies at most floor(7·hi + 0.01) + 1 past the first (shaders/upsample_row.glsl), and
+  // its right one next to it; 0.02 here covers the shader's float32 evaluation of that bound.
+  return {int(std::floor(7 * hi + 0.02)) + 3, float(lo), float(hi)};
+}
 
 std::string layer_draw_step(size_t i) { return "layer" + std::to_string(i); }
 std::string layer_shading_step(size_t i) { return layer_draw_step(i) + " shading"; }

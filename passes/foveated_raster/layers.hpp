@@ -41,10 +41,14 @@ std::string layer_shading_step(size_t i);
 // The name of the step that composites layer i into an output (`label`: "composite", or the view depth's).
 std::string composite_step(size_t i, const std::string& label = "composite");
 
-// The window, in texels, of a register-blocked row of 8 pixels upsampled from a layer of `sampling_factor`
-// (shaders/upsample_row.glsl). Its texels per pixel, ceil(e/s)/e, stay below 1/s + 1/8 for squares of 8 px or more
-// at any gaze, and 8 pixels then span at most ceil(8·that) + 2 texels; one more for safety.
-int upsample_window(double sampling_factor);
+// A register-blocked row of 8 pixels upsampled from a layer of `sampling_factor` (shaders/upsample_row.glsl): its
+// texels per pixel, ceil(e/s)/e, lie between 1/s and 1/s + 1/8 for squares of 8 px or more at any gaze, which
+// bounds the texels each pixel may take, and so the window.
+struct UpsampleRow {
+  int window;                    // texels
+  float texels_min, texels_max;  // per pixel
+};
+UpsampleRow upsample_row(double sampling_factor);
 
 // Push constants of shaders/foveate_composite.comp, shared by both foveation passes.
 struct CompositePush {
@@ -74,5 +78,7 @@ void add_composite_steps(std::vector<graph::StepSpec>& steps, size_t layers,
 
 // Parameter entries shared by the foveation passes: m, w0, gaze, layers, s2..s4, scheme.
 std::vector<graph::ParamSpec> foveation_params();
+// The composite's parameters, shared by foveated_raster and foveate: blend_px, and how it upsamples (upsample).
+std::vector<graph::ParamSpec> composite_params();
 
 }  // namespace vrg::passes

@@ -270,3 +270,31 @@ TEST_CASE("leaving out the hidden texels changes no pixel of the composite, the 
       }
     }
 }
+
+TEST_CASE("the composite's blocked upsample gives the general kernel's values bit for bit") {
+  // Where a coarse layer blends nothing, the composite writes rows of 8 pixels from a window of its texels, each
+  // pixel comparing only the texels the bounds on its texels per pixel allow (shaders/upsample_row.glsl);
+  // `upsample: general` runs the blending kernel at every pixel instead. Both evaluate each pixel with the same
+  // arithmetic, so the images must be identical: at the real panel size with the optimised factors (windows of 6
+  // and 8 texels), at gazes that move the squares across fractional texel phases and clip them at the border, for
+  // the color and the view depth (layers read a row at a time are also what the display step writes).
+  for (const std::string gaze : {"", ", gaze: [701, 333]", ", gaze: [1900, 15]", ", gaze: [-150, 1200]"}) {
+    auto graph = [&](const std::string& upsample) {
+      return "vrgraph: 1\ndisplay: guenter_1080p_590mm\nscene: {preset: ee267, tessellation: 8, backdrop: true}\n"
+             "passes:\n  - {name: fov, type: foveated_raster, out: {dst: eye, view_depth: z}, params: {m: 0.0275, "
+             "upsample: " + upsample + gaze + "}}\noutputs: [eye, z]\n";
+    };
+    const auto blocked = test::run_graph(graph("blocked"));
+    const auto general = test::run_graph(graph("general"));
+    for (const char* image : {"eye", "z"}) {
+      const io::ImageF& a = blocked.at(image);
+      const io::ImageF& b = general.at(image);
+      size_t differ = 0;
+      for (size_t i = 0; i < a.data.size(); ++i)
+        differ += a.data[i] != b.data[i];  // an infinite background depth equals itself
+      INFO("gaze" << gaze << ", " << image << ": " << differ << " of " << a.data.size() << " values differ");
+      CHECK(a.width == 1920);
+      CHECK(differ == 0);
+    }
+  }
+}
