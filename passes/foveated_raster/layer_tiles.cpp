@@ -96,12 +96,14 @@ void LayerTiles::dispatch(VkCommandBuffer cmd, int slot, const LayerSetPush& squ
                           const std::vector<std::unique_ptr<gpu::ComputeKernel>>& kernels,
                           const std::function<uint32_t(int layer)>& tiles_per_group) const {
   for (int layer = -1; layer < int(layers_); ++layer) {
-    const uint32_t n = count(slot, layer);
-    if (n == 0) continue;
-    const TiledPush push{squares, first(slot, layer), n};
-    const uint32_t per = tiles_per_group ? tiles_per_group(layer) : 1, groups = (n + per - 1) / per;
-    kernels[size_t(layer + 1)]->dispatch(cmd, std::min(groups, kTileRow), (groups + kTileRow - 1) / kTileRow, &push,
-                                         slot);
+    const uint32_t n = count(slot, layer), per = tiles_per_group ? tiles_per_group(layer) : 1;
+    // One dispatch per kTileRow workgroups, the last one only as long as what is left: a grid of whole rows would
+    // leave up to a row of idle workgroups, which lavapipe still starts.
+    for (uint32_t done = 0; done < n; done += kTileRow * per) {
+      const uint32_t tiles = std::min(n - done, kTileRow * per);
+      const TiledPush push{squares, first(slot, layer) + done, tiles};
+      kernels[size_t(layer + 1)]->dispatch(cmd, (tiles + per - 1) / per, 1, &push, slot);
+    }
   }
 }
 
