@@ -1,6 +1,5 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-#extension GL_EXT_control_flow_attributes : require
 // Format conversion. A single-channel source is replicated to gray with alpha 1; a single-channel destination keeps
 // red. CLAMP01 clamps to [0, 1] first (UNORM stores clamp anyway).
 //

@@ -1,6 +1,5 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-#extension GL_EXT_control_flow_attributes : require
 // A coarse foveation layer upsampled over a rectangle of the image (docs/foveation.md): each invocation writes a
 // row of BLOCK pixels (shaders/upsample_row.glsl). The composite dispatches it over the parts of a square that it
 // writes without blending (passes/foveated_raster/composite.cpp).

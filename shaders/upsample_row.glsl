@@ -1,18 +1,20 @@
 // One row of up to 8 pixels of a coarse foveation layer upsampled, register-blocked (docs/platform.md): a window of
 // UPSAMPLE_WINDOW texels of the two layer rows around the row, blended vertically once per texel, then each output
 // picks its two texels with compare-and-select (a dynamic array index would spill to memory on lavapipe).
-// UPSAMPLE_WINDOW must be at least ceil(8·texels per pixel) + 2. The texels per pixel lie between
-// UPSAMPLE_TEXELS_MIN and UPSAMPLE_TEXELS_MAX (passes::upsample_row_spec) at any gaze, so pixel k of the row takes
-// its left texel within floor(k·min) .. floor(k·max) + 1 of the first, give or take the rounding of the texel
-// positions; with the loop unrolled those bounds are constants, and each pixel compares 1 or 2 candidates instead
-// of the whole window (a third of the composite's upsample cost on lavapipe went to those compares). The arithmetic is layer_bilinear's
-// (foveated_layers.glsl) and foveate_composite.comp's: the texel position (p - x0 + 1/2)·scale - 1/2 with one
-// texels-per-pixel product, the clamp to the layer, vertical then horizontal interpolation, so any of them may
-// produce any pixel. Used by the composite (foveate_upsample.comp) and the display step (convert.comp).
+//
+// The texels per pixel lie between UPSAMPLE_TEXELS_MIN and UPSAMPLE_TEXELS_MAX at any gaze (passes::upsample_row),
+// so pixel k of the row takes its left texel within floor(k·min) .. floor(k·max) + 1 of the first, give or take the
+// rounding of the texel positions, and the window holds what the last pixel can reach. Each pixel compares only
+// those one to three candidates: comparing the whole window cost the desktop composite a tenth of its time
+// (docs/platform.md).
+//
+// The arithmetic is layer_bilinear's (foveated_layers.glsl) and foveate_composite.comp's: the texel position
+// (p - x0 + 1/2)·scale - 1/2 with one texels-per-pixel product, the clamp to the layer, vertical then horizontal
+// interpolation, so any of them may produce any pixel. Used by the composite (foveate_upsample.comp), the display
+// step and dof's sharp color (convert.comp).
 //
 // The includer defines UPSAMPLE_WINDOW, UPSAMPLE_TEXELS_MIN, UPSAMPLE_TEXELS_MAX, `vec4 row_texel(ivec2 texel)` (a
-// load from the layer) and
-// `void row_store(ivec2 pixel, vec4 value)`.
+// load from the layer) and `void row_store(ivec2 pixel, vec4 value)`.
 
 // Pixels x0 .. min(x0 + 8, x_end) - 1 of image row y, from a layer whose square is `rect` (x0, y0, x1, y1) in the
 // image and whose render size is `size`.
@@ -26,8 +28,8 @@ void upsample_row(int x0, int x_end, int y, ivec4 rect, ivec2 size) {
   for (int j = 0; j < UPSAMPLE_WINDOW; ++j)
     row[j] = mix(row_texel(clamp(ivec2(first + j, iy), ivec2(0), size - 1)),
                  row_texel(clamp(ivec2(first + j, iy + 1), ivec2(0), size - 1)), fy);
-  // No early exit: the loop unrolls, and with it each pixel's bounds below become constants.
-  [[unroll]] for (int k = 0; k < 8; ++k) {
+  // No early exit, so that the compiler can unroll the loop and fold each pixel's bounds below to constants.
+  for (int k = 0; k < 8; ++k) {
     const int x = x0 + k;
     const float tx = (float(x - rect.x) + 0.5) * scale.x - 0.5;
     const int ix = int(floor(tx));
@@ -38,7 +40,7 @@ void upsample_row(int x0, int x_end, int y, ivec4 rect, ivec2 size) {
     const int lo = int(floor(float(k) * UPSAMPLE_TEXELS_MIN - 0.01));
     const int hi = int(floor(float(k) * UPSAMPLE_TEXELS_MAX + 0.01)) + 1;
     vec4 left = row[0], right = row[1];
-    [[unroll]] for (int j = 1; j < UPSAMPLE_WINDOW - 1; ++j)
+    for (int j = 1; j < UPSAMPLE_WINDOW - 1; ++j)
       if (j >= lo && j <= hi && i == j) {
         left = row[j];
         right = row[j + 1];
