@@ -13,13 +13,17 @@ layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D layer;
 #define DST_FORMAT rgba16f  // the composited color; r32f for foveated_raster's view depth
 #endif
 layout(set = 0, binding = 1, DST_FORMAT) uniform image2D dst;
+// Fixed for a pipeline, so that lavapipe does not pay for the paths a dispatch does not take (docs/platform.md):
+// read `layer` one texel per pixel at origin + (p - rect.xy) (a full-size fovea), and blend over what is there
+// across the band (an inner layer's band; its interior and the outermost layer are written).
+layout(constant_id = 0) const bool EXACT = false;
+layout(constant_id = 1) const bool BLEND = false;
 layout(push_constant) uniform Push {
   ivec4 area;      // the part of the square this dispatch covers (passes/foveated_raster/composite.cpp)
   ivec4 rect;      // x0, y0, x1, y1 of the layer's square in display pixels
-  ivec2 origin;    // exact != 0: where the square starts in `layer` (a full-size source image)
-  float blend_px;  // 0 for the outermost layer: it is written, not blended
-  int exact;       // read `layer` one texel per pixel at origin + (p - rect.xy) (the post-process fovea)
+  ivec2 origin;    // EXACT: where the square starts in `layer` (a full-size source image)
   ivec2 size;      // the layer's render size this frame: the image is allocated for any gaze and may be larger
+  float blend_px;  // BLEND: the band's width
 } pc;
 
 void main() {
@@ -29,7 +33,7 @@ void main() {
   const ivec2 size = pc.size;
   const ivec2 extent = pc.rect.zw - pc.rect.xy;
   vec4 c;
-  if (pc.exact != 0) {
+  if (EXACT) {
     c = imageLoad(layer, pc.origin + p - pc.rect.xy);
   } else if (size == extent) {
     c = imageLoad(layer, p - pc.rect.xy);
@@ -46,7 +50,7 @@ void main() {
     const vec4 e = imageLoad(layer, clamp_to_image(i + ivec2(1, 1), size));
     c = mix(mix(a, d, f.y), mix(b, e, f.y), f.x);  // vertical first, as the blocked upsample does
   }
-  if (pc.blend_px > 0.0) {
+  if (BLEND) {
     const float d = inner_edge_distance(vec2(p) + 0.5, pc.rect, display);
     if (d < pc.blend_px) c = mix(imageLoad(dst, p), c, smoothstep(0.0, pc.blend_px, d));
   }

@@ -57,14 +57,14 @@ LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::Fove
     const size_t i = n - 1 - c;
     const optics::LayerPlan& l = plan.layers[i];
     const bool exact = full_size(i);
-    exact_.push_back(exact);
     const std::string format = std::string(format_name(k.resource(image(i)).format));
     // The blend reads `target` back, so its format qualifier must be the target's own.
     const std::string shader = k.resource(target).format == Format::r32f ? std::string("foveate_composite_into_r32f")
                                                                           : "foveate_composite_" + format;
-    kernels_.push_back(std::make_unique<gpu::ComputeKernel>(k.gpu, shader, two, uint32_t(sizeof(CompositePush)),
-                                                            std::vector<gpu::SpecConstant>{},
-                                                            k.name("composite layer" + std::to_string(i))));
+    // How it reads the layer, and whether it blends (every layer but the outermost), are fixed for its pipeline.
+    kernels_.push_back(std::make_unique<gpu::ComputeKernel>(
+        k.gpu, shader, two, uint32_t(sizeof(CompositePush)),
+        std::vector<gpu::SpecConstant>{{0, exact ? 1 : 0}, {1, c > 0 ? 1 : 0}}, k.name("composite layer" + std::to_string(i))));
     kernels_.back()->bind_storage_image(0, k.image(image(i)));
     kernels_.back()->bind_storage_image(1, k.image(target));
     // A layer coarser than the image is upsampled register-blocked where nothing is blended (upsample_row), unless
@@ -97,8 +97,8 @@ std::vector<std::vector<LayerComposite::Part>> LayerComposite::parts_for(const o
       out.push_back(parts);
       continue;
     }
-    const CompositePush base{{}, {l.x0, l.y0, l.x1, l.y1}, {l.x0, l.y0}, c == 0 ? 0.0f : blend_px_,
-                             exact_[c] ? 1 : 0, {int32_t(l.render_px.width), int32_t(l.render_px.height)}};
+    const CompositePush base{{}, {l.x0, l.y0, l.x1, l.y1}, {l.x0, l.y0},
+                             {int32_t(l.render_px.width), int32_t(l.render_px.height)}, c == 0 ? 0.0f : blend_px_};
     auto add = [&](const Rect& r, bool blocked) {
       Part p{base, blocked};
       std::copy(r.begin(), r.end(), p.push.area);
@@ -110,7 +110,9 @@ std::vector<std::vector<LayerComposite::Part>> LayerComposite::parts_for(const o
     const bool blocked = blocked_[c] && l.render_px.width < uint32_t(l.x1 - l.x0) &&
                          l.render_px.height < uint32_t(l.y1 - l.y0) && l.x1 - l.x0 >= 8 && l.y1 - l.y0 >= 8;
     if (!blocked) {
-      for (const Rect& r : subtract(square, next)) add(r, false);  // the general kernel blends where it must
+      // The general kernel over the whole square, blending where it must: splitting off the band would save the
+      // interior one load a pixel but cost four more dispatches, about 45 µs each on lavapipe (docs/platform.md).
+      for (const Rect& r : subtract(square, next)) add(r, false);
     } else {
       // The band blended by the general kernel (the outermost layer has none), the rest upsampled.
       const Rect own = c == 0 ? square : unblended(l, blend_px_, size_);

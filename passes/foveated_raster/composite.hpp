@@ -44,7 +44,6 @@ class LayerComposite {
   // By composite step: the general kernel, and the blocked one for a layer coarser than the image (else null).
   std::vector<std::unique_ptr<gpu::ComputeKernel>> kernels_, blocked_;
   graph::PerSlot<std::vector<std::vector<Part>>> parts_;
-  std::vector<bool> exact_;  // by composite step
   float blend_px_ = 0;
   Extent size_{};
 };

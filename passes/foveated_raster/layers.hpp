@@ -54,12 +54,12 @@ UpsampleRow upsample_row(double sampling_factor);
 struct CompositePush {
   int32_t area[4];    // the part of the square this dispatch covers: x0, y0, x1, y1
   int32_t rect[4];    // the layer's square in display pixels
-  int32_t origin[2];  // exact: where the square starts in the layer image
-  float blend_px;     // 0: write (the outermost layer), else blend over what is there
-  int32_t exact;      // read one texel per pixel from a full-size image
+  int32_t origin[2];  // EXACT: where the square starts in the layer image
   int32_t size[2];    // the layer's render size this frame (its image may be larger: allocated for any gaze)
+  float blend_px;     // BLEND: the band's width
   bool operator==(const CompositePush&) const = default;
 };
+static_assert(sizeof(CompositePush) == 52);  // shaders/foveate_composite.comp's block: the ivec2s 8-aligned
 
 // The plan a foveation pass would use for an image of `display` size, for its schema functions: nothing without a
 // profile or when the parameters are invalid (plan_errors says why, for the schema's check).
