@@ -40,7 +40,7 @@ void row_store(ivec2 p, vec4 v) {
 #include "upsample_row.glsl"
 
 void layer_row() {
-  const uint index = (gl_WorkGroupID.y * TILE_ROW + gl_WorkGroupID.x) * 8 + gl_LocalInvocationID.x;
+  const uint index = gl_WorkGroupID.x * 8 + gl_LocalInvocationID.x;
   if (index >= pc.tile_count) return;
   const uint tile = tiles[pc.tile_first + index];
   const ivec2 out_size = imageSize(dst);

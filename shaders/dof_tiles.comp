@@ -26,7 +26,7 @@ layout(set = 0, binding = 2) uniform writeonly image2D inv_distances;  // r32f, 
 
 void main() {
 #ifdef LAYERED_DEPTH
-  const uint index = gl_WorkGroupID.y * TILE_ROW + gl_WorkGroupID.x;
+  const uint index = gl_WorkGroupID.x;
   if (index >= pc.tile_count) return;
   const uint block = tiles[pc.tile_first + index];  // x | y << 16, in blocks of 64x16 pixels
   const ivec2 c = ivec2(int(block & 0xffffu) * 64 + int(gl_LocalInvocationID.x), int(block >> 16));

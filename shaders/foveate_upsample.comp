@@ -6,7 +6,7 @@
 #include "common.glsl"
 #define BLOCK 8
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(constant_id = 0) const int WINDOW = 4;  // ceil(BLOCK·texels per pixel) + 3
+layout(constant_id = 0) const int WINDOW = 4;  // the texels the row reaches (passes::upsample_row)
 layout(constant_id = 1) const float TEXELS_MIN = 0.0;  // the texels per pixel's bounds at any gaze
 layout(constant_id = 2) const float TEXELS_MAX = 1.0;
 layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D layer;

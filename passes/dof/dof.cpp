@@ -77,15 +77,8 @@ uint64_t list_bytes(Extent e) { return 16 + 4 * uint64_t(tiles_of(e).pixels()); 
 uint64_t tile_list_bytes(Extent e) { return 3 * list_bytes(e); }
 
 // The classification's blocks where the depth is a layer set: a workgroup of shaders/dof_tiles.comp, 64 columns of
-// one tile row, sorted by the layers their pixel centres read.
+// one tile row, sorted by the layers their pixel centres read (pixel_tile_boxes).
 constexpr uint32_t kBlockWidth = 64;
-std::vector<SampleBox> block_boxes(Extent e) {
-  std::vector<SampleBox> out;
-  for (uint32_t y = 0; y < e.height; y += kTile)
-    for (uint32_t x = 0; x < e.width; x += kBlockWidth)
-      out.push_back({x + 0.5, y + 0.5, std::min(x + kBlockWidth, e.width) - 0.5, std::min(y + kTile, e.height) - 0.5});
-  return out;
-}
 
 // A layered depth shader's bindings (shaders/dof.glsl, shaders/CMakeLists.txt): its `own`, the depth's binding 0
 // a storage image (it holds a layer, so that it has an image), then the four view depth layers, and with `lists`
@@ -123,8 +116,9 @@ bool copies_by_transfer(const ImageShape& color, Format dst) { return !color.lay
 
 Format dst_format(const ParamSet& p) { return p.choice("output_format") == "rgba32f" ? Format::rgba32f : Format::rgba16f; }
 
-// Half resolution reads the color and the distances at every pixel, so it takes composited inputs.
-bool reads_layers(const ParamSet& p) { return !p.flag("half_res"); }
+// Half resolution reads the color and the distances at every pixel, so it takes composited inputs; so does an rgba32f
+// output, the float32 reference, which must see the composite's rgba16f values (a resolve into it would not round).
+bool layers_allowed(const ParamSet& p) { return !p.flag("half_res") && dst_format(p) != Format::rgba32f; }
 
 class DofKernel final : public PassKernel {
  public:
@@ -164,8 +158,8 @@ class DofKernel final : public PassKernel {
     if (k.layers_producer("depth")) {
       depth_layers_.emplace(k, "depth");
       for (const gpu::SpecConstant& c : depth_layers_->spec()) layered_spec.push_back(c);
-      depth_blocks_.emplace(k.gpu, k.slots, block_boxes(size), groups(size.width, kBlockWidth), k.layers("depth").size(),
-                            depth_layers_->blend_px(), size, k.name("blocks"));
+      depth_blocks_.emplace(k.gpu, k.slots, pixel_tile_boxes(size, 0.0, kBlockWidth, kTile), groups(size.width, kBlockWidth),
+                            k.layers("depth").size(), depth_layers_->blend_px(), size, k.name("blocks"));
       for (int s = 0; s < k.slots; ++s) depth_blocks_->update(s, depth_layers_->push(s), false);
     } else {
       sampler_.emplace(k.gpu, k.name("depth sampler"));
@@ -401,7 +395,7 @@ PassType dof_pass() {
                  "a d32 depth buffer (with depth_mapping, near_mm, far_mm) or r32f linear view depth in mm"};
   depth.same_size_as = "color";
   SlotSpec color{"color", Use::storage_read, color_formats(), "the sharp image"};
-  for (SlotSpec* slot : {&color, &depth}) slot->reads_layers = true, slot->layers_if = reads_layers;
+  for (SlotSpec* slot : {&color, &depth}) slot->reads_layers = true, slot->layers_if = layers_allowed;
   s.inputs = {color, depth};
   s.outputs = {{"dst", Use::storage_write, {Format::rgba16f, Format::rgba32f},
                 "the image with depth of field (rgba16f, or rgba32f with output_format)"}};
@@ -432,7 +426,7 @@ PassType dof_pass() {
        {"rgba16f", "rgba32f"}},
       {"read_layers", ParamType::boolean, "", 0, 1, ParamValue{true}, "",
        "when color or depth is a foveated_raster output nothing else needs composited, read its layers directly "
-       "(docs/foveation.md; not with half_res); false: read the composited image"},
+       "(docs/foveation.md; not with half_res or an rgba32f output); false: read the composited image"},
   };
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
     return OutputShape{dst_format(q.params), true, q.inputs.at("color").size, true};

@@ -98,7 +98,7 @@ std::vector<std::vector<LayerComposite::Part>> LayerComposite::parts_for(const o
       continue;
     }
     const CompositePush base{{}, {l.x0, l.y0, l.x1, l.y1}, {l.x0, l.y0},
-                             {int32_t(l.render_px.width), int32_t(l.render_px.height)}, c == 0 ? 0.0f : blend_px_};
+                             {int32_t(l.render_px.width), int32_t(l.render_px.height)}, blend_px_};
     auto add = [&](const Rect& r, bool blocked) {
       Part p{base, blocked};
       std::copy(r.begin(), r.end(), p.push.area);

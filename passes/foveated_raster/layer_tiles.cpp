@@ -23,6 +23,7 @@ int tile_layer(const SampleBox& in, const LayerSetPush& squares, size_t layers, 
   for (size_t k = 0; k + 1 < layers; ++k) {
     const SampleBox r = square(squares, k);
     if (!overlaps(box, r)) continue;
+    if (r.x1 - r.x0 < 8 || r.y1 - r.y0 < 8) return -1;
     // The finest square the box touches: it must lie where that layer's weight is 1 (blend_px inside each edge
     // that is not the image's border), or the samples blend.
     const SampleBox core{r.x0 > 0 ? r.x0 + blend_px : r.x0, r.y0 > 0 ? r.y0 + blend_px : r.y0,
@@ -30,7 +31,7 @@ int tile_layer(const SampleBox& in, const LayerSetPush& squares, size_t layers, 
     const bool inside = box.x0 >= core.x0 && box.y0 >= core.y0 && box.x1 < core.x1 && box.y1 < core.y1;
     return inside ? int(k) : -1;
   }
-  return int(layers) - 1;  // the outermost alone
+  return size.width < 8 || size.height < 8 ? -1 : int(layers) - 1;  // the outermost alone
 }
 
 LayerTiles::LayerTiles(gpu::Context& ctx, int slots, std::vector<SampleBox> boxes, uint32_t tiles_x, size_t layers,
@@ -62,12 +63,12 @@ void LayerTiles::update(int slot, const LayerSetPush& squares, bool blend_all) {
   }
 }
 
-std::vector<SampleBox> pixel_tile_boxes(Extent size, double margin) {
+std::vector<SampleBox> pixel_tile_boxes(Extent size, double margin, uint32_t tile_w, uint32_t tile_h) {
   std::vector<SampleBox> out;
-  for (uint32_t y = 0; y < size.height; y += kLayerTile)
-    for (uint32_t x = 0; x < size.width; x += kLayerTile) {
+  for (uint32_t y = 0; y < size.height; y += tile_h)
+    for (uint32_t x = 0; x < size.width; x += tile_w) {
       // The first and last pixel centres of the tile.
-      const double x1 = std::min(x + kLayerTile, size.width) - 0.5, y1 = std::min(y + kLayerTile, size.height) - 0.5;
+      const double x1 = std::min(x + tile_w, size.width) - 0.5, y1 = std::min(y + tile_h, size.height) - 0.5;
       out.push_back({x + 0.5 - margin, y + 0.5 - margin, x1 + margin, y1 + margin});
     }
   return out;

@@ -1,5 +1,6 @@
-// A pass reading a foveated layer set (docs/foveation.md, "Reading the layers"), sorted by tile: the distortion and
-// the display step (`convert`). lavapipe runs both sides of every branch (docs/platform.md), so a shader that picks
+// A pass reading a foveated layer set (docs/foveation.md, "Reading the layers"), sorted by tile: the distortion, the
+// display step (`convert`, passes/foveated_raster/layer_resolve.hpp) and the depth of field (its sharp color, and its
+// classification by 64x16 blocks). lavapipe runs both sides of every branch (docs/platform.md), so a shader that picks
 // its layers per pixel pays the loads of all of them. Instead each 8x8 tile of the reader's output is sorted, each
 // frame, by what its samples need: one layer only (inside that layer's square beyond its blend band, and clear of
 // every finer square), or the whole set (a tile across a boundary). Each kind is then one dispatch over its tile
@@ -22,7 +23,9 @@
 namespace vrg::passes {
 
 inline constexpr uint32_t kLayerTile = 8;    // the readers' workgroup (shaders/distort.comp, convert.comp)
-inline constexpr uint32_t kTileRow = 4096;  // workgroups per row of a list's dispatch (shaders/layer_tiles.glsl)
+// Workgroups per dispatch of a list (one row of them; a longer list is dispatched in parts): within any device's
+// maxComputeWorkGroupCount, at least 65535.
+inline constexpr uint32_t kTileRow = 4096;
 
 // Where a tile's samples land in the eye image (all three channels), in the image's pixels; also a layer's square.
 struct SampleBox {
@@ -30,14 +33,17 @@ struct SampleBox {
 };
 
 // The layer every sample in `box` reads with weight 1 and nothing finer over it, or -1 when it needs the blend of
-// several (shaders/foveated_layers.glsl: layer_weight). `layers` of the set, `blend_px`, the image's `size`.
+// several (shaders/foveated_layers.glsl: layer_weight) or the layer's square is under 8 px wide or tall (the
+// register-blocked rows of a reader assume 8 or more, passes::upsample_row). `layers` of the set, `blend_px`, the
+// image's `size`.
 int tile_layer(const SampleBox& box, const LayerSetPush& squares, size_t layers, double blend_px, Extent size);
 
-// The sample boxes of a reader that samples the layer set at its own pixel centres (the display step): each 8x8
-// tile of a `size` output, row by row, with `margin` pixels around it.
-std::vector<SampleBox> pixel_tile_boxes(Extent size, double margin);
+// The sample boxes of a reader that samples the layer set at its own pixel centres (the display step): each
+// `tile_w` x `tile_h` tile of a `size` output, row by row, with `margin` pixels around it.
+std::vector<SampleBox> pixel_tile_boxes(Extent size, double margin, uint32_t tile_w = kLayerTile,
+                                        uint32_t tile_h = kLayerTile);
 
-// The push constants of a tile list's dispatch (shaders/layer_tiles.glsl readers: distort, convert).
+// The push constants of a tile list's dispatch (shaders/layer_reader.glsl: distort, convert, dof).
 struct TiledPush {
   LayerSetPush layers;
   uint32_t first, count;
@@ -68,8 +74,8 @@ class LayerTiles {
   uint32_t count(int slot, int layer) const { return count_[size_t(slot)][size_t(layer + 1)]; }
   const gpu::Buffer& buffer() const { return buffer_; }
   size_t layers() const { return layers_; }
-  // Records slot `slot`'s lists, each a dispatch of `kernels[layer + 1]` (the blended list first) with a TiledPush:
-  // one workgroup per tile, or per `tiles_per_group(layer)` tiles.
+  // Records slot `slot`'s lists, each dispatched by `kernels[layer + 1]` (the blended list first) with a TiledPush,
+  // in parts of at most kTileRow workgroups: one workgroup per tile, or per `tiles_per_group(layer)` tiles.
   void dispatch(VkCommandBuffer cmd, int slot, const LayerSetPush& squares,
                 const std::vector<std::unique_ptr<gpu::ComputeKernel>>& kernels,
                 const std::function<uint32_t(int layer)>& tiles_per_group = nullptr) const;

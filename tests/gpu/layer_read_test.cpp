@@ -347,9 +347,9 @@ TEST_CASE("dof reading the layers matches composite-then-dof") {
   CHECK(g.worst_steps <= 2.0);
 }
 
-TEST_CASE("dof at half resolution reads composited images, and read_layers: false keeps them") {
+TEST_CASE("dof at half resolution or into rgba32f reads composited images, and read_layers: false keeps them") {
   const std::vector<std::string> small{"display.resolution=[432,240]"};
-  for (const std::string params : {", half_res: true", ", read_layers: false"}) {
+  for (const std::string params : {", half_res: true", ", output_format: rgba32f", ", read_layers: false"}) {
     Diagnostics d;
     const auto plan = graph::compile_graph_text(dof_layers_graph("", params), "<g>", small, passes::builtin_registry(), d);
     REQUIRE(plan);

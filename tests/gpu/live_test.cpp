@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../support/reference.hpp"
 #include "gpu_fixture.hpp"
 #include "graph/compiler.hpp"
 #include "graph/context.hpp"
@@ -286,4 +287,53 @@ TEST_CASE("the fovea follows the gaze across the image and stays the full-resolu
   }
   CHECK(frames_compared == 9);
   CHECK(ctx.validation_errors() == errors_before);
+}
+
+TEST_CASE("dof reading the layers follows a moving gaze: every frame matches the composited graph's") {
+  // The layer squares move with the gaze, so dof's block lists and its color resolve are sorted again and its
+  // frame slots recorded again; with two frames in flight each slot keeps its own squares. Every frame of the
+  // headset graph with depth of field, reading the layers, must match the same frame with the composites: within the
+  // composite's own rounding in its blend bands (2 rgba16f steps), identical in most values.
+  const std::string g = read_config_graph("headset_dof.yaml");
+  const std::vector<std::string> small{"display.resolution=[432,240]", "scene.tessellation=4", "left_dof.pupil_mm=8",
+                                       "right_dof.pupil_mm=8"};
+  std::vector<std::string> composited = small;
+  composited.insert(composited.end(), {"left_dof.read_layers=false", "right_dof.read_layers=false"});
+  auto run = [&](const std::vector<std::string>& sets) {
+    const graph::Plan plan = compile(g, sets, [](graph::CompileOptions& o) { o.readback_every_frame = true; });
+    graph::ExecutorOptions eo;
+    eo.frames_in_flight = 2;
+    eo.step_timing = graph::StepTiming::none;
+    graph::Executor ex(test::test_context(), plan, eo);
+    ex.upload_inputs({});
+    std::map<long long, io::ImageF> frames;
+    for (int f = 0; f < 6; ++f) {
+      graph::FrameInputs in;
+      in.frame = f;
+      const glm::dvec2 gaze{0.2 + 0.12 * f, 0.7 - 0.08 * f};  // across the image, so the squares move every frame
+      in.gaze = {gaze, gaze};
+      for (auto& done : ex.submit(in)) frames[done.timing.frame] = done.outputs.at("panel");
+    }
+    for (auto& done : ex.finish()) frames[done.timing.frame] = done.outputs.at("panel");
+    return frames;
+  };
+  const int errors_before = test::test_context().validation_errors();
+  const auto direct = run(small), composite = run(composited);
+  REQUIRE(direct.size() == 6);
+  REQUIRE(composite.size() == 6);
+  for (long long f = 0; f < 6; ++f) {
+    const io::ImageF &a = direct.at(f), &b = composite.at(f);
+    size_t differ = 0;
+    double worst = 0;
+    for (size_t i = 0; i < a.data.size(); ++i) {
+      differ += a.data[i] != b.data[i];
+      worst = std::max(worst, std::fabs(a.data[i] - b.data[i]) / test::half_ulp(b.data[i]));
+    }
+    INFO("frame " << f << ": " << differ << " of " << a.data.size() << " values differ, worst " << worst
+                  << " rgba16f steps");
+    CHECK(worst <= 2.0);
+    CHECK(differ < a.data.size() / 50);
+  }
+  CHECK(direct.at(0).data != direct.at(5).data);  // the focus and the squares did move
+  CHECK(test::test_context().validation_errors() == errors_before);
 }
