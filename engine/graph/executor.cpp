@@ -255,13 +255,19 @@ void Executor::bind_import(const std::string& output, const ImportedImages& imag
   throw std::logic_error("'" + output + "' is not an imported output of the plan");
 }
 
+io::ImageF Executor::Impl::unpack_staged(int resource, const gpu::Buffer& staging) const {
+  const PlannedResource& res = plan.resources[size_t(resource)];
+  return io::unpack_pixels({static_cast<const uint8_t*>(staging.mapped()), size_t(res.bytes)}, res.format, res.size);
+}
+
 io::ImageF Executor::read_output(const std::string& name) {
   Impl& m = *impl_;
   m.drain(0);
   if (m.plan.readback_every_frame) {
-    auto it = m.last_outputs.find(name);
-    if (it == m.last_outputs.end()) throw std::logic_error("'" + name + "' is not a graph output read back, or no frame ran");
-    return it->second;
+    if (m.last_harvested)
+      for (const auto& [r, buffer] : m.last_harvested->staging)
+        if (m.plan.resources[size_t(r)].name == name) return m.unpack_staged(r, buffer);
+    throw std::logic_error("'" + name + "' is not a graph output read back, or no frame ran");
   }
   if (!m.read_back) {
     m.read_back = true;
@@ -282,11 +288,8 @@ io::ImageF Executor::read_output(const std::string& name) {
         vkCmdCopyImageToBuffer(cmd, img.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging[i].handle(), 1, &region);
       }
     });
-    for (size_t i = 0; i < outs.size(); ++i) {
-      const PlannedResource& res = m.plan.resources[size_t(outs[i])];
-      const auto* p = static_cast<const uint8_t*>(staging[i].mapped());
-      m.last_outputs[res.name] = io::unpack_pixels(std::vector<uint8_t>(p, p + res.bytes), res.format, res.size);
-    }
+    for (size_t i = 0; i < outs.size(); ++i)
+      m.last_outputs[m.plan.resources[size_t(outs[i])].name] = m.unpack_staged(outs[i], staging[i]);
   }
   auto it = m.last_outputs.find(name);
   if (it == m.last_outputs.end()) throw std::logic_error("'" + name + "' is not a graph output read back");

@@ -54,7 +54,8 @@ struct Executor::Impl {
   long long next_frame = 0;
   long long submitted_frames = 0;
   bool read_back = false;
-  std::map<std::string, io::ImageF> last_outputs;
+  std::map<std::string, io::ImageF> last_outputs;  // read_output's, without readback_every_frame
+  const Slot* last_harvested = nullptr;  // with it: the slot of the last frame harvested, its staging still filled
 
   Impl(gpu::Context& c, const Plan& p, ExecutorOptions o);
   ~Impl();
@@ -69,6 +70,7 @@ struct Executor::Impl {
   std::vector<CompletedFrame> submit(const FrameInputs& inputs, const FrameSync& sync);
   CompletedFrame collect(Slot& s);  // waits for the slot's fence, then harvests
   CompletedFrame harvest(Slot& s);  // timestamps, per-step times and read-back outputs of a finished frame
+  io::ImageF unpack_staged(int resource, const gpu::Buffer& staging) const;  // a read-back output's texels
   std::vector<CompletedFrame> drain(int keep_in_flight);
   void record(Slot& s, int slot);
   void record_frame_end(Slot& s, int slot, VkCommandBuffer cmd);

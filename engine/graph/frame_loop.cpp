@@ -68,12 +68,8 @@ CompletedFrame Executor::Impl::harvest(Slot& s) {
     for (size_t i = 0; i < plan.steps.size(); ++i) done.timing.pass_ms[size_t(plan.steps[i].pass)] += done.timing.step_ms[i];
   }
   if (plan.readback_every_frame) {
-    for (const auto& [r, buffer] : s.staging) {
-      const PlannedResource& res = plan.resources[size_t(r)];
-      const auto* p = static_cast<const uint8_t*>(buffer.mapped());
-      done.outputs[res.name] = io::unpack_pixels(std::vector<uint8_t>(p, p + res.bytes), res.format, res.size);
-    }
-    last_outputs = done.outputs;
+    for (const auto& [r, buffer] : s.staging) done.outputs[plan.resources[size_t(r)].name] = unpack_staged(r, buffer);
+    last_harvested = &s;  // read_output reads its staging again rather than keep a copy of every frame's outputs
   }
   return done;
 }

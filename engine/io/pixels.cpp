@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include <Imath/half.h>
 
@@ -47,10 +48,13 @@ std::vector<uint8_t> pack_pixels(const ImageF& img, Format format) {
   return out;
 }
 
-ImageF unpack_pixels(const std::vector<uint8_t>& bytes, Format format, Extent size) {
+ImageF unpack_pixels(std::span<const uint8_t> bytes, Format format, Extent size) {
   const int channels = format_channels(format);
   ImageF img = ImageF::filled(size.width, size.height, channels);
   const size_t n = img.data.size();
+  if (bytes.size() < size_t(size.width) * size.height * size_t(format_bytes_per_pixel(format)))
+    throw std::logic_error("unpack_pixels: " + std::to_string(bytes.size()) + " bytes for a " + std::to_string(size.width) +
+                           "x" + std::to_string(size.height) + " image");
   switch (format) {
     case Format::rgba8:
     case Format::rgba8_srgb:

@@ -49,7 +49,7 @@ io::ImageF read_image(gpu::Context& ctx, const gpu::Image& img) {
     vkCmdCopyImageToBuffer(cmd, img.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.handle(), 1, &region);
   });
   const auto* p = static_cast<const uint8_t*>(staging.mapped());
-  return io::unpack_pixels(std::vector<uint8_t>(p, p + bytes), img.format(), img.extent());
+  return io::unpack_pixels({p, size_t(bytes)}, img.format(), img.extent());
 }
 
 // The graph's own output, read back the usual way.

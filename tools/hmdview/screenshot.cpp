@@ -33,7 +33,7 @@ void write_screenshot(gpu::Context& ctx, VkImage image, Format format, VkExtent2
     transition(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
   });
   const auto* p = static_cast<const uint8_t*>(staging.mapped());
-  io::ImageF img = io::unpack_pixels(std::vector<uint8_t>(p, p + bytes), format, size);
+  io::ImageF img = io::unpack_pixels({p, size_t(bytes)}, format, size);
   // The stored values are sRGB codes already (the conversion encoded them); back to linear so the PNG writer's
   // encoding gives exactly those codes again. A UNORM image holds the codes the shader encoded, the same way.
   for (size_t i = 0; i < img.data.size(); ++i)
