@@ -17,6 +17,10 @@ layout(constant_id = 44) const int LAYERS_IMAGE_H = 1;
 // >= 0: every sample of this pipeline reads that layer alone, with weight 1 (a reader that sorted its work by
 // which layers it needs, passes/foveated_raster/layer_tiles.hpp); -1: each sample blends what covers it.
 layout(constant_id = 45) const int LAYER_ONLY = -1;
+// >= 0: every sample of this pipeline needs only this layer blended over the next coarser one, which weighs 1 under
+// it (a tile in the layer's band, passes/foveated_raster/layer_tiles.hpp: tile_pair); the same values as the
+// whole set's blend there, from half the loads.
+layout(constant_id = 49) const int LAYER_PAIR = -1;
 const ivec2 LAYERS_IMAGE = ivec2(LAYERS_IMAGE_W, LAYERS_IMAGE_H);
 
 vec4 layer_bilinear(int i, vec2 pos) {
@@ -61,6 +65,7 @@ vec4 over(vec4 c, int i, vec2 pos) {
 // 7 times slower on lavapipe: docs/foveation.md).
 vec4 layered_sample(vec2 pos) {
   if (LAYER_ONLY >= 0) return layer_bilinear(max(LAYER_ONLY, 0), pos);
+  if (LAYER_PAIR >= 0) return over(layer_bilinear(min(LAYER_PAIR + 1, LAYERS - 1), pos), max(LAYER_PAIR, 0), pos);
   const vec4 c = layer_bilinear(LAYERS - 1, pos);
   return over(over(over(c, 2, pos), 1, pos), 0, pos);
 }

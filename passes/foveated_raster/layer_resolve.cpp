@@ -30,15 +30,18 @@ LayerResolve::LayerResolve(const graph::KernelContext& k, const std::string& slo
       },
       // A list of tiles that read one coarse layer alone writes rows from a window of its texels (shaders/convert.comp,
       // ROW_WINDOW; upsample_row). Every other list: one pixel per invocation.
-      [&](int layer) {
-        if (!rows(layer)) return std::vector<gpu::SpecConstant>{{46, 0}};
-        const UpsampleRow u = upsample_row(layers_.rest_plan().layers[size_t(layer)].sampling_factor);
+      [&](int mode) {
+        if (!rows(mode)) return std::vector<gpu::SpecConstant>{{46, 0}};
+        const UpsampleRow u = upsample_row(layers_.rest_plan().layers[size_t(mode)].sampling_factor);
         return std::vector<gpu::SpecConstant>{{46, u.window}, gpu::SpecConstant::of_float(47, u.texels_min),
                                               gpu::SpecConstant::of_float(48, u.texels_max)};
       });
 }
 
-bool LayerResolve::rows(int layer) const { return layer >= 0 && !(layer == 0 && layers_.fovea_full()); }
+// The lists of one coarse layer alone (the modes below the pairs'; a full-size fovea is read a pixel each).
+bool LayerResolve::rows(int mode) const {
+  return mode >= 0 && size_t(mode) < tiles_.layers() && !(mode == 0 && layers_.fovea_full());
+}
 
 bool LayerResolve::update(int slot, const graph::FrameInputs& inputs) {
   if (!layers_.update(slot, inputs)) return false;
@@ -47,7 +50,7 @@ bool LayerResolve::update(int slot, const graph::FrameInputs& inputs) {
 }
 
 void LayerResolve::record(VkCommandBuffer cmd, int slot) const {
-  tiles_.dispatch(cmd, slot, layers_.push(slot), kernels_, [this](int layer) { return rows(layer) ? kLayerTile : 1u; });
+  tiles_.dispatch(cmd, slot, layers_.push(slot), kernels_, [this](int mode) { return rows(mode) ? kLayerTile : 1u; });
 }
 
 }  // namespace vrg::passes

@@ -27,7 +27,7 @@ class LayerResolve {
   void record(VkCommandBuffer cmd, int slot) const;
 
  private:
-  bool rows(int layer) const;
+  bool rows(int mode) const;  // a list (LayerTiles mode) read a row of 8 pixels per invocation
   LayerInput layers_;
   LayerTiles tiles_;
   std::vector<std::unique_ptr<gpu::ComputeKernel>> kernels_;

@@ -13,25 +13,44 @@ bool empty(const SampleBox& r) { return r.x1 <= r.x0 || r.y1 <= r.y0; }
 bool overlaps(const SampleBox& b, const SampleBox& r) {
   return !empty(r) && b.x1 >= r.x0 && b.x0 < r.x1 && b.y1 >= r.y0 && b.y0 < r.y1;
 }
+// Whether every sample of `box` gives square r's layer weight 1: blend_px inside each edge that is not the image's
+// border (shaders/foveated_layers.glsl, layer_weight).
+bool in_core(const SampleBox& box, const SampleBox& r, double blend_px, Extent size) {
+  const SampleBox core{r.x0 > 0 ? r.x0 + blend_px : r.x0, r.y0 > 0 ? r.y0 + blend_px : r.y0,
+                       r.x1 < size.width ? r.x1 - blend_px : r.x1, r.y1 < size.height ? r.y1 - blend_px : r.y1};
+  return box.x0 >= core.x0 && box.y0 >= core.y0 && box.x1 < core.x1 && box.y1 < core.y1;
+}
+// Samples outside the image are black whatever the layers hold, so only the part inside counts.
+SampleBox clipped(const SampleBox& in, Extent size) {
+  return {std::max(in.x0, 0.0), std::max(in.y0, 0.0), std::min(in.x1, double(size.width)),
+          std::min(in.y1, double(size.height))};
+}
+// The finest inner square `box` touches, or -1 (only the outermost covers it).
+int finest_touched(const SampleBox& box, const LayerSetPush& squares, size_t layers) {
+  for (size_t k = 0; k + 1 < layers; ++k)
+    if (overlaps(box, square(squares, k))) return int(k);
+  return -1;
+}
 
 }  // namespace
 
 int tile_layer(const SampleBox& in, const LayerSetPush& squares, size_t layers, double blend_px, Extent size) {
-  // Samples outside the image are black whatever the layers hold.
-  const SampleBox box{std::max(in.x0, 0.0), std::max(in.y0, 0.0), std::min(in.x1, double(size.width)),
-                      std::min(in.y1, double(size.height))};
-  for (size_t k = 0; k + 1 < layers; ++k) {
-    const SampleBox r = square(squares, k);
-    if (!overlaps(box, r)) continue;
-    if (r.x1 - r.x0 < 8 || r.y1 - r.y0 < 8) return -1;
-    // The finest square the box touches: it must lie where that layer's weight is 1 (blend_px inside each edge
-    // that is not the image's border), or the samples blend.
-    const SampleBox core{r.x0 > 0 ? r.x0 + blend_px : r.x0, r.y0 > 0 ? r.y0 + blend_px : r.y0,
-                    r.x1 < size.width ? r.x1 - blend_px : r.x1, r.y1 < size.height ? r.y1 - blend_px : r.y1};
-    const bool inside = box.x0 >= core.x0 && box.y0 >= core.y0 && box.x1 < core.x1 && box.y1 < core.y1;
-    return inside ? int(k) : -1;
-  }
-  return size.width < 8 || size.height < 8 ? -1 : int(layers) - 1;  // the outermost alone
+  const SampleBox box = clipped(in, size);
+  const int k = finest_touched(box, squares, layers);
+  if (k < 0) return size.width < 8 || size.height < 8 ? -1 : int(layers) - 1;  // the outermost alone
+  const SampleBox r = square(squares, size_t(k));
+  if (r.x1 - r.x0 < 8 || r.y1 - r.y0 < 8) return -1;
+  // The finest square the box touches: it must lie where that layer's weight is 1, or the samples blend.
+  return in_core(box, r, blend_px, size) ? k : -1;
+}
+
+int tile_pair(const SampleBox& in, const LayerSetPush& squares, size_t layers, double blend_px, Extent size) {
+  const SampleBox box = clipped(in, size);
+  const int k = finest_touched(box, squares, layers);
+  if (k < 0 || in_core(box, square(squares, size_t(k)), blend_px, size)) return -1;  // one layer, not a pair
+  // Layer k blends over layer k + 1, which must weigh 1 under it: the outermost does everywhere.
+  if (size_t(k) + 2 == layers) return k;
+  return in_core(box, square(squares, size_t(k) + 1), blend_px, size) ? k : -1;
 }
 
 LayerTiles::LayerTiles(gpu::Context& ctx, int slots, std::vector<SampleBox> boxes, uint32_t tiles_x, size_t layers,
@@ -43,14 +62,16 @@ LayerTiles::LayerTiles(gpu::Context& ctx, int slots, std::vector<SampleBox> boxe
       image_(image),
       buffer_(ctx, std::max<VkDeviceSize>(4, VkDeviceSize(slots) * boxes_.size() * sizeof(uint32_t)),
               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, name, gpu::BufferMemory::upload),
-      first_(size_t(slots), std::vector<uint32_t>(layers + 1, 0)),
-      count_(size_t(slots), std::vector<uint32_t>(layers + 1, 0)) {}
+      first_(size_t(slots), std::vector<uint32_t>(list_count(layers), 0)),
+      count_(size_t(slots), std::vector<uint32_t>(list_count(layers), 0)) {}
 
 void LayerTiles::update(int slot, const LayerSetPush& squares, bool blend_all) {
-  std::vector<std::vector<uint32_t>> lists(layers_ + 1);
+  std::vector<std::vector<uint32_t>> lists(list_count(layers_));
   for (uint32_t t = 0; t < boxes_.size(); ++t) {
-    const int k = blend_all ? -1 : tile_layer(boxes_[t], squares, layers_, blend_px_, image_);
-    lists[size_t(k + 1)].push_back((t % tiles_x_) | (t / tiles_x_) << 16);
+    int mode = blend_all ? -1 : tile_layer(boxes_[t], squares, layers_, blend_px_, image_);
+    if (mode < 0 && !blend_all)
+      if (const int k = tile_pair(boxes_[t], squares, layers_, blend_px_, image_); k >= 0) mode = pair_mode(layers_, k);
+    lists[size_t(mode + 1)].push_back((t % tiles_x_) | (t / tiles_x_) << 16);
   }
   auto* out = static_cast<uint32_t*>(buffer_.mapped()) + size_t(slot) * boxes_.size();
   uint32_t at = uint32_t(size_t(slot) * boxes_.size());
@@ -78,16 +99,23 @@ std::vector<std::unique_ptr<gpu::ComputeKernel>> list_kernels(
     gpu::Context& ctx, const std::string& shader, const std::vector<VkDescriptorType>& bindings,
     const std::vector<gpu::SpecConstant>& spec, int last_layer, const std::string& name,
     const std::function<void(gpu::ComputeKernel&)>& bind,
-    const std::function<std::vector<gpu::SpecConstant>(int layer)>& more) {
+    const std::function<std::vector<gpu::SpecConstant>(int mode)>& more) {
   std::vector<std::unique_ptr<gpu::ComputeKernel>> out;
-  for (int layer = -1; layer <= last_layer; ++layer) {
-    std::vector<gpu::SpecConstant> mode = spec;
-    mode.push_back({45, layer});
+  // The blended list, each layer's alone, then (with every layer's list) each pair's: layer k over k + 1 only.
+  const size_t layers = size_t(last_layer + 1);
+  const int modes = last_layer < 0 ? 0 : int(list_count(layers)) - 1;
+  for (int m = -1; m < modes; ++m) {
+    const bool pair = m >= int(layers);
+    std::vector<gpu::SpecConstant> constants = spec;
+    constants.push_back({45, pair ? -1 : m});
+    constants.push_back({49, pair ? m - int(layers) : -1});
     if (more)
-      for (const gpu::SpecConstant& c : more(layer)) mode.push_back(c);
-    out.push_back(std::make_unique<gpu::ComputeKernel>(
-        ctx, shader, bindings, uint32_t(sizeof(TiledPush)), mode,
-        name + (layer < 0 ? std::string(" blended") : " layer" + std::to_string(layer))));
+      for (const gpu::SpecConstant& c : more(m)) constants.push_back(c);
+    const std::string what = m < 0 ? " blended"
+                             : pair ? " layers" + std::to_string(m - int(layers)) + "+" + std::to_string(m - int(layers) + 1)
+                                    : " layer" + std::to_string(m);
+    out.push_back(std::make_unique<gpu::ComputeKernel>(ctx, shader, bindings, uint32_t(sizeof(TiledPush)), constants,
+                                                       name + what));
     bind(*out.back());
   }
   return out;
@@ -96,14 +124,16 @@ std::vector<std::unique_ptr<gpu::ComputeKernel>> list_kernels(
 void LayerTiles::dispatch(VkCommandBuffer cmd, int slot, const LayerSetPush& squares,
                           const std::vector<std::unique_ptr<gpu::ComputeKernel>>& kernels,
                           const std::function<uint32_t(int layer)>& tiles_per_group) const {
-  for (int layer = -1; layer < int(layers_); ++layer) {
-    const uint32_t n = count(slot, layer), per = tiles_per_group ? tiles_per_group(layer) : 1;
+  for (int mode = -1; mode + 1 < int(list_count(layers_)); ++mode) {
+    const uint32_t n = count(slot, mode);
+    if (n == 0) continue;  // also every list a blend_all reader has no kernel for
+    const uint32_t per = tiles_per_group ? tiles_per_group(mode) : 1;
     // One dispatch per kTileRow workgroups, the last one only as long as what is left: a grid of whole rows would
     // leave up to a row of idle workgroups, which lavapipe still starts.
     for (uint32_t done = 0; done < n; done += kTileRow * per) {
       const uint32_t tiles = std::min(n - done, kTileRow * per);
-      const TiledPush push{squares, first(slot, layer) + done, tiles};
-      kernels[size_t(layer + 1)]->dispatch(cmd, (tiles + per - 1) / per, 1, &push, slot);
+      const TiledPush push{squares, first(slot, mode) + done, tiles};
+      kernels[size_t(mode + 1)]->dispatch(cmd, (tiles + per - 1) / per, 1, &push, slot);
     }
   }
 }

@@ -3,9 +3,9 @@
 // classification by 64x16 blocks). lavapipe runs both sides of every branch (docs/platform.md), so a shader that picks
 // its layers per pixel pays the loads of all of them. Instead each 8x8 tile of the reader's output is sorted, each
 // frame, by what its samples need: one layer only (inside that layer's square beyond its blend band, and clear of
-// every finer square), or the whole set (a tile across a boundary). Each kind is then one dispatch over its tile
-// list, with the layer fixed for its pipeline, so most of the output reads one layer with four loads, as it
-// reads a composite.
+// every finer square), one layer blended over the next coarser one only (in a band, where that one weighs fully),
+// or the whole set. Each kind is then one dispatch over its tile list, with the layers fixed for its pipeline, so
+// most of the output reads one layer with four loads, as it reads a composite, and a band two layers.
 #pragma once
 
 #include <cstdint>
@@ -37,6 +37,14 @@ struct SampleBox {
 // register-blocked rows of a reader assume 8 or more, passes::upsample_row). `layers` of the set, `blend_px`, the
 // image's `size`.
 int tile_layer(const SampleBox& box, const LayerSetPush& squares, size_t layers, double blend_px, Extent size);
+// For a box tile_layer gives -1: the layer k whose band it lies in when the samples need only layer k blended
+// over layer k + 1 (nothing finer than k touches the box, and k + 1 weighs 1 under all of it), or -1.
+int tile_pair(const SampleBox& box, const LayerSetPush& squares, size_t layers, double blend_px, Extent size);
+
+// A reader's tile lists, each read by a kernel of its own, by mode: -1 the blended list, 0 .. layers - 1 each
+// layer's alone, then pair_mode(layers, k) for layer k over layer k + 1 (k < layers - 1).
+inline size_t list_count(size_t layers) { return 2 * layers; }
+inline int pair_mode(size_t layers, int k) { return int(layers) + k; }
 
 // The sample boxes of a reader that samples the layer set at its own pixel centres (the display step): each
 // `tile_w` x `tile_h` tile of a `size` output, row by row, with `margin` pixels around it.
@@ -49,15 +57,16 @@ struct TiledPush {
   uint32_t first, count;
 };
 
-// The kernels of a reader's tile lists: the blended list's, then, up to `last_layer`, each layer's alone (the
-// layer fixed as LAYER_ONLY, constant 45 of shaders/foveated_layers.glsl). `spec` holds the reader's other
-// constants, LayerInput::spec() among them, and `more(layer)` any that differ by list; `bind` writes each kernel's
+// The kernels of a reader's tile lists, by mode (list_count): the blended list's, then, up to `last_layer` (the
+// set's last layer, or -1 for the blended list only), each layer's alone (LAYER_ONLY, constant 45 of
+// shaders/foveated_layers.glsl) and each pair's (LAYER_PAIR, constant 49). `spec` holds the reader's other
+// constants, LayerInput::spec() among them, and `more(mode)` any that differ by list; `bind` writes each kernel's
 // descriptors. Push constants: TiledPush.
 std::vector<std::unique_ptr<gpu::ComputeKernel>> list_kernels(
     gpu::Context& ctx, const std::string& shader, const std::vector<VkDescriptorType>& bindings,
     const std::vector<gpu::SpecConstant>& spec, int last_layer, const std::string& name,
     const std::function<void(gpu::ComputeKernel&)>& bind,
-    const std::function<std::vector<gpu::SpecConstant>(int layer)>& more = nullptr);
+    const std::function<std::vector<gpu::SpecConstant>(int mode)>& more = nullptr);
 
 class LayerTiles {
  public:
@@ -68,17 +77,17 @@ class LayerTiles {
   // as with a timewarp, which moves the samples). The lists' lengths change with the squares, so a slot whose
   // squares moved is recorded again.
   void update(int slot, const LayerSetPush& squares, bool blend_all);
-  // The list of the tiles that read layer `layer` only, or all layers for -1: where it starts in buffer(), in
-  // uint32 entries (each tile x | y << 16), and its length.
-  uint32_t first(int slot, int layer) const { return first_[size_t(slot)][size_t(layer + 1)]; }
-  uint32_t count(int slot, int layer) const { return count_[size_t(slot)][size_t(layer + 1)]; }
+  // The list of mode `mode` (list_count): where it starts in buffer(), in uint32 entries (each tile x | y << 16),
+  // and its length.
+  uint32_t first(int slot, int mode) const { return first_[size_t(slot)][size_t(mode + 1)]; }
+  uint32_t count(int slot, int mode) const { return count_[size_t(slot)][size_t(mode + 1)]; }
   const gpu::Buffer& buffer() const { return buffer_; }
   size_t layers() const { return layers_; }
-  // Records slot `slot`'s lists, each dispatched by `kernels[layer + 1]` (the blended list first) with a TiledPush,
-  // in parts of at most kTileRow workgroups: one workgroup per tile, or per `tiles_per_group(layer)` tiles.
+  // Records slot `slot`'s lists, each dispatched by `kernels[mode + 1]` (list_kernels) with a TiledPush, in parts
+  // of at most kTileRow workgroups: one workgroup per tile, or per `tiles_per_group(mode)` tiles.
   void dispatch(VkCommandBuffer cmd, int slot, const LayerSetPush& squares,
                 const std::vector<std::unique_ptr<gpu::ComputeKernel>>& kernels,
-                const std::function<uint32_t(int layer)>& tiles_per_group = nullptr) const;
+                const std::function<uint32_t(int mode)>& tiles_per_group = nullptr) const;
 
  private:
   std::vector<SampleBox> boxes_;

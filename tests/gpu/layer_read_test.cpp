@@ -6,6 +6,7 @@
 // the shader.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -224,6 +225,47 @@ TEST_CASE("a distortion tile reads one layer only where every sample has that la
   CHECK(layer(0, 0, 5, 5) == 0);
   CHECK(layer(-8, -8, 5, 5) == 0);  // clipped to the image first
   CHECK(layer(0, 0, 95, 5) == -1);  // the band inside x = 100
+}
+
+TEST_CASE("a tile in a band reads two layers only where nothing finer touches it and the coarser one weighs 1") {
+  // Three layers on a 400x400 image: the fovea's square inside the middle layer's, a 10 px band inside each.
+  passes::LayerSetPush s{};
+  const int squares[2][4] = {{150, 150, 250, 250}, {100, 100, 300, 300}};
+  for (int i = 0; i < 2; ++i)
+    for (int c = 0; c < 4; ++c) s.rect[i][c] = squares[i][c];
+  s.rect[2][2] = s.rect[2][3] = 400;
+  const Extent image{400, 400};
+  auto pair = [&](double x0, double y0, double x1, double y1) {
+    return passes::tile_pair({x0, y0, x1, y1}, s, 3, 10.0, image);
+  };
+  CHECK(pair(152, 170, 158, 180) == 0);   // the fovea's band, inside the middle layer's core: fovea over middle
+  CHECK(pair(102, 170, 108, 180) == 1);   // the middle layer's band, nothing finer near: middle over the outermost
+  CHECK(pair(105, 145, 112, 155) == 1);   // the middle layer's band, clear of the fovea (which starts at x = 150)
+  CHECK(pair(160, 170, 170, 180) == -1);  // the fovea's core: one layer, not a pair
+  CHECK(pair(350, 350, 360, 360) == -1);  // the outermost alone
+  CHECK(pair(95, 170, 105, 180) == 1);    // across the middle layer's edge: only it and the outermost
+  // The fovea's band where the middle layer does not weigh 1 under it: the whole set blends.
+  s.rect[0][0] = 102;
+  CHECK(pair(103, 170, 108, 180) == -1);
+  // Whatever a tile is sorted into, every sample weighs the layers as that list's kernel assumes (brute force).
+  for (double y = 80; y < 320; y += 7)
+    for (double x = 80; x < 320; x += 7) {
+      const int k = pair(x, y, x + 6, y + 6);
+      if (k < 0) continue;
+      for (double py = y; py <= y + 6; py += 1)
+        for (double px = x; px <= x + 6; px += 1) {
+          auto weight = [&](int i) {  // shaders/foveated_layers.glsl, layer_weight
+            const int* r = s.rect[i];
+            if (px < r[0] || py < r[1] || px >= r[2] || py >= r[3]) return 0.0;
+            const double d = std::min({px - r[0], py - r[1], r[2] - px, r[3] - py});
+            return d < 10.0 ? std::clamp(d / 10.0, 0.0, 1.0) : 1.0;
+          };
+          INFO("tile at " << x << ", " << y << " sorted as layer " << k << " over " << k + 1 << "; sample " << px
+                          << ", " << py);
+          for (int i = 0; i < k; ++i) CHECK(weight(i) == 0.0);
+          if (k + 1 < 2) CHECK(weight(k + 1) == 1.0);
+        }
+    }
 }
 
 TEST_CASE("the display step (convert) reading the layers matches composite-then-convert") {
