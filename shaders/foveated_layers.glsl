@@ -19,7 +19,7 @@ layout(constant_id = 44) const int LAYERS_IMAGE_H = 1;
 layout(constant_id = 45) const int LAYER_ONLY = -1;
 // >= 0: every sample of this pipeline needs only this layer blended over the next coarser one, which weighs 1 under
 // it (a tile in the layer's band, passes/foveated_raster/layer_tiles.hpp: tile_pair); the same values as the
-// whole set's blend there, from half the loads.
+// whole set's blend there, from two layers' loads instead of every layer's.
 layout(constant_id = 49) const int LAYER_PAIR = -1;
 const ivec2 LAYERS_IMAGE = ivec2(LAYERS_IMAGE_W, LAYERS_IMAGE_H);
 

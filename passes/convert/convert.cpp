@@ -59,7 +59,8 @@ PassType convert_pass() {
   s.params = {{"clamp", ParamType::boolean, "", 0, 1, ParamValue{false}, "", "clamp values to [0, 1] first"},
               {"read_layers", ParamType::boolean, "", 0, 1, ParamValue{true}, "",
                "when src is a foveated_raster output nothing else needs composited: read its layers directly (the "
-               "display step, docs/foveation.md); false: read the composited image"}};
+               "display step, docs/foveation.md); false: read the composited image"},
+              layer_tiles_param()};
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
     OutputShape o = like_input(q, "src");
     o.format = Format::rgba8;

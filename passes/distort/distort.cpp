@@ -154,7 +154,7 @@ class DistortKernel final : public PassKernel {
       // The tile lists follow the squares; with a timewarp every tile blends, whatever the squares.
       if (layers_[e]->update(u.slot, u.inputs)) {
         u.rerecord = true;
-        if (tiles_[e] && !timewarp_->enabled()) tiles_[e]->update(u.slot, layers_[e]->push(u.slot), false);
+        if (tiles_[e] && !blend_all_) tiles_[e]->update(u.slot, layers_[e]->push(u.slot), false);
       }
     }
     if (!frame_) return;
@@ -289,8 +289,9 @@ class DistortKernel final : public PassKernel {
                       k.resource(slot).size, k.name("tiles " + slot));
     // Sorted here for the rest gaze, again in update() when the squares move. With a timewarp the samples move
     // with the head, so every tile blends and only the blended kernel is made.
-    for (int s = 0; s < k.slots; ++s) tiles_[e]->update(s, layers_[e]->push(s), timewarp_->enabled());
-    const int last = timewarp_->enabled() ? -1 : int(n) - 1;
+    blend_all_ = timewarp_->enabled() || blends_every_tile(k.pass.params);
+    for (int s = 0; s < k.slots; ++s) tiles_[e]->update(s, layers_[e]->push(s), blend_all_);
+    const int last = blend_all_ ? -1 : int(n) - 1;
     layered_[e] = list_kernels(k.gpu, shader, bindings, spec, last, k.name("distort " + slot), [&](gpu::ComputeKernel& kernel) {
       kernel.bind_storage_image(0, layers_[e]->image(0));
       kernel.bind_storage_image(1, k.image("dst"));
@@ -343,6 +344,7 @@ class DistortKernel final : public PassKernel {
   std::optional<LayerInput> layers_[2];
   // A layer set read by the compute methods: the tile lists, and a kernel per list (passes/foveated_raster/layer_tiles.hpp).
   std::optional<LayerTiles> tiles_[2];
+  bool blend_all_ = false;  // every tile blends: a timewarp moves the samples, or layer_tiles: blended
   std::vector<std::unique_ptr<gpu::ComputeKernel>> layered_[2];
   uint32_t index_count_ = 0;
 };
@@ -371,6 +373,7 @@ PassType distort_pass() {
               {"read_layers", ParamType::boolean, "", 0, 1, ParamValue{true}, "",
                "an eye image from foveated_raster that nothing else reads is not composited: this pass samples its "
                "layers directly (docs/foveation.md); false: read the composited image"},
+              layer_tiles_param(),
               {"timewarp", ParamType::boolean, "", 0, 1, ParamValue{false}, "",
                "rotational reprojection: rotate the samples from the frame's render pose to its display pose, read "
                "just before this step is submitted (hmdview turns it on)"}};

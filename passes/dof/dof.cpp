@@ -160,7 +160,8 @@ class DofKernel final : public PassKernel {
       for (const gpu::SpecConstant& c : depth_layers_->spec()) layered_spec.push_back(c);
       depth_blocks_.emplace(k.gpu, k.slots, pixel_tile_boxes(size, 0.0, kBlockWidth, kTile), groups(size.width, kBlockWidth),
                             k.layers("depth").size(), depth_layers_->blend_px(), size, k.name("blocks"));
-      for (int s = 0; s < k.slots; ++s) depth_blocks_->update(s, depth_layers_->push(s), false);
+      blend_all_ = blends_every_tile(p);
+      for (int s = 0; s < k.slots; ++s) depth_blocks_->update(s, depth_layers_->push(s), blend_all_);
     } else {
       sampler_.emplace(k.gpu, k.name("depth sampler"));
     }
@@ -200,7 +201,7 @@ class DofKernel final : public PassKernel {
     };
     if (layered_depth) {  // a kernel per block list (the blended blocks', then each layer's alone)
       tile_kernels_ = list_kernels(k.gpu, "dof_tiles_layered", with_depth_layers(tiles_bindings, true), layered_spec,
-                                   int(depth_blocks_->layers()) - 1, k.name("tiles"), bind_tiles);
+                                   blend_all_ ? -1 : int(depth_blocks_->layers()) - 1, k.name("tiles"), bind_tiles);
     } else {
       tiles_.emplace(k.gpu, half_ ? "dof_tiles_distances" : "dof_tiles", tiles_bindings, 0u, spec, k.name("tiles"));
       bind_tiles(*tiles_);
@@ -302,7 +303,7 @@ class DofKernel final : public PassKernel {
   void update(FrameUpdate& f) override {
     // A layer set's squares follow the gaze: the block lists are sorted again, and the slot recorded again.
     if (depth_layers_ && depth_layers_->update(f.slot, f.inputs)) {
-      depth_blocks_->update(f.slot, depth_layers_->push(f.slot), false);
+      depth_blocks_->update(f.slot, depth_layers_->push(f.slot), blend_all_);
       f.rerecord = true;
     }
     if (color_layers_ && color_layers_->update(f.slot, f.inputs)) f.rerecord = true;
@@ -374,6 +375,7 @@ class DofKernel final : public PassKernel {
   // The inputs read as layers: the view depth's set and its classification blocks, the color's resolve.
   std::optional<LayerInput> depth_layers_;
   std::optional<LayerTiles> depth_blocks_;
+  bool blend_all_ = false;  // layer_tiles: blended
   std::vector<std::unique_ptr<gpu::ComputeKernel>> tile_kernels_;  // by block list (layered depth)
   std::optional<LayerResolve> color_layers_;
   std::optional<gpu::Buffer> spiral_;
@@ -427,6 +429,7 @@ PassType dof_pass() {
       {"read_layers", ParamType::boolean, "", 0, 1, ParamValue{true}, "",
        "when color or depth is a foveated_raster output nothing else needs composited, read its layers directly "
        "(docs/foveation.md; not with half_res or an rgba32f output); false: read the composited image"},
+      layer_tiles_param(),
   };
   s.output_shape = [](const ShapeQuery& q, const std::string&) {
     return OutputShape{dst_format(q.params), true, q.inputs.at("color").size, true};

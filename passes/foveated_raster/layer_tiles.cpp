@@ -34,6 +34,15 @@ int finest_touched(const SampleBox& box, const LayerSetPush& squares, size_t lay
 
 }  // namespace
 
+graph::ParamSpec layer_tiles_param() {
+  return {"layer_tiles", graph::ParamType::choice, "", 0, 0, graph::ParamValue{std::string("sorted")}, "",
+          "reading a foveated layer set: sorted (each tile reads only the layers it needs) or blended (every tile "
+          "blends the whole set: the same values, slower; docs/foveation.md)",
+          {"sorted", "blended"}};
+}
+
+bool blends_every_tile(const graph::ParamSet& params) { return params.choice("layer_tiles") == "blended"; }
+
 int tile_layer(const SampleBox& in, const LayerSetPush& squares, size_t layers, double blend_px, Extent size) {
   const SampleBox box = clipped(in, size);
   const int k = finest_touched(box, squares, layers);

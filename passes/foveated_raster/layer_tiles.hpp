@@ -18,6 +18,7 @@
 #include "core/format.hpp"
 #include "gpu/compute_kernel.hpp"
 #include "gpu/resources.hpp"
+#include "graph/params.hpp"
 #include "passes/foveated_raster/layer_input.hpp"
 
 namespace vrg::passes {
@@ -40,6 +41,11 @@ int tile_layer(const SampleBox& box, const LayerSetPush& squares, size_t layers,
 // For a box tile_layer gives -1: the layer k whose band it lies in when the samples need only layer k blended
 // over layer k + 1 (nothing finer than k touches the box, and k + 1 weighs 1 under all of it), or -1.
 int tile_pair(const SampleBox& box, const LayerSetPush& squares, size_t layers, double blend_px, Extent size);
+
+// The readers' `layer_tiles` parameter: `sorted` (each tile reads only the layers it needs, the default) or
+// `blended` (every tile blends the whole set: the same values, slower; a check of the sorting, and its cost).
+graph::ParamSpec layer_tiles_param();
+bool blends_every_tile(const graph::ParamSet& params);  // layer_tiles: blended
 
 // A reader's tile lists, each read by a kernel of its own, by mode: -1 the blended list, 0 .. layers - 1 each
 // layer's alone, then pair_mode(layers, k) for layer k over layer k + 1 (k < layers - 1).

@@ -342,10 +342,11 @@ TEST_CASE("the display step reads a view depth layer set (r32f) without NaN wher
 namespace {
 
 // A foveated eye with its view depth, and depth of field on it: `dof_params` added to the dof pass's.
-std::string dof_layers_graph(const std::string& fov_params, const std::string& dof_params, int pupil_mm = 8) {
+std::string dof_layers_graph(const std::string& fov_params, const std::string& dof_params, int pupil_mm = 8,
+                             int blend_px = 6) {
   return "vrgraph: 1\ndisplay: rift_cv1\nscene: {preset: ee267, tessellation: 8, backdrop: true}\npasses:\n"
          "  - {name: fov, type: foveated_raster, out: {dst: sharp, view_depth: z}, params: {eye: left, target: "
-         "distortion, m: 0.05, s2: 2, s3: 4, blend_px: 6" + fov_params + "}}\n"
+         "distortion, m: 0.05, s2: 2, s3: 4, blend_px: " + std::to_string(blend_px) + fov_params + "}}\n"
          "  - {name: blur, type: dof, in: {color: sharp, depth: z}, out: {dst: eye}, params: {eye: left, target: "
          "distortion, pupil_mm: " + std::to_string(pupil_mm) + dof_params + "}}\noutputs: [eye]\n";
 }
@@ -402,4 +403,52 @@ TEST_CASE("dof at half resolution or into rgba32f reads composited images, and r
       CHECK(r.block >= 0);
     }
   }
+}
+
+TEST_CASE("every layer reader gives the same values with its tiles sorted as with every tile blending the set") {
+  // Sorting a reader's tiles (one layer alone, a layer over the next coarser one, or the whole set) only leaves out
+  // layers whose weight is 0 or that lie under a layer of weight 1, so `layer_tiles: sorted` must give exactly what
+  // `layer_tiles: blended` gives, at every pixel, bands included: for the display step, the distortion's compute
+  // methods and the depth of field, with three and four layers, at gazes that clip the squares at the border.
+  const std::vector<std::string> panel{"display.resolution=[864,480]"};
+  auto same = [](const io::ImageF& a, const io::ImageF& b) {
+    size_t differ = 0;
+    for (size_t i = 0; i < a.data.size(); ++i) differ += a.data[i] != b.data[i];
+    return differ;
+  };
+  // Blend bands of 6 px, and of 130 px, where a finer layer's band reaches into a coarser one's (the case the pairs
+  // must leave to the whole set's blend).
+  const std::vector<std::pair<int, std::string>> cases{{6, ""}, {6, ", gaze: [60, 400]"}, {130, ""}};
+  for (const std::string layers : {"3", "4"})
+    for (const auto& [band, gaze] : cases) {
+      const std::string fov = ", layers: " + layers + ", m: 0.05, blend_px: " + std::to_string(band) + gaze;
+      auto desktop = [&](const std::string& tiles) {
+        return "vrgraph: 1\ndisplay: guenter_1080p_590mm\nscene: {preset: ee267, tessellation: 8, backdrop: true}\n"
+               "resources: {shown: {format: rgba16f}}\npasses:\n"
+               "  - {name: fov, type: foveated_raster, out: {dst: eye}, params: {" + fov.substr(2) + "}}\n"
+               "  - {name: show, type: convert, in: {src: eye}, out: {dst: shown}, params: {layer_tiles: " + tiles +
+               "}}\noutputs: [shown]\n";
+      };
+      Diagnostics d;
+      const auto plan = graph::compile_graph_text(desktop("sorted"), "<g>", panel, passes::builtin_registry(), d);
+      REQUIRE(plan);
+      const size_t n = plan->resources[size_t(plan->find_resource("eye"))].layers.size();
+      INFO(layers << " layers asked, " << n << " planned, blend_px " << band << gaze);
+      CHECK(n == size_t(std::stoi(layers)));
+      CHECK(same(test::run_graph(desktop("sorted"), {}, 1, panel).at("shown"),
+                 test::run_graph(desktop("blended"), {}, 1, panel).at("shown")) == 0);
+      for (const std::string method : {"analytic", "lut"}) {
+        std::string sorted = headset_graph("foveated_raster", ", method: " + method);
+        const std::string factors = "m: 0.05, blend_px: 6, s2: 2, s3: 4";
+        sorted.replace(sorted.find(factors), factors.size(), fov.substr(2));
+        std::string blended = sorted;
+        blended.replace(blended.find("method: "), 8, "layer_tiles: blended, method: ");
+        INFO(method);
+        CHECK(same(test::run_graph(sorted, {}, 1, panel).at("panel"), test::run_graph(blended, {}, 1, panel).at("panel")) == 0);
+      }
+      const std::string dof = ", samples: disc, focus_mm: 150", eye = ", layers: " + layers + (layers == "4" ? ", s4: 6" : "") + gaze;
+      CHECK(same(test::run_graph(dof_layers_graph(eye, dof, 8, band), {}, 1, panel).at("eye"),
+                 test::run_graph(dof_layers_graph(eye, dof + ", layer_tiles: blended", 8, band), {}, 1, panel).at("eye")) ==
+            0);
+    }
 }
