@@ -154,7 +154,7 @@ class DistortKernel final : public PassKernel {
       // The tile lists follow the squares; with a timewarp every tile blends, whatever the squares.
       if (layers_[e]->update(u.slot, u.inputs)) {
         u.rerecord = true;
-        if (tiles_[e] && !blend_all_) tiles_[e]->update(u.slot, layers_[e]->push(u.slot), false);
+        if (tiles_[e]) tiles_[e]->update(u.slot, layers_[e]->push(u.slot));
       }
     }
     if (!frame_) return;
@@ -285,14 +285,13 @@ class DistortKernel final : public PassKernel {
         boxes.push_back({b.x0 - margin, b.y0 - margin, b.x1 + margin, b.y1 + margin});
       }
     const size_t n = k.layers(slot).size();
-    tiles_[e].emplace(k.gpu, k.slots, std::move(boxes), tiles_x, n, layers_[e]->blend_px(),
-                      k.resource(slot).size, k.name("tiles " + slot));
+    tiles_[e].emplace(k.gpu, k.slots, std::move(boxes), tiles_x, n, layers_[e]->blend_px(), k.resource(slot).size,
+                      timewarp_->enabled() || blends_every_tile(k.pass.params), k.name("tiles " + slot));
     // Sorted here for the rest gaze, again in update() when the squares move. With a timewarp the samples move
     // with the head, so every tile blends and only the blended kernel is made.
-    blend_all_ = timewarp_->enabled() || blends_every_tile(k.pass.params);
-    for (int s = 0; s < k.slots; ++s) tiles_[e]->update(s, layers_[e]->push(s), blend_all_);
-    const int last = blend_all_ ? -1 : int(n) - 1;
-    layered_[e] = list_kernels(k.gpu, shader, bindings, spec, last, k.name("distort " + slot), [&](gpu::ComputeKernel& kernel) {
+    for (int s = 0; s < k.slots; ++s) tiles_[e]->update(s, layers_[e]->push(s));
+    layered_[e] = list_kernels(k.gpu, shader, bindings, spec, tiles_[e]->last_list_layer(), k.name("distort " + slot),
+                               [&](gpu::ComputeKernel& kernel) {
       kernel.bind_storage_image(0, layers_[e]->image(0));
       kernel.bind_storage_image(1, k.image("dst"));
       if (lut) kernel.bind_storage_image(2, k.image("lut"));
@@ -344,7 +343,6 @@ class DistortKernel final : public PassKernel {
   std::optional<LayerInput> layers_[2];
   // A layer set read by the compute methods: the tile lists, and a kernel per list (passes/foveated_raster/layer_tiles.hpp).
   std::optional<LayerTiles> tiles_[2];
-  bool blend_all_ = false;  // every tile blends: a timewarp moves the samples, or layer_tiles: blended
   std::vector<std::unique_ptr<gpu::ComputeKernel>> layered_[2];
   uint32_t index_count_ = 0;
 };

@@ -159,9 +159,9 @@ class DofKernel final : public PassKernel {
       depth_layers_.emplace(k, "depth");
       for (const gpu::SpecConstant& c : depth_layers_->spec()) layered_spec.push_back(c);
       depth_blocks_.emplace(k.gpu, k.slots, pixel_tile_boxes(size, 0.0, kBlockWidth, kTile), groups(size.width, kBlockWidth),
-                            k.layers("depth").size(), depth_layers_->blend_px(), size, k.name("blocks"));
-      blend_all_ = blends_every_tile(p);
-      for (int s = 0; s < k.slots; ++s) depth_blocks_->update(s, depth_layers_->push(s), blend_all_);
+                            k.layers("depth").size(), depth_layers_->blend_px(), size, blends_every_tile(p),
+                            k.name("blocks"));
+      for (int s = 0; s < k.slots; ++s) depth_blocks_->update(s, depth_layers_->push(s));
     } else {
       sampler_.emplace(k.gpu, k.name("depth sampler"));
     }
@@ -173,17 +173,20 @@ class DofKernel final : public PassKernel {
       for (uint32_t i = 0; i < kMaxLayers; ++i) kernel.bind_storage_image(own + i, depth_layers_->image(i));
     };
     const bool layered_depth = depth_layers_.has_value();
-    const uint32_t depth_push = layered_depth ? uint32_t(sizeof(TiledPush)) : 0u;
+    // The kernel of a step that reads the depth at single pixels: `shader`, or its variant reading the layers.
+    auto depth_kernel = [&](std::optional<gpu::ComputeKernel>& kernel, const std::string& shader,
+                            const std::vector<VkDescriptorType>& own, const std::string& what) {
+      if (!layered_depth) kernel.emplace(k.gpu, shader, own, 0u, spec, k.name(what));
+      else kernel.emplace(k.gpu, shader + "_layered", with_depth_layers(own, false), uint32_t(sizeof(TiledPush)),
+                          layered_spec, k.name(what));
+      bind_depth(*kernel, uint32_t(own.size()));
+    };
 
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     // The frame's focus, smoothed over frames in a 1x1 history (shaders/dof_focus.comp); every later step reads it.
     frame_.emplace(k.gpu, sizeof(FrameBlock), k.slots, k.name("frame"));
     smoothing_ = float(p.number("focus_smoothing"));
-    const std::vector<VkDescriptorType> focus_bindings{sampled, storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC};
-    focus_.emplace(k.gpu, layered_depth ? "dof_focus_layered" : "dof_focus",
-                   layered_depth ? with_depth_layers(focus_bindings, false) : focus_bindings, depth_push,
-                   layered_depth ? layered_spec : spec, k.name("focus"));
-    bind_depth(*focus_, 3);
+    depth_kernel(focus_, "dof_focus", {sampled, storage, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC}, "focus");
     focus_->bind_storage_image(1, k.image("focus"));
     focus_->bind_uniform_ring(2, *frame_);
     const Format color_format = k.resource("color").format;
@@ -193,7 +196,7 @@ class DofKernel final : public PassKernel {
     // distance and the upsample writes every pixel.
     const std::vector<VkDescriptorType> tiles_bindings{sampled, storage, storage, storage};
     auto bind_tiles = [&](gpu::ComputeKernel& kernel) {
-      bind_depth(kernel, 4);
+      bind_depth(kernel, uint32_t(tiles_bindings.size()));
       kernel.bind_storage_image(1, k.image("columns"));
       if (half_) kernel.bind_storage_image(2, k.image("inv_distances"));
       kernel.bind_storage_image(3, k.image("focus"));
@@ -201,7 +204,7 @@ class DofKernel final : public PassKernel {
     };
     if (layered_depth) {  // a kernel per block list (the blended blocks', then each layer's alone)
       tile_kernels_ = list_kernels(k.gpu, "dof_tiles_layered", with_depth_layers(tiles_bindings, true), layered_spec,
-                                   blend_all_ ? -1 : int(depth_blocks_->layers()) - 1, k.name("tiles"), bind_tiles);
+                                   depth_blocks_->last_list_layer(), k.name("tiles"), bind_tiles);
     } else {
       tiles_.emplace(k.gpu, half_ ? "dof_tiles_distances" : "dof_tiles", tiles_bindings, 0u, spec, k.name("tiles"));
       bind_tiles(*tiles_);
@@ -237,11 +240,7 @@ class DofKernel final : public PassKernel {
     dilate_->bind_storage_image(1, k.image("near_tiles"));
     dilate_->bind_storage_buffer(2, k.buffer("tile_list"));
     if (!half_) {
-      const std::vector<VkDescriptorType> distances_bindings{sampled, storage, list};
-      distances_.emplace(k.gpu, layered_depth ? "dof_distances_layered" : "dof_distances",
-                         layered_depth ? with_depth_layers(distances_bindings, false) : distances_bindings, depth_push,
-                         layered_depth ? layered_spec : spec, k.name("distances"));
-      bind_depth(*distances_, 3);
+      depth_kernel(distances_, "dof_distances", {sampled, storage, list}, "distances");
       distances_->bind_storage_image(1, k.image("inv_distances"));
       distances_->bind_storage_buffer(2, k.buffer("tile_list"));
     }
@@ -303,7 +302,7 @@ class DofKernel final : public PassKernel {
   void update(FrameUpdate& f) override {
     // A layer set's squares follow the gaze: the block lists are sorted again, and the slot recorded again.
     if (depth_layers_ && depth_layers_->update(f.slot, f.inputs)) {
-      depth_blocks_->update(f.slot, depth_layers_->push(f.slot), blend_all_);
+      depth_blocks_->update(f.slot, depth_layers_->push(f.slot));
       f.rerecord = true;
     }
     if (color_layers_ && color_layers_->update(f.slot, f.inputs)) f.rerecord = true;
@@ -375,7 +374,6 @@ class DofKernel final : public PassKernel {
   // The inputs read as layers: the view depth's set and its classification blocks, the color's resolve.
   std::optional<LayerInput> depth_layers_;
   std::optional<LayerTiles> depth_blocks_;
-  bool blend_all_ = false;  // layer_tiles: blended
   std::vector<std::unique_ptr<gpu::ComputeKernel>> tile_kernels_;  // by block list (layered depth)
   std::optional<LayerResolve> color_layers_;
   std::optional<gpu::Buffer> spiral_;

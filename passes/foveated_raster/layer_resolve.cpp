@@ -9,20 +9,18 @@ namespace vrg::passes {
 // when all its samples weigh that layer fully (a bilinear footprint past the square is clamped to it).
 LayerResolve::LayerResolve(const graph::KernelContext& k, const std::string& slot, const gpu::Image& dst,
                            std::vector<gpu::SpecConstant> spec)
-    : blend_all_(blends_every_tile(k.pass.params)),
-      layers_(k, slot),
+    : layers_(k, slot),
       tiles_(k.gpu, k.slots, pixel_tile_boxes(k.resource(slot).size, 0.0),
              groups(k.resource(slot).size.width, kLayerTile), k.layers(slot).size(), layers_.blend_px(),
-             k.resource(slot).size, k.name("tiles")) {
-  for (int s = 0; s < k.slots; ++s) tiles_.update(s, layers_.push(s), blend_all_);
+             k.resource(slot).size, blends_every_tile(k.pass.params), k.name("tiles")) {
+  for (int s = 0; s < k.slots; ++s) tiles_.update(s, layers_.push(s));
   for (const gpu::SpecConstant& c : layers_.spec()) spec.push_back(c);
   // The layers at bindings 2-5, the tile lists at 6 (binding 0, the composite's, is not in the layered shader; it
   // holds the finest layer so that every binding of the layout has an image).
   std::vector<VkDescriptorType> bindings(6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
   bindings.push_back(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-  const size_t n = tiles_.layers();
   kernels_ = list_kernels(
-      k.gpu, shader_for("convert_layered", k.resource(slot).format), bindings, spec, blend_all_ ? -1 : int(n) - 1,
+      k.gpu, shader_for("convert_layered", k.resource(slot).format), bindings, spec, tiles_.last_list_layer(),
       k.name("resolve"),
       [&](gpu::ComputeKernel& kernel) {
         kernel.bind_storage_image(0, layers_.image(0));
@@ -47,7 +45,7 @@ bool LayerResolve::rows(int mode) const {
 
 bool LayerResolve::update(int slot, const graph::FrameInputs& inputs) {
   if (!layers_.update(slot, inputs)) return false;
-  tiles_.update(slot, layers_.push(slot), blend_all_);
+  tiles_.update(slot, layers_.push(slot));
   return true;
 }
 

@@ -28,7 +28,6 @@ class LayerResolve {
 
  private:
   bool rows(int mode) const;  // a list (LayerTiles mode) read a row of 8 pixels per invocation
-  bool blend_all_;            // layer_tiles: blended
   LayerInput layers_;
   LayerTiles tiles_;
   std::vector<std::unique_ptr<gpu::ComputeKernel>> kernels_;

@@ -43,43 +43,61 @@ graph::ParamSpec layer_tiles_param() {
 
 bool blends_every_tile(const graph::ParamSet& params) { return params.choice("layer_tiles") == "blended"; }
 
-int tile_layer(const SampleBox& in, const LayerSetPush& squares, size_t layers, double blend_px, Extent size) {
+namespace {
+
+// How a tile reads the set: the layer it reads alone, or the layer whose band it lies in over the next coarser
+// one alone, or neither (-1 both: the whole set blends).
+struct TileRead {
+  int alone = -1, pair = -1;
+};
+TileRead classify(const SampleBox& in, const LayerSetPush& squares, size_t layers, double blend_px, Extent size) {
   const SampleBox box = clipped(in, size);
   const int k = finest_touched(box, squares, layers);
-  if (k < 0) return size.width < 8 || size.height < 8 ? -1 : int(layers) - 1;  // the outermost alone
+  if (k < 0) return {size.width < 8 || size.height < 8 ? -1 : int(layers) - 1};  // the outermost alone
   const SampleBox r = square(squares, size_t(k));
-  if (r.x1 - r.x0 < 8 || r.y1 - r.y0 < 8) return -1;
-  // The finest square the box touches: it must lie where that layer's weight is 1, or the samples blend.
-  return in_core(box, r, blend_px, size) ? k : -1;
+  // The finest square the box touches: where that layer's weight is 1 it is read alone (if 8 px or more).
+  if (in_core(box, r, blend_px, size)) return {r.x1 - r.x0 < 8 || r.y1 - r.y0 < 8 ? -1 : k};
+  // Else layer k blends over layer k + 1, which must weigh 1 under it: the outermost does everywhere.
+  const bool coarser_full = size_t(k) + 2 == layers || in_core(box, square(squares, size_t(k) + 1), blend_px, size);
+  return {-1, coarser_full ? k : -1};
 }
 
-int tile_pair(const SampleBox& in, const LayerSetPush& squares, size_t layers, double blend_px, Extent size) {
-  const SampleBox box = clipped(in, size);
-  const int k = finest_touched(box, squares, layers);
-  if (k < 0 || in_core(box, square(squares, size_t(k)), blend_px, size)) return -1;  // one layer, not a pair
-  // Layer k blends over layer k + 1, which must weigh 1 under it: the outermost does everywhere.
-  if (size_t(k) + 2 == layers) return k;
-  return in_core(box, square(squares, size_t(k) + 1), blend_px, size) ? k : -1;
+}  // namespace
+
+int tile_layer(const SampleBox& box, const LayerSetPush& squares, size_t layers, double blend_px, Extent size) {
+  return classify(box, squares, layers, blend_px, size).alone;
+}
+
+int tile_pair(const SampleBox& box, const LayerSetPush& squares, size_t layers, double blend_px, Extent size) {
+  return classify(box, squares, layers, blend_px, size).pair;
 }
 
 LayerTiles::LayerTiles(gpu::Context& ctx, int slots, std::vector<SampleBox> boxes, uint32_t tiles_x, size_t layers,
-                       double blend_px, Extent image, const std::string& name)
+                       double blend_px, Extent image, bool blend_all, const std::string& name)
     : boxes_(std::move(boxes)),
       tiles_x_(tiles_x),
       layers_(layers),
       blend_px_(blend_px),
       image_(image),
+      blend_all_(blend_all),
       buffer_(ctx, std::max<VkDeviceSize>(4, VkDeviceSize(slots) * boxes_.size() * sizeof(uint32_t)),
               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, name, gpu::BufferMemory::upload),
       first_(size_t(slots), std::vector<uint32_t>(list_count(layers), 0)),
-      count_(size_t(slots), std::vector<uint32_t>(list_count(layers), 0)) {}
+      count_(size_t(slots), std::vector<uint32_t>(list_count(layers), 0)),
+      sorted_(size_t(slots), false),
+      lists_(list_count(layers)) {}
 
-void LayerTiles::update(int slot, const LayerSetPush& squares, bool blend_all) {
-  std::vector<std::vector<uint32_t>> lists(list_count(layers_));
+void LayerTiles::update(int slot, const LayerSetPush& squares) {
+  if (blend_all_ && sorted_[size_t(slot)]) return;  // the squares do not change the blended list
+  sorted_[size_t(slot)] = true;
+  std::vector<std::vector<uint32_t>>& lists = lists_;
+  for (std::vector<uint32_t>& l : lists) l.clear();
   for (uint32_t t = 0; t < boxes_.size(); ++t) {
-    int mode = blend_all ? -1 : tile_layer(boxes_[t], squares, layers_, blend_px_, image_);
-    if (mode < 0 && !blend_all)
-      if (const int k = tile_pair(boxes_[t], squares, layers_, blend_px_, image_); k >= 0) mode = pair_mode(layers_, k);
+    int mode = -1;
+    if (!blend_all_) {
+      const TileRead r = classify(boxes_[t], squares, layers_, blend_px_, image_);
+      mode = r.pair >= 0 ? pair_mode(layers_, r.pair) : r.alone;
+    }
     lists[size_t(mode + 1)].push_back((t % tiles_x_) | (t / tiles_x_) << 16);
   }
   auto* out = static_cast<uint32_t*>(buffer_.mapped()) + size_t(slot) * boxes_.size();

@@ -76,13 +76,15 @@ std::vector<std::unique_ptr<gpu::ComputeKernel>> list_kernels(
 
 class LayerTiles {
  public:
-  // `boxes`: per tile of a viewport `tiles_x` tiles wide, row by row.
+  // `boxes`: per tile of a viewport `tiles_x` tiles wide, row by row. `blend_all`: every tile goes to the blended
+  // list whatever the squares (a timewarp moves the samples; `layer_tiles: blended`).
   LayerTiles(gpu::Context& ctx, int slots, std::vector<SampleBox> boxes, uint32_t tiles_x, size_t layers,
-             double blend_px, Extent image, const std::string& name);
-  // Sorts the tiles for frame slot `slot` by the frame's squares (every tile in the blend list when `blend_all`,
-  // as with a timewarp, which moves the samples). The lists' lengths change with the squares, so a slot whose
-  // squares moved is recorded again.
-  void update(int slot, const LayerSetPush& squares, bool blend_all);
+             double blend_px, Extent image, bool blend_all, const std::string& name);
+  // Sorts the tiles for frame slot `slot` by the frame's squares. The lists' lengths change with the squares, so a
+  // slot whose squares moved is recorded again.
+  void update(int slot, const LayerSetPush& squares);
+  // list_kernels' `last_layer` for this reader: the set's last layer, or -1 when every tile blends.
+  int last_list_layer() const { return blend_all_ ? -1 : int(layers_) - 1; }
   // The list of mode `mode` (list_count): where it starts in buffer(), in uint32 entries (each tile x | y << 16),
   // and its length.
   uint32_t first(int slot, int mode) const { return first_[size_t(slot)][size_t(mode + 1)]; }
@@ -101,8 +103,11 @@ class LayerTiles {
   size_t layers_;
   double blend_px_;
   Extent image_;
+  bool blend_all_;
   gpu::Buffer buffer_;
-  std::vector<std::vector<uint32_t>> first_, count_;  // by slot, then layer + 1
+  std::vector<std::vector<uint32_t>> first_, count_;  // by slot, then mode + 1
+  std::vector<bool> sorted_;                          // by slot: update has filled it (once is enough with blend_all)
+  std::vector<std::vector<uint32_t>> lists_;          // update's, kept for their capacity
 };
 
 }  // namespace vrg::passes

@@ -2,8 +2,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
 
 #include "optics/foveation.hpp"
+#include "passes/foveated_raster/layers.hpp"
 
 using namespace vrg;
 using namespace vrg::optics;
@@ -116,4 +118,39 @@ TEST_CASE("hidden_texels holds only texels that every reader takes at the finer 
         check_axis(c.y0, c.y1, c.render_px.height, f.y0, f.y1, h.y0, h.y1);
       }
   }
+}
+
+TEST_CASE("a register-blocked row's texel bounds hold the texel every pixel takes, at any square and phase") {
+  // shaders/upsample_row.glsl in float32, by brute force: for a layer of sampling factor s over a square of e >= 8
+  // pixels rendered at render_size(e, s) texels, every row of 8 pixels starting at any pixel of the square takes
+  // for pixel k the texel floor(tx_k) - first, which must lie in the shader's bounds lo_k .. hi_k, with its right
+  // neighbour and the bounds inside the window (passes::upsample_row).
+  long long rows = 0, outside = 0;
+  std::string first_outside;
+  for (const double s : {1.1, 1.5, 2.0, 2.23, 3.0, 4.8, 5.09, 7.9, 12.35, 16.0}) {
+    const passes::UpsampleRow u = passes::upsample_row(s);
+    for (int e = 8; e <= 400; ++e) {
+      const float scale = float(optics::detail::render_size(e, s)) / float(e);
+      CHECK(scale >= u.texels_min);
+      CHECK(scale <= u.texels_max);
+      for (int x0 = 0; x0 < e; ++x0) {
+        ++rows;
+        const int first = int(std::floor((float(x0) + 0.5f) * scale - 0.5f));
+        for (int k = 0; k < 8; ++k) {
+          const int i = int(std::floor((float(x0 + k) + 0.5f) * scale - 0.5f)) - first;
+          const int lo = int(std::floor(float(k) * u.texels_min - 0.01f));
+          const int hi = int(std::floor(float(k) * u.texels_max + 0.01f)) + 1;
+          if (i >= lo && i <= hi && i + 1 <= u.window - 1 && hi + 1 <= u.window - 1) continue;
+          if (outside++ == 0)
+            first_outside = "s " + std::to_string(s) + ", square " + std::to_string(e) + " px, row from " +
+                            std::to_string(x0) + ", pixel " + std::to_string(k) + ": texel " + std::to_string(i) +
+                            ", bounds " + std::to_string(lo) + ".." + std::to_string(hi) + ", window " +
+                            std::to_string(u.window);
+        }
+      }
+    }
+  }
+  INFO(outside << " pixels outside their bounds; the first: " << first_outside);
+  CHECK(rows > 700000);
+  CHECK(outside == 0);
 }

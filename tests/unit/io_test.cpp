@@ -1,6 +1,8 @@
 // engine/io: EXR and PNG files, and atomic output (docs/design.md, command-line contract).
 #include <catch2/catch.hpp>
 
+#include <span>
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -34,6 +36,7 @@
 #include "io/exr.hpp"
 #include "io/image.hpp"
 #include "io/image_error.hpp"
+#include "io/pixels.hpp"
 #include "io/png.hpp"
 
 namespace fs = std::filesystem;
@@ -590,4 +593,14 @@ TEST_CASE("image error compares color channels on values clamped to 0..1") {
   CHECK(first.max_abs == 0.5);
   CHECK(std::isinf(vrg::io::image_error(a, a).psnr_db));
   CHECK(std::isnan(vrg::io::image_error(a, b, [](uint32_t, uint32_t) { return false; }).mean_abs));
+}
+
+TEST_CASE("unpack_pixels reads texels in place and refuses a buffer shorter than the image", "[io]") {
+  // Two rgba16f texels: 1.0 (0x3c00) and 0.5 (0x3800) in every channel, IEEE half.
+  const std::vector<uint8_t> bytes{0x00, 0x3c, 0x00, 0x3c, 0x00, 0x3c, 0x00, 0x3c,
+                                   0x00, 0x38, 0x00, 0x38, 0x00, 0x38, 0x00, 0x38};
+  const ImageF img = vrg::io::unpack_pixels(bytes, vrg::Format::rgba16f, {2, 1});
+  CHECK(img.at(0, 0, 0) == 1.0f);
+  CHECK(img.at(1, 0, 3) == 0.5f);
+  CHECK_THROWS_AS(vrg::io::unpack_pixels(std::span(bytes).first(15), vrg::Format::rgba16f, {2, 1}), std::logic_error);
 }
