@@ -18,8 +18,10 @@ layout(set = 0, binding = 1, DST_FORMAT) uniform image2D dst;
 // across the band (an inner layer's band; its interior and the outermost layer are written).
 layout(constant_id = 0) const bool EXACT = false;
 layout(constant_id = 1) const bool BLEND = false;
+layout(constant_id = 9) const int AREA_COUNT = 4;  // the rectangles a dispatch covers: 1, or up to 4
+#include "area_groups.glsl"
 layout(push_constant) uniform Push {
-  ivec4 area;      // the part of the square this dispatch covers (passes/foveated_raster/composite.cpp)
+  ivec4 areas[4];  // the parts of the square this dispatch covers (shaders/area_groups.glsl)
   ivec4 rect;      // x0, y0, x1, y1 of the layer's square in display pixels
   ivec2 origin;    // EXACT: where the square starts in `layer` (a full-size source image)
   ivec2 size;      // the layer's render size this frame: the image is allocated for any gaze and may be larger
@@ -28,8 +30,11 @@ layout(push_constant) uniform Push {
 
 void main() {
   const ivec2 display = imageSize(dst);
-  const ivec2 p = pc.area.xy + ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(p, pc.area.zw))) return;
+  ivec4 area;
+  ivec2 origin;
+  if (!area_group(pc.areas, ivec2(3), area, origin)) return;
+  const ivec2 p = origin + ivec2(gl_LocalInvocationID.xy);
+  if (any(greaterThanEqual(p, area.zw))) return;
   const ivec2 size = pc.size;
   const ivec2 extent = pc.rect.zw - pc.rect.xy;
   vec4 c;

@@ -36,12 +36,13 @@ void upsample_row(int x0, int x_end, int y, ivec4 rect, ivec2 size) {
     const int i = ix - first;
     const float fx = tx - float(ix);
     // i lies in lo .. hi; 0.01 texels covers the rounding of tx and of the first texel's position (a few ulps of
-    // positions below 16384).
-    const int lo = int(floor(float(k) * UPSAMPLE_TEXELS_MIN - 0.01));
-    const int hi = int(floor(float(k) * UPSAMPLE_TEXELS_MAX + 0.01)) + 1;
+    // positions below 16384). The first pixel takes the first texel: its position is the same expression.
+    const int lo = k == 0 ? 0 : int(floor(float(k) * UPSAMPLE_TEXELS_MIN - 0.01));
+    const int hi = k == 0 ? 0 : int(floor(float(k) * UPSAMPLE_TEXELS_MAX + 0.01)) + 1;
+    // The lowest candidate is taken unless a higher one matches: one comparison fewer per pixel.
     vec4 left = row[0], right = row[1];
     for (int j = 1; j < UPSAMPLE_WINDOW - 1; ++j)
-      if (j >= lo && j <= hi && i == j) {
+      if (j >= lo && j <= hi && (j == lo || i == j)) {
         left = row[j];
         right = row[j + 1];
       }

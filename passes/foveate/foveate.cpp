@@ -80,6 +80,7 @@ class FoveateKernel final : public PassKernel {
     L.blur->record(r.cmd, axis, L.size);
   }
   void composite(const StepRecording& r, size_t c) const { composite_->record(r.cmd, c, r.slot); }
+  void composite_copy(const StepRecording& r) const { composite_->record_copy(r.cmd, r.slot); }
 
  private:
   struct Layer {
@@ -132,8 +133,13 @@ PassType foveate_pass() {
       steps.push_back({"blur y " + layer_name(i), {{temp_name(i), Use::storage_read}, {layer_name(i), Use::storage_write}},
                        false, records<K>([i](K& k, const StepRecording& r) { k.blur(r, i, 1); })});
     }
+    // The fovea is the source itself: its interior is copied by transfer where the source is rgba16f too.
+    const auto src = q.inputs.find("src");
+    const bool copy = n > 0 && src != q.inputs.end() && composites_by_copy(true, src->second.format, Format::rgba16f);
     add_composite_steps(steps, n, [](size_t i) { return i == 0 ? std::string("src") : layer_name(i); },
-                        [](size_t c) { return records<K>([c](K& k, const StepRecording& r) { k.composite(r, c); }); });
+                        [](size_t c) { return records<K>([c](K& k, const StepRecording& r) { k.composite(r, c); }); },
+                        "dst", "composite",
+                        copy ? records<K>([](K& k, const StepRecording& r) { k.composite_copy(r); }) : StepRecordFn{});
     return steps;
   };
   return {s, [] { return std::make_unique<FoveateKernel>(); }};

@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
+#include "gpu/resources.hpp"
 #include "passes/common.hpp"
 
 namespace vrg::passes {
 
 namespace {
 constexpr uint32_t kUpsampleBlock = 8;  // BLOCK in shaders/foveate_upsample.comp
+constexpr int kBlockedWidth = 64;        // the narrowest square an inner layer is upsampled blocked over
 
 using Rect = std::array<int32_t, 4>;  // x0, y0, x1, y1
 bool empty(const Rect& r) { return r[2] <= r[0] || r[3] <= r[1]; }
@@ -40,8 +43,18 @@ std::vector<Rect> subtract(const Rect& a, const Rect& b) {
 
 // Push constants of shaders/foveate_upsample.comp.
 struct BlockedPush {
-  int32_t area[4], rect[4], size[2];
+  int32_t areas[kCompositeAreas][4], rect[4], size[2];
 };
+
+// The grid of a dispatch over `areas` (shaders/area_groups.glsl), `group` pixels a workgroup: their workgroups in
+// rows of at most 65535 (the least a device allows), the rows as full as the count allows.
+std::array<uint32_t, 2> area_grid(const int32_t (&areas)[kCompositeAreas][4], uint32_t group_w, uint32_t group_h) {
+  uint32_t n = 0;
+  for (const auto& a : areas)
+    if (a[2] > a[0] && a[3] > a[1]) n += groups(uint32_t(a[2] - a[0]), group_w) * groups(uint32_t(a[3] - a[1]), group_h);
+  const uint32_t rows = groups(n, 65535);
+  return {rows ? groups(n, rows) : 0, rows};
+}
 
 }  // namespace
 
@@ -52,6 +65,11 @@ LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::Fove
   blend_px_ = float(blend_px);
   parts_.resize(k.slots);
   const size_t n = plan.layers.size();
+  copy_ = n > 0 && composites_by_copy(full_size(0), k.resource(image(0)).format, k.resource(target).format);
+  if (copy_) {
+    fovea_ = k.image(image(0)).handle();
+    target_ = k.image(target).handle();
+  }
   const std::vector<VkDescriptorType> two(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
   for (size_t c = 0; c < n; ++c) {
     const size_t i = n - 1 - c;
@@ -64,7 +82,8 @@ LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::Fove
     // How it reads the layer, and whether it blends (every layer but the outermost), are fixed for its pipeline.
     kernels_.push_back(std::make_unique<gpu::ComputeKernel>(
         k.gpu, shader, two, uint32_t(sizeof(CompositePush)),
-        std::vector<gpu::SpecConstant>{{0, exact ? 1 : 0}, {1, c > 0 ? 1 : 0}}, k.name("composite layer" + std::to_string(i))));
+        std::vector<gpu::SpecConstant>{{0, exact ? 1 : 0}, {1, c > 0 ? 1 : 0}, {9, i == 0 && !copy_ ? 1 : int(kCompositeAreas)}},
+        k.name("composite layer" + std::to_string(i))));
     kernels_.back()->bind_storage_image(0, k.image(image(i)));
     kernels_.back()->bind_storage_image(1, k.image(target));
     // A layer coarser than the image is upsampled register-blocked where nothing is blended (upsample_row), unless
@@ -73,7 +92,11 @@ LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::Fove
       blocked_.emplace_back(nullptr);
       continue;
     }
-    const UpsampleRow u = upsample_row(l.sampling_factor);
+    // The outermost layer's square is always the image; an inner one is upsampled blocked where it is at least
+    // kBlockedWidth wide, which keeps its bounds within 1/kBlockedWidth texels of each other.
+    const int width = int(size_.width);
+    const UpsampleRow u = c == 0 ? upsample_row(l.sampling_factor, width, width)
+                                 : upsample_row(l.sampling_factor, kBlockedWidth, width);
     blocked_.push_back(std::make_unique<gpu::ComputeKernel>(k.gpu, "foveate_upsample_" + format, two,
                                                             uint32_t(sizeof(BlockedPush)),
                                                             std::vector<gpu::SpecConstant>{{0, u.window},
@@ -99,26 +122,33 @@ std::vector<std::vector<LayerComposite::Part>> LayerComposite::parts_for(const o
     }
     const CompositePush base{{}, {l.x0, l.y0, l.x1, l.y1}, {l.x0, l.y0},
                              {int32_t(l.render_px.width), int32_t(l.render_px.height)}, blend_px_};
-    auto add = [&](const Rect& r, bool blocked) {
-      Part p{base, blocked};
-      std::copy(r.begin(), r.end(), p.push.area);
+    // One dispatch of each kernel, over all of its rectangles.
+    auto add = [&](const std::vector<Rect>& rects, Kind kind) {
+      if (rects.empty()) return;
+      if (rects.size() > kCompositeAreas) throw std::logic_error("composite: more parts than a dispatch holds");
+      Part p{base, kind};
+      for (size_t a = 0; a < rects.size(); ++a) std::copy(rects[a].begin(), rects[a].end(), p.push.areas[a]);
       parts.push_back(p);
     };
     const Rect square{l.x0, l.y0, l.x1, l.y1};
     // The next finer layer writes its own unblended part without reading what is under it.
     const Rect next = i > 0 ? unblended(plan.layers[i - 1], blend_px_, size_) : Rect{};
     const bool blocked = blocked_[c] && l.render_px.width < uint32_t(l.x1 - l.x0) &&
-                         l.render_px.height < uint32_t(l.y1 - l.y0) && l.x1 - l.x0 >= 8 && l.y1 - l.y0 >= 8;
-    if (!blocked) {
+                         l.render_px.height < uint32_t(l.y1 - l.y0) && l.x1 - l.x0 >= kBlockedWidth && l.y1 - l.y0 >= 8;
+    if (i == 0 && copy_) {
+      // The fovea's band blended by the general kernel, its interior copied by transfer.
+      const Rect own = unblended(l, blend_px_, size_);
+      add(subtract(square, own), Kind::general);
+      if (!empty(own)) add({own}, Kind::copy);
+    } else if (!blocked) {
       // The general kernel over the whole square, blending where it must: splitting off the band would save the
-      // interior one load a pixel but cost four more dispatches, about 45 µs each on lavapipe (docs/platform.md).
-      for (const Rect& r : subtract(square, next)) add(r, false);
+      // interior one load a pixel but cost another dispatch, about 0.05 to 0.1 ms on lavapipe (docs/platform.md).
+      add(subtract(square, next), Kind::general);
     } else {
       // The band blended by the general kernel (the outermost layer has none), the rest upsampled.
       const Rect own = c == 0 ? square : unblended(l, blend_px_, size_);
-      if (c > 0)
-        for (const Rect& r : subtract(square, own)) add(r, false);
-      for (const Rect& r : empty(own) ? std::vector<Rect>{} : subtract(own, next)) add(r, true);
+      if (c > 0) add(subtract(square, own), Kind::general);
+      if (!empty(own)) add(subtract(own, next), Kind::blocked);
     }
     out.push_back(std::move(parts));
   }
@@ -129,15 +159,38 @@ bool LayerComposite::set_plan(int slot, const optics::FoveationPlan& plan) { ret
 
 void LayerComposite::record(VkCommandBuffer cmd, size_t c, int slot) const {
   for (const Part& p : parts_[slot][c]) {
-    const uint32_t w = uint32_t(p.push.area[2] - p.push.area[0]), h = uint32_t(p.push.area[3] - p.push.area[1]);
-    if (!p.blocked) {
-      kernels_[c]->dispatch(cmd, groups(w, 8), groups(h, 8), &p.push);
+    if (p.kind == Kind::copy) continue;  // record_copy
+    if (p.kind == Kind::general) {
+      // The finest layer's square is one rectangle, its kernel's grid that rectangle's (AREA_COUNT 1).
+      const int32_t* a = p.push.areas[0];
+      const auto grid = c + 1 == kernels_.size() && !copy_
+                            ? std::array<uint32_t, 2>{groups(uint32_t(a[2] - a[0]), 8), groups(uint32_t(a[3] - a[1]), 8)}
+                            : area_grid(p.push.areas, 8, 8);
+      kernels_[c]->dispatch(cmd, grid[0], grid[1], &p.push);
       continue;
     }
-    const BlockedPush push{{p.push.area[0], p.push.area[1], p.push.area[2], p.push.area[3]},
-                           {p.push.rect[0], p.push.rect[1], p.push.rect[2], p.push.rect[3]},
-                           {p.push.size[0], p.push.size[1]}};
-    blocked_[c]->dispatch(cmd, groups(groups(w, kUpsampleBlock), 8), groups(h, 8), &push);
+    BlockedPush push{};
+    std::copy(&p.push.areas[0][0], &p.push.areas[0][0] + 4 * kCompositeAreas, &push.areas[0][0]);
+    std::copy(std::begin(p.push.rect), std::end(p.push.rect), push.rect);
+    std::copy(std::begin(p.push.size), std::end(p.push.size), push.size);
+    const auto grid = area_grid(push.areas, 8 * kUpsampleBlock, 8);
+    blocked_[c]->dispatch(cmd, grid[0], grid[1], &push);
+  }
+}
+
+void LayerComposite::record_copy(VkCommandBuffer cmd, int slot) const {
+  if (parts_[slot].empty()) return;
+  for (const Part& p : parts_[slot].back()) {
+    if (p.kind != Kind::copy) continue;
+    const int32_t* a = p.push.areas[0];
+    VkImageCopy region{};
+    region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.dstSubresource = region.srcSubresource;
+    region.srcOffset = {p.push.origin[0] + a[0] - p.push.rect[0], p.push.origin[1] + a[1] - p.push.rect[1], 0};
+    region.dstOffset = {a[0], a[1], 0};
+    region.extent = {uint32_t(a[2] - a[0]), uint32_t(a[3] - a[1]), 1};
+    vkCmdCopyImage(cmd, fovea_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target_, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                   &region);
   }
 }
 

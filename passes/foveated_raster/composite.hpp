@@ -2,7 +2,8 @@
 // foveate (layers made from the image): the outermost layer first, over the whole image (the register-blocked
 // upsample when it is smaller than the image), then each inner layer over its square, blended across blend_px.
 // Each square is written in parts: its blend band by the general kernel, the rest by the register-blocked upsample
-// where the layer is coarser than the image, and nothing where the next finer layer writes without blending.
+// where the layer is coarser than the image, and nothing where the next finer layer writes without blending. Each
+// kernel is one dispatch over all of its parts.
 #pragma once
 
 #include <functional>
@@ -30,14 +31,20 @@ class LayerComposite {
   bool set_plan(int slot, const optics::FoveationPlan& plan);
   // Composite step c: 0 is the outermost layer, then inward.
   void record(VkCommandBuffer cmd, size_t c, int slot) const;
+  // Whether the fovea's interior is a transfer copy (composites_by_copy), and its step (composite_copy_step), with
+  // the fovea in TRANSFER_SRC and the target in TRANSFER_DST layout.
+  bool copies() const { return copy_; }
+  void record_copy(VkCommandBuffer cmd, int slot) const;
 
  private:
-  // One dispatch of a composite step over a part of its layer's square: the general kernel
+  // One dispatch of a composite step over parts of its layer's square: the general kernel
   // (shaders/foveate_composite.comp, which blends), or the register-blocked upsample
   // (shaders/foveate_upsample.comp, which only writes).
+  // Or the fovea's interior copied by transfer: push.areas[0] in the target from push.origin on in the fovea.
+  enum class Kind { general, blocked, copy };
   struct Part {
     CompositePush push;
-    bool blocked = false;
+    Kind kind = Kind::general;
     bool operator==(const Part&) const = default;
   };
   std::vector<std::vector<Part>> parts_for(const optics::FoveationPlan& plan) const;
@@ -46,6 +53,8 @@ class LayerComposite {
   graph::PerSlot<std::vector<std::vector<Part>>> parts_;
   float blend_px_ = 0;
   Extent size_{};
+  bool copy_ = false;
+  VkImage fovea_ = VK_NULL_HANDLE, target_ = VK_NULL_HANDLE;  // for the copy
 };
 
 }  // namespace vrg::passes

@@ -114,6 +114,8 @@ class FoveatedRasterKernel final : public PassKernel {
   void shade(const StepRecording& r, size_t i) const { renderers_[i]->record_shading(r.cmd, r.slot); }
   void composite(const StepRecording& r, size_t c) const { composite_->record(r.cmd, c, r.slot); }
   void depth_composite(const StepRecording& r, size_t c) const { depth_composite_->record(r.cmd, c, r.slot); }
+  void composite_copy(const StepRecording& r) const { composite_->record_copy(r.cmd, r.slot); }
+  void depth_composite_copy(const StepRecording& r) const { depth_composite_->record_copy(r.cmd, r.slot); }
 
   std::vector<std::pair<std::string, double>> counters() const override {
     std::vector<std::pair<std::string, double>> out;
@@ -228,13 +230,16 @@ PassType foveated_raster_pass() {
                                       records<K>([i](K& k, const StepRecording& r) { k.draw(r, i); }),
                                       records<K>([i](K& k, const StepRecording& r) { k.shade(r, i); })))
         steps.push_back(std::move(st));
+    // The fovea's interior is copied by transfer (its layers and the outputs have the same formats).
+    const bool copy = plan && composites_by_copy(fovea_full_size(*plan, 0), Format::rgba16f, Format::rgba16f);
     add_composite_steps(steps, n, color_name, [](size_t c) {
       return records<K>([c](K& k, const StepRecording& r) { k.composite(r, c); });
-    });
+    }, "dst", "composite", copy ? records<K>([](K& k, const StepRecording& r) { k.composite_copy(r); }) : StepRecordFn{});
     if (q.connects("view_depth"))
       add_composite_steps(steps, n, view_name, [](size_t c) {
         return records<K>([c](K& k, const StepRecording& r) { k.depth_composite(r, c); });
-      }, "view_depth", "depth composite");
+      }, "view_depth", "depth composite",
+      copy ? records<K>([](K& k, const StepRecording& r) { k.depth_composite_copy(r); }) : StepRecordFn{});
     return steps;
   };
   return {s, [] { return std::make_unique<FoveatedRasterKernel>(); }};

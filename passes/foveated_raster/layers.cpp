@@ -103,7 +103,7 @@ std::vector<std::string> plan_errors(const ShapeQuery& q, Extent display, const 
 
 void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std::function<std::string(size_t)>& image,
                          const std::function<StepRecordFn(size_t)>& record, const std::string& target,
-                         const std::string& label) {
+                         const std::string& label, const StepRecordFn& copy) {
   for (size_t c = 0; c < layers; ++c) {
     const size_t i = layers - 1 - c;
     steps.push_back({composite_step(i, label),
@@ -116,17 +116,31 @@ void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std:
         return double(q.bytes(target) + q.bytes(outer));
       };
   }
+  if (copy && layers > 0) {
+    steps.push_back({composite_copy_step(label), {{image(0), Use::transfer_read}, {target, Use::transfer_write}}, false,
+                     copy});
+    steps.back().composites = target;
+  }
 }
 
-UpsampleRow upsample_row(double sampling_factor) {
-  const double lo = 1.0 / sampling_factor, hi = lo + 1.0 / 8;
+bool composites_by_copy(bool fovea_full_size, Format fovea, Format target) { return fovea_full_size && fovea == target; }
+
+UpsampleRow upsample_row(double sampling_factor, int extent_min, int extent_max) {
+  // The texels per pixel as the shader divides them, float(ceil(e/s)) / float(e), over the squares' widths.
+  float lo = INFINITY, hi = 0;
+  for (int e = std::max(extent_min, 1); e <= extent_max; ++e) {
+    const float t = float(optics::detail::render_size(e, sampling_factor)) / float(e);
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
+  }
   // The last pixel's left texel lies at most floor(7·hi + 0.01) + 1 past the first (shaders/upsample_row.glsl), and
   // its right one next to it; 0.02 here covers the shader's float32 evaluation of that bound.
-  return {int(std::floor(7 * hi + 0.02)) + 3, float(lo), float(hi)};
+  return {int(std::floor(7 * double(hi) + 0.02)) + 3, lo, hi};
 }
 
 std::string layer_draw_step(size_t i) { return "layer" + std::to_string(i); }
 std::string layer_shading_step(size_t i) { return layer_draw_step(i) + " shading"; }
 std::string composite_step(size_t i, const std::string& label) { return label + " layer" + std::to_string(i); }
+std::string composite_copy_step(const std::string& label) { return composite_step(0, label) + " copy"; }
 
 }  // namespace vrg::passes

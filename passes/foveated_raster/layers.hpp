@@ -40,26 +40,34 @@ std::string layer_draw_step(size_t i);
 std::string layer_shading_step(size_t i);
 // The name of the step that composites layer i into an output (`label`: "composite", or the view depth's).
 std::string composite_step(size_t i, const std::string& label = "composite");
+// The step that copies the fovea's interior into that output (composites_by_copy).
+std::string composite_copy_step(const std::string& label = "composite");
 
-// A register-blocked row of 8 pixels upsampled from a layer of `sampling_factor` (shaders/upsample_row.glsl): its
-// texels per pixel, ceil(e/s)/e, lie between 1/s and 1/s + 1/8 for squares of 8 px or more at any gaze, which
-// bounds the texels each pixel may take, and so the window.
+// A register-blocked row of 8 pixels upsampled from a layer of `sampling_factor` (shaders/upsample_row.glsl) over
+// squares extent_min to extent_max pixels wide: their texels per pixel, ceil(e/s)/e, lie between the bounds here
+// (within 1/e above 1/s), which bound the texels each pixel may take, and so the window. The outermost layer's
+// square is the whole image, so its bounds are one value; a reader given the widest range (squares of 8 px or more
+// at any gaze) is right for every square.
 struct UpsampleRow {
   int window;                    // texels
   float texels_min, texels_max;  // per pixel
 };
-UpsampleRow upsample_row(double sampling_factor);
+UpsampleRow upsample_row(double sampling_factor, int extent_min = 8, int extent_max = 16384);
+
+// A composite dispatch covers up to this many rectangles of a layer's square at once (shaders/area_groups.glsl):
+// lavapipe pays about 0.05 to 0.1 ms for each dispatch (docs/platform.md).
+inline constexpr size_t kCompositeAreas = 4;
 
 // Push constants of shaders/foveate_composite.comp, shared by both foveation passes.
 struct CompositePush {
-  int32_t area[4];    // the part of the square this dispatch covers: x0, y0, x1, y1
-  int32_t rect[4];    // the layer's square in display pixels
-  int32_t origin[2];  // EXACT: where the square starts in the layer image
-  int32_t size[2];    // the layer's render size this frame (its image may be larger: allocated for any gaze)
-  float blend_px;     // BLEND: the band's width
+  int32_t areas[kCompositeAreas][4];  // the parts of the square this dispatch covers: x0, y0, x1, y1; unused: empty
+  int32_t rect[4];                    // the layer's square in display pixels
+  int32_t origin[2];                  // EXACT: where the square starts in the layer image
+  int32_t size[2];  // the layer's render size this frame (its image may be larger: allocated for any gaze)
+  float blend_px;   // BLEND: the band's width
   bool operator==(const CompositePush&) const = default;
 };
-static_assert(sizeof(CompositePush) == 52);  // shaders/foveate_composite.comp's block: the ivec2s 8-aligned
+static_assert(sizeof(CompositePush) == 100);  // shaders/foveate_composite.comp's block: the ivec2s 8-aligned
 
 // The plan a foveation pass would use for an image of `display` size, for its schema functions: nothing without a
 // profile or when the parameters are invalid (plan_errors says why, for the schema's check).
@@ -71,10 +79,15 @@ std::vector<std::string> plan_errors(const graph::ShapeQuery& q, Extent display,
 // `record(c)` gives composite step c's record function. The outermost layer's step has a floor for `vrgraph bench`
 // (StepSpec::floor_bytes): it writes every pixel of `target` and reads each of its layer's texels once. The inner
 // layers' squares move with the gaze, so they have none.
+// With `copy`, the fovea's interior (what it writes without blending) is a transfer copy of its own, a step after
+// the fovea's composite step (composites_by_copy).
 void add_composite_steps(std::vector<graph::StepSpec>& steps, size_t layers,
                          const std::function<std::string(size_t)>& image,
                          const std::function<graph::StepRecordFn(size_t)>& record, const std::string& target = "dst",
-                         const std::string& label = "composite");
+                         const std::string& label = "composite", const graph::StepRecordFn& copy = {});
+// Whether the composite copies the fovea's interior by vkCmdCopyImage: a full-size fovea (read one texel per pixel)
+// of the target's own format. On lavapipe a transfer copy costs about a fifth of a compute copy (docs/platform.md).
+bool composites_by_copy(bool fovea_full_size, Format fovea, Format target);
 
 // Parameter entries shared by the foveation passes: m, w0, gaze, layers, s2..s4, scheme.
 std::vector<graph::ParamSpec> foveation_params();

@@ -193,7 +193,8 @@ TEST_CASE("an eye image every reader takes as layers is not composited and has n
     auto p2 = graph::compile_graph_text(g, "<g>", kPanel, passes::builtin_registry(), d);
     REQUIRE(p2);
     CHECK_FALSE(p2->resources[size_t(p2->find_resource("left_eye"))].layered());
-    CHECK(p2->passes.at(size_t(p2->find_pass("left"))).step_count == 2 * n);
+    // n draws, n composites and the copy of the fovea's interior (passes::composite_copy_step).
+    CHECK(p2->passes.at(size_t(p2->find_pass("left"))).step_count == 2 * n + 1);
   }
 }
 

@@ -105,7 +105,7 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
   const graph::PlannedPass& fp = fov_plan.passes.at(0);
   const int post_pass = post_plan.find_pass("post");
   // What each step of the foveated pass is, by its name (passes/foveated_raster/layers.hpp): a layer's draw or
-  // shading, or the composite of a layer.
+  // shading, or the composite of a layer (the fovea's in two steps where its interior is copied).
   struct StepRole {
     size_t layer = 0;
     bool composite = false, shading = false;
@@ -117,7 +117,7 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
     for (size_t i = 0; i < plan.layers.size(); ++i) {
       if (name == passes::layer_draw_step(i) || name == passes::layer_shading_step(i))
         role = {i, false, name == passes::layer_shading_step(i)};
-      else if (name == passes::composite_step(i))
+      else if (name == passes::composite_step(i) || (i == 0 && name == passes::composite_copy_step()))
         role = {i, true, false};
     }
     roles.push_back(role);
