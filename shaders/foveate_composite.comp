@@ -14,16 +14,17 @@ layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D layer;
 #endif
 layout(set = 0, binding = 1, DST_FORMAT) uniform image2D dst;
 // Fixed for a pipeline, so that lavapipe does not pay for the paths a dispatch does not take (docs/platform.md):
-// read `layer` one texel per pixel at origin + (p - rect.xy) (a full-size fovea), and blend over what is there
+// read `layer` one texel per pixel at the pixel itself (a full-size fovea), and blend over what is there
 // across the band (an inner layer's band; its interior and the outermost layer are written).
 layout(constant_id = 0) const bool EXACT = false;
 layout(constant_id = 1) const bool BLEND = false;
 layout(constant_id = 9) const int AREA_COUNT = 4;  // the rectangles a dispatch covers: 1, or up to 4
 #include "area_groups.glsl"
 layout(push_constant) uniform Push {
-  ivec4 areas[4];  // the parts of the square this dispatch covers (shaders/area_groups.glsl)
+  ivec4 areas[4];  // the parts of the square this dispatch covers, their first workgroups and workgroups per row
+  ivec4 first;     // (shaders/area_groups.glsl)
+  ivec4 columns;
   ivec4 rect;      // x0, y0, x1, y1 of the layer's square in display pixels
-  ivec2 origin;    // EXACT: where the square starts in `layer` (a full-size source image)
   ivec2 size;      // the layer's render size this frame: the image is allocated for any gaze and may be larger
   float blend_px;  // BLEND: the band's width
 } pc;
@@ -32,14 +33,14 @@ void main() {
   const ivec2 display = imageSize(dst);
   ivec4 area;
   ivec2 origin;
-  if (!area_group(pc.areas, ivec2(3), area, origin)) return;
+  if (!area_group(pc.areas, pc.first, pc.columns, ivec2(3), area, origin)) return;
   const ivec2 p = origin + ivec2(gl_LocalInvocationID.xy);
   if (any(greaterThanEqual(p, area.zw))) return;
   const ivec2 size = pc.size;
   const ivec2 extent = pc.rect.zw - pc.rect.xy;
   vec4 c;
   if (EXACT) {
-    c = imageLoad(layer, pc.origin + p - pc.rect.xy);
+    c = imageLoad(layer, p);
   } else if (size == extent) {
     c = imageLoad(layer, p - pc.rect.xy);
   } else {

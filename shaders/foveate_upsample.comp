@@ -14,7 +14,9 @@ layout(constant_id = 9) const int AREA_COUNT = 4;  // the rectangles a dispatch 
 layout(set = 0, binding = 0, IN_FORMAT) uniform readonly image2D layer;
 layout(set = 0, binding = 1) uniform writeonly image2D dst;
 layout(push_constant) uniform Push {
-  ivec4 areas[4];  // the rectangles this dispatch writes: x0, y0, x1, y1 (shaders/area_groups.glsl)
+  ivec4 areas[4];  // the rectangles this dispatch writes (x0, y0, x1, y1), their first workgroups and workgroups
+  ivec4 first;     // per row (shaders/area_groups.glsl)
+  ivec4 columns;
   ivec4 rect;      // the layer's square in display pixels
   ivec2 size;      // the layer's render size this frame (its image may be larger)
 } pc;
@@ -30,7 +32,7 @@ void main() {
   ivec4 area;
   ivec2 origin;
   // A workgroup covers 8 rows of 8 invocations of BLOCK pixels: 64x8.
-  if (!area_group(pc.areas, ivec2(6, 3), area, origin)) return;
+  if (!area_group(pc.areas, pc.first, pc.columns, ivec2(6, 3), area, origin)) return;
   const int x0 = origin.x + int(gl_LocalInvocationID.x) * BLOCK;
   const int y = origin.y + int(gl_LocalInvocationID.y);
   if (x0 >= area.z || y >= area.w) return;

@@ -43,16 +43,35 @@ std::vector<Rect> subtract(const Rect& a, const Rect& b) {
 
 // Push constants of shaders/foveate_upsample.comp.
 struct BlockedPush {
-  int32_t areas[kCompositeAreas][4], rect[4], size[2];
+  AreaList parts;
+  int32_t rect[4], size[2];
 };
 
-// The grid of a dispatch over `areas` (shaders/area_groups.glsl), `group` pixels a workgroup: their workgroups in
-// rows of at most 65535 (the least a device allows), the rows as full as the count allows.
-std::array<uint32_t, 2> area_grid(const int32_t (&areas)[kCompositeAreas][4], uint32_t group_w, uint32_t group_h) {
-  uint32_t n = 0;
-  for (const auto& a : areas)
-    if (a[2] > a[0] && a[3] > a[1]) n += groups(uint32_t(a[2] - a[0]), group_w) * groups(uint32_t(a[3] - a[1]), group_h);
-  const uint32_t rows = groups(n, 65535);
+// `rects` for workgroups of group_w x group_h pixels (shaders/area_groups.glsl).
+AreaList area_list(const std::vector<Rect>& rects, uint32_t group_w, uint32_t group_h) {
+  if (rects.size() > kCompositeAreas) throw std::logic_error("composite: more parts than a dispatch holds");
+  AreaList list{};
+  int32_t start[kCompositeAreas + 1] = {};
+  for (size_t a = 0; a < kCompositeAreas; ++a) {
+    uint32_t n = 0;
+    if (a < rects.size()) {
+      std::copy(rects[a].begin(), rects[a].end(), list.areas[a]);
+      if (!empty(rects[a])) {
+        list.columns[a] = int32_t(groups(uint32_t(rects[a][2] - rects[a][0]), group_w));
+        n = uint32_t(list.columns[a]) * groups(uint32_t(rects[a][3] - rects[a][1]), group_h);
+      }
+    }
+    start[a + 1] = start[a] + int32_t(n);
+  }
+  list.first[0] = start[kCompositeAreas];
+  for (size_t a = 1; a < kCompositeAreas; ++a) list.first[a] = start[a];
+  return list;
+}
+
+// The grid of a dispatch over a list: its workgroups in rows of at most 65535 (the least a device allows), the
+// rows as full as the count allows.
+std::array<uint32_t, 2> area_grid(const AreaList& list) {
+  const uint32_t n = uint32_t(list.first[0]), rows = groups(n, 65535);
   return {rows ? groups(n, rows) : 0, rows};
 }
 
@@ -120,14 +139,13 @@ std::vector<std::vector<LayerComposite::Part>> LayerComposite::parts_for(const o
       out.push_back(parts);
       continue;
     }
-    const CompositePush base{{}, {l.x0, l.y0, l.x1, l.y1}, {l.x0, l.y0},
-                             {int32_t(l.render_px.width), int32_t(l.render_px.height)}, blend_px_};
-    // One dispatch of each kernel, over all of its rectangles.
+    const CompositePush base{{}, {l.x0, l.y0, l.x1, l.y1}, {int32_t(l.render_px.width), int32_t(l.render_px.height)},
+                             blend_px_};
+    // One dispatch of each kernel, over all of its rectangles (the copy: one rectangle).
     auto add = [&](const std::vector<Rect>& rects, Kind kind) {
       if (rects.empty()) return;
-      if (rects.size() > kCompositeAreas) throw std::logic_error("composite: more parts than a dispatch holds");
       Part p{base, kind};
-      for (size_t a = 0; a < rects.size(); ++a) std::copy(rects[a].begin(), rects[a].end(), p.push.areas[a]);
+      p.push.parts = kind == Kind::blocked ? area_list(rects, 8 * kUpsampleBlock, 8) : area_list(rects, 8, 8);
       parts.push_back(p);
     };
     const Rect square{l.x0, l.y0, l.x1, l.y1};
@@ -162,32 +180,32 @@ void LayerComposite::record(VkCommandBuffer cmd, size_t c, int slot) const {
     if (p.kind == Kind::copy) continue;  // record_copy
     if (p.kind == Kind::general) {
       // The finest layer's square is one rectangle, its kernel's grid that rectangle's (AREA_COUNT 1).
-      const int32_t* a = p.push.areas[0];
+      const int32_t* a = p.push.parts.areas[0];
       const auto grid = c + 1 == kernels_.size() && !copy_
                             ? std::array<uint32_t, 2>{groups(uint32_t(a[2] - a[0]), 8), groups(uint32_t(a[3] - a[1]), 8)}
-                            : area_grid(p.push.areas, 8, 8);
+                            : area_grid(p.push.parts);
       kernels_[c]->dispatch(cmd, grid[0], grid[1], &p.push);
       continue;
     }
-    BlockedPush push{};
-    std::copy(&p.push.areas[0][0], &p.push.areas[0][0] + 4 * kCompositeAreas, &push.areas[0][0]);
+    BlockedPush push{p.push.parts, {}, {}};
     std::copy(std::begin(p.push.rect), std::end(p.push.rect), push.rect);
     std::copy(std::begin(p.push.size), std::end(p.push.size), push.size);
-    const auto grid = area_grid(push.areas, 8 * kUpsampleBlock, 8);
+    const auto grid = area_grid(push.parts);
     blocked_[c]->dispatch(cmd, grid[0], grid[1], &push);
   }
 }
 
+// The fovea is a full-size image, so the copy reads the rectangle it writes.
 void LayerComposite::record_copy(VkCommandBuffer cmd, int slot) const {
   if (parts_[slot].empty()) return;
   for (const Part& p : parts_[slot].back()) {
     if (p.kind != Kind::copy) continue;
-    const int32_t* a = p.push.areas[0];
+    const int32_t* a = p.push.parts.areas[0];
     VkImageCopy region{};
     region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.dstSubresource = region.srcSubresource;
-    region.srcOffset = {p.push.origin[0] + a[0] - p.push.rect[0], p.push.origin[1] + a[1] - p.push.rect[1], 0};
-    region.dstOffset = {a[0], a[1], 0};
+    region.srcOffset = {a[0], a[1], 0};
+    region.dstOffset = region.srcOffset;
     region.extent = {uint32_t(a[2] - a[0]), uint32_t(a[3] - a[1]), 1};
     vkCmdCopyImage(cmd, fovea_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target_, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
                    &region);

@@ -58,16 +58,23 @@ UpsampleRow upsample_row(double sampling_factor, int extent_min = 8, int extent_
 // lavapipe pays about 0.05 to 0.1 ms for each dispatch (docs/platform.md).
 inline constexpr size_t kCompositeAreas = 4;
 
+// The rectangles of one such dispatch, and where each one's workgroups start (passes::area_list).
+struct AreaList {
+  int32_t areas[kCompositeAreas][4];  // x0, y0, x1, y1; unused ones empty
+  int32_t first[4];                   // the workgroups in all, then the first of rectangles 1 to 3
+  int32_t columns[4];                 // each rectangle's workgroups per row
+  bool operator==(const AreaList&) const = default;
+};
+
 // Push constants of shaders/foveate_composite.comp, shared by both foveation passes.
 struct CompositePush {
-  int32_t areas[kCompositeAreas][4];  // the parts of the square this dispatch covers: x0, y0, x1, y1; unused: empty
-  int32_t rect[4];                    // the layer's square in display pixels
-  int32_t origin[2];                  // EXACT: where the square starts in the layer image
+  AreaList parts;   // the parts of the square this dispatch covers
+  int32_t rect[4];  // the layer's square in display pixels
   int32_t size[2];  // the layer's render size this frame (its image may be larger: allocated for any gaze)
   float blend_px;   // BLEND: the band's width
   bool operator==(const CompositePush&) const = default;
 };
-static_assert(sizeof(CompositePush) == 100);  // shaders/foveate_composite.comp's block: the ivec2s 8-aligned
+static_assert(sizeof(CompositePush) == 124);  // shaders/foveate_composite.comp's block: the ivec2s 8-aligned
 
 // The plan a foveation pass would use for an image of `display` size, for its schema functions: nothing without a
 // profile or when the parameters are invalid (plan_errors says why, for the schema's check).
