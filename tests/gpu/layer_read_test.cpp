@@ -274,8 +274,9 @@ TEST_CASE("the display step (convert) reading the layers matches composite-then-
   // where the composite evaluates each layer at the same positions with the same arithmetic (vertical, then
   // horizontal). Outside the blend bands every pixel is the composite's bit for bit; in a band the composite rounds
   // to rgba16f after each layer it blends and the reader once, so they differ by at most one rgba16f step per
-  // blended layer (two here).
-  for (const std::string gaze : {"", ", gaze: [120, 100]"}) {
+  // blended layer (two here). The gazes clip the squares at the border and off it, which changes how many parts
+  // each composite dispatch covers (shaders/area_groups.glsl) and how much of the fovea is copied.
+  for (const std::string gaze : {"", ", gaze: [120, 100]", ", gaze: [760, 10]", ", gaze: [-30, 400]"}) {
     auto graph = [&](bool layers) {
       return "vrgraph: 1\ndisplay: guenter_1080p_590mm\nscene: {preset: ee267, tessellation: 8, backdrop: true}\n"
              "resources: {shown: {format: rgba16f}}\npasses:\n"

@@ -121,36 +121,46 @@ TEST_CASE("hidden_texels holds only texels that every reader takes at the finer 
 }
 
 TEST_CASE("a register-blocked row's texel bounds hold the texel every pixel takes, at any square and phase") {
-  // shaders/upsample_row.glsl in float32, by brute force: for a layer of sampling factor s over a square of e >= 8
+  // shaders/upsample_row.glsl in float32, by brute force: for a layer of sampling factor s over a square of e
   // pixels rendered at render_size(e, s) texels, every row of 8 pixels starting at any pixel of the square takes
-  // for pixel k the texel floor(tx_k) - first, which must lie in the shader's bounds lo_k .. hi_k, with its right
-  // neighbour and the bounds inside the window (passes::upsample_row).
+  // for pixel k the texel floor(tx_k) - first, which must lie in the shader's bounds lo_k .. hi_k (0 .. 0 for the
+  // first pixel), with its right neighbour and the bounds inside the window (passes::upsample_row). The bounds are
+  // for a range of square widths: the readers' (8 px and up), an inner layer's in the composite (64 px and up,
+  // tested to 1000), and the outermost layer's (the image's width alone).
+  struct Range {
+    int e_min, e_max;
+    bool tested_to_max;  // else up to 400, the squares a test can reach in its time
+  };
   long long rows = 0, outside = 0;
   std::string first_outside;
-  for (const double s : {1.1, 1.5, 2.0, 2.23, 3.0, 4.8, 5.09, 7.9, 12.35, 16.0}) {
-    const passes::UpsampleRow u = passes::upsample_row(s);
-    for (int e = 8; e <= 400; ++e) {
-      const float scale = float(optics::detail::render_size(e, s)) / float(e);
-      CHECK(scale >= u.texels_min);
-      CHECK(scale <= u.texels_max);
-      for (int x0 = 0; x0 < e; ++x0) {
-        ++rows;
-        const int first = int(std::floor((float(x0) + 0.5f) * scale - 0.5f));
-        for (int k = 0; k < 8; ++k) {
-          const int i = int(std::floor((float(x0 + k) + 0.5f) * scale - 0.5f)) - first;
-          const int lo = int(std::floor(float(k) * u.texels_min - 0.01f));
-          const int hi = int(std::floor(float(k) * u.texels_max + 0.01f)) + 1;
-          if (i >= lo && i <= hi && i + 1 <= u.window - 1 && hi + 1 <= u.window - 1) continue;
-          if (outside++ == 0)
-            first_outside = "s " + std::to_string(s) + ", square " + std::to_string(e) + " px, row from " +
-                            std::to_string(x0) + ", pixel " + std::to_string(k) + ": texel " + std::to_string(i) +
-                            ", bounds " + std::to_string(lo) + ".." + std::to_string(hi) + ", window " +
-                            std::to_string(u.window);
+  for (const Range range : {Range{8, 16384, false}, Range{64, 1920, false}, Range{1920, 1920, true},
+                            Range{1000, 1000, true}, Range{9000, 9000, true}})
+    for (const double s : {1.1, 1.5, 2.0, 2.23, 3.0, 4.8, 5.09, 7.9, 12.35, 16.0}) {
+      const passes::UpsampleRow u = passes::upsample_row(s, range.e_min, range.e_max);
+      const int last = range.tested_to_max ? range.e_max : std::min(range.e_max, 400);
+      if (range.e_min == range.e_max) CHECK(u.texels_min == u.texels_max);  // the outermost layer: one value
+      for (int e = range.e_min; e <= last; ++e) {
+        const float scale = float(optics::detail::render_size(e, s)) / float(e);
+        CHECK(scale >= u.texels_min);
+        CHECK(scale <= u.texels_max);
+        for (int x0 = 0; x0 < e; x0 += e > 1000 ? 7 : 1) {
+          ++rows;
+          const int first = int(std::floor((float(x0) + 0.5f) * scale - 0.5f));
+          for (int k = 0; k < 8; ++k) {
+            const int i = int(std::floor((float(x0 + k) + 0.5f) * scale - 0.5f)) - first;
+            const int lo = k == 0 ? 0 : int(std::floor(float(k) * u.texels_min - 0.01f));
+            const int hi = k == 0 ? 0 : int(std::floor(float(k) * u.texels_max + 0.01f)) + 1;
+            if (i >= lo && i <= hi && i + 1 <= u.window - 1 && hi + 1 <= u.window - 1) continue;
+            if (outside++ == 0)
+              first_outside = "s " + std::to_string(s) + ", square " + std::to_string(e) + " px, row from " +
+                              std::to_string(x0) + ", pixel " + std::to_string(k) + ": texel " + std::to_string(i) +
+                              ", bounds " + std::to_string(lo) + ".." + std::to_string(hi) + ", window " +
+                              std::to_string(u.window);
+          }
         }
       }
     }
-  }
   INFO(outside << " pixels outside their bounds; the first: " << first_outside);
-  CHECK(rows > 700000);
+  CHECK(rows > 1500000);
   CHECK(outside == 0);
 }
