@@ -276,7 +276,7 @@ TEST_CASE("the composite's blocked upsample gives the general kernel's values bi
   // pixel comparing only the texels the bounds on its texels per pixel allow (shaders/upsample_row.glsl);
   // `upsample: general` runs the blending kernel at every pixel instead. Both evaluate each pixel with the same
   // arithmetic, so the images must be identical: at the real panel size with the optimised factors (2.23 and 4.80,
-  // windows of 7 and 5 texels), at gazes that move the squares across fractional texel phases and clip them at the border, for
+  // windows of 6 and 4 texels), at gazes that move the squares across fractional texel phases and clip them at the border, for
   // the color and the view depth (layers read a row at a time are also what the display step writes).
   for (const std::string gaze : {"", ", gaze: [701, 333]", ", gaze: [1900, 15]", ", gaze: [-150, 1200]"}) {
     auto graph = [&](const std::string& upsample) {
