@@ -21,6 +21,8 @@ unsigned usage_needed(const Plan& plan, int r) {
         case Use::storage_read_write: needs |= import_storage; break;
         case Use::sampled_read: needs |= import_sampled; break;
         case Use::color_attachment: needs |= import_color_attachment; break;
+        case Use::transfer_read: needs |= import_transfer_src; break;
+        case Use::transfer_write: needs |= import_transfer_dst; break;
         default: needs |= import_transfer_src | import_transfer_dst; break;
       }
     }

@@ -90,30 +90,35 @@ LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::Fove
     target_ = k.image(target).handle();
   }
   const std::vector<VkDescriptorType> two(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+  const int width = int(size_.width);
   for (size_t c = 0; c < n; ++c) {
     const size_t i = n - 1 - c;
     const optics::LayerPlan& l = plan.layers[i];
     const bool exact = full_size(i);
     const std::string format = std::string(format_name(k.resource(image(i)).format));
+    // A layer coarser than the image is upsampled register-blocked where nothing is blended (upsample_row), unless
+    // the pass asks for the general kernel everywhere (`upsample: general`, which gives the same values). The
+    // outermost layer's square is always the image; an inner one is upsampled blocked where it is at least
+    // kBlockedWidth wide, which keeps its bounds within 1/kBlockedWidth texels of each other.
+    const bool blocks = !exact && l.sampling_factor > 1.0 && k.pass.params.choice("upsample") != "general" &&
+                        (c == 0 || width >= kBlockedWidth);
+    // The finest layer's general kernel covers one rectangle (its whole square) unless its band is all it writes:
+    // the rest copied, or upsampled blocked.
+    single_.push_back(i == 0 && !copy_ && !blocks);
     // The blend reads `target` back, so its format qualifier must be the target's own.
     const std::string shader = k.resource(target).format == Format::r32f ? std::string("foveate_composite_into_r32f")
                                                                           : "foveate_composite_" + format;
     // How it reads the layer, and whether it blends (every layer but the outermost), are fixed for its pipeline.
     kernels_.push_back(std::make_unique<gpu::ComputeKernel>(
         k.gpu, shader, two, uint32_t(sizeof(CompositePush)),
-        std::vector<gpu::SpecConstant>{{0, exact ? 1 : 0}, {1, c > 0 ? 1 : 0}, {9, i == 0 && !copy_ ? 1 : int(kCompositeAreas)}},
+        std::vector<gpu::SpecConstant>{{0, exact ? 1 : 0}, {1, c > 0 ? 1 : 0}, {9, single_.back() ? 1 : int(kCompositeAreas)}},
         k.name("composite layer" + std::to_string(i))));
     kernels_.back()->bind_storage_image(0, k.image(image(i)));
     kernels_.back()->bind_storage_image(1, k.image(target));
-    // A layer coarser than the image is upsampled register-blocked where nothing is blended (upsample_row), unless
-    // the pass asks for the general kernel everywhere (`upsample: general`, which gives the same values).
-    if (exact || l.sampling_factor <= 1.0 || k.pass.params.choice("upsample") == "general") {
+    if (!blocks) {
       blocked_.emplace_back(nullptr);
       continue;
     }
-    // The outermost layer's square is always the image; an inner one is upsampled blocked where it is at least
-    // kBlockedWidth wide, which keeps its bounds within 1/kBlockedWidth texels of each other.
-    const int width = int(size_.width);
     const UpsampleRow u = c == 0 ? upsample_row(l.sampling_factor, width, width)
                                  : upsample_row(l.sampling_factor, kBlockedWidth, width);
     blocked_.push_back(std::make_unique<gpu::ComputeKernel>(k.gpu, "foveate_upsample_" + format, two,
@@ -179,9 +184,9 @@ void LayerComposite::record(VkCommandBuffer cmd, size_t c, int slot) const {
   for (const Part& p : parts_[slot][c]) {
     if (p.kind == Kind::copy) continue;  // record_copy
     if (p.kind == Kind::general) {
-      // The finest layer's square is one rectangle, its kernel's grid that rectangle's (AREA_COUNT 1).
+      // A kernel over one rectangle has that rectangle's grid (AREA_COUNT 1).
       const int32_t* a = p.push.parts.areas[0];
-      const auto grid = c + 1 == kernels_.size() && !copy_
+      const auto grid = single_[c]
                             ? std::array<uint32_t, 2>{groups(uint32_t(a[2] - a[0]), 8), groups(uint32_t(a[3] - a[1]), 8)}
                             : area_grid(p.push.parts);
       kernels_[c]->dispatch(cmd, grid[0], grid[1], &p.push);

@@ -31,16 +31,16 @@ class LayerComposite {
   bool set_plan(int slot, const optics::FoveationPlan& plan);
   // Composite step c: 0 is the outermost layer, then inward.
   void record(VkCommandBuffer cmd, size_t c, int slot) const;
-  // Whether the fovea's interior is a transfer copy (composites_by_copy), and its step (composite_copy_step), with
-  // the fovea in TRANSFER_SRC and the target in TRANSFER_DST layout.
-  bool copies() const { return copy_; }
+  // The step that copies the fovea's interior where it is a transfer copy (composites_by_copy,
+  // composite_copy_step), with the fovea in TRANSFER_SRC and the target in TRANSFER_DST layout.
   void record_copy(VkCommandBuffer cmd, int slot) const;
 
  private:
   // One dispatch of a composite step over parts of its layer's square: the general kernel
   // (shaders/foveate_composite.comp, which blends), or the register-blocked upsample
   // (shaders/foveate_upsample.comp, which only writes).
-  // Or the fovea's interior copied by transfer: push.areas[0] in the target from push.origin on in the fovea.
+  // Or the fovea's interior copied by transfer: the rectangle push.parts.areas[0] of the full-size fovea into the
+  // same rectangle of the target.
   enum class Kind { general, blocked, copy };
   struct Part {
     CompositePush push;
@@ -50,6 +50,7 @@ class LayerComposite {
   std::vector<std::vector<Part>> parts_for(const optics::FoveationPlan& plan) const;
   // By composite step: the general kernel, and the blocked one for a layer coarser than the image (else null).
   std::vector<std::unique_ptr<gpu::ComputeKernel>> kernels_, blocked_;
+  std::vector<bool> single_;  // by composite step: its general kernel covers one rectangle (AREA_COUNT 1)
   graph::PerSlot<std::vector<std::vector<Part>>> parts_;
   float blend_px_ = 0;
   Extent size_{};

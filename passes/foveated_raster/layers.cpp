@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/diagnostics.hpp"
 
@@ -126,9 +127,10 @@ void add_composite_steps(std::vector<StepSpec>& steps, size_t layers, const std:
 bool composites_by_copy(bool fovea_full_size, Format fovea, Format target) { return fovea_full_size && fovea == target; }
 
 UpsampleRow upsample_row(double sampling_factor, int extent_min, int extent_max) {
+  if (extent_min < 1 || extent_min > extent_max) throw std::logic_error("upsample_row: no square widths");
   // The texels per pixel as the shader divides them, float(ceil(e/s)) / float(e), over the squares' widths.
   float lo = INFINITY, hi = 0;
-  for (int e = std::max(extent_min, 1); e <= extent_max; ++e) {
+  for (int e = extent_min; e <= extent_max; ++e) {
     const float t = float(optics::detail::render_size(e, sampling_factor)) / float(e);
     lo = std::min(lo, t);
     hi = std::max(hi, t);

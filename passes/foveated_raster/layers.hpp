@@ -46,8 +46,8 @@ std::string composite_copy_step(const std::string& label = "composite");
 // A register-blocked row of 8 pixels upsampled from a layer of `sampling_factor` (shaders/upsample_row.glsl) over
 // squares extent_min to extent_max pixels wide: their texels per pixel, ceil(e/s)/e, lie between the bounds here
 // (within 1/e above 1/s), which bound the texels each pixel may take, and so the window. The outermost layer's
-// square is the whole image, so its bounds are one value; a reader given the widest range (squares of 8 px or more
-// at any gaze) is right for every square.
+// square is the whole image, so its bounds are one value; the default range is right for every square of 8 px or
+// more, which is all the row readers take (narrower squares always blend, passes/foveated_raster/layer_tiles.cpp).
 struct UpsampleRow {
   int window;                    // texels
   float texels_min, texels_max;  // per pixel

@@ -278,7 +278,10 @@ TEST_CASE("the composite's blocked upsample gives the general kernel's values bi
   // arithmetic, so the images must be identical: at the real panel size with the optimised factors (2.23 and 4.80,
   // windows of 6 and 4 texels), at gazes that move the squares across fractional texel phases and clip them at the border, for
   // the color and the view depth (layers read a row at a time are also what the display step writes).
-  for (const std::string gaze : {"", ", gaze: [701, 333]", ", gaze: [1900, 15]", ", gaze: [-150, 1200]"}) {
+  // At [-200, 540] the fovea's square is off the image at the rest gaze, so the plan's finest layer is a coarse one,
+  // whose blend band (up to four rectangles) its general kernel writes.
+  for (const std::string gaze :
+       {"", ", gaze: [701, 333]", ", gaze: [1900, 15]", ", gaze: [-150, 1200]", ", gaze: [-200, 540]"}) {
     auto graph = [&](const std::string& upsample) {
       return "vrgraph: 1\ndisplay: guenter_1080p_590mm\nscene: {preset: ee267, tessellation: 8, backdrop: true}\n"
              "passes:\n  - {name: fov, type: foveated_raster, out: {dst: eye, view_depth: z}, params: {m: 0.0275, "

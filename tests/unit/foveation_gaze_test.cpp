@@ -125,8 +125,8 @@ TEST_CASE("a register-blocked row's texel bounds hold the texel every pixel take
   // pixels rendered at render_size(e, s) texels, every row of 8 pixels starting at any pixel of the square takes
   // for pixel k the texel floor(tx_k) - first, which must lie in the shader's bounds lo_k .. hi_k (0 .. 0 for the
   // first pixel), with its right neighbour and the bounds inside the window (passes::upsample_row). The bounds are
-  // for a range of square widths: the readers' (8 px and up), an inner layer's in the composite (64 px and up,
-  // tested to 1000), and the outermost layer's (the image's width alone).
+  // for a range of square widths: the readers' (8 px and up), an inner layer's in the composite (64 px and up),
+  // each tested to 400 px, and the outermost layer's (the image's width alone).
   struct Range {
     int e_min, e_max;
     bool tested_to_max;  // else up to 400, the squares a test can reach in its time
