@@ -330,6 +330,11 @@ TEST_CASE("foveabench measures layered rendering against full resolution") {
   double sum = 0;
   for (const auto& c : comp) sum += c.get<double>();
   CHECK(sum == Approx(m["composite_ms"].get<double>()).epsilon(1e-9));
+  // The composite against a same-run copy of its output: of one frame, the one frame's ratio.
+  CHECK(m["copy_ms"].get<double>() > 0);
+  CHECK(m["composite_over_copy"].get<double>() ==
+        Approx(m["composite_ms"].get<double>() / m["copy_ms"].get<double>()).epsilon(1e-9));
+  CHECK(r.out.find("comp/copy") != std::string::npos);
   std::stringstream draws(row.substr(row.rfind(',') + 1));
   size_t n = 0;
   for (std::string ms; std::getline(draws, ms, '/'); ++n) CHECK(std::stod(ms) > 0);
@@ -346,6 +351,8 @@ TEST_CASE("foveabench --display-step reads the layers in the display step: no co
   const auto& m = j["rows"][0]["measured"];
   CHECK(m["composite_ms"].get<double>() == 0.0);  // the display step reads the layers: nothing composites them
   CHECK(m["composite_layer_ms"].empty());
+  CHECK(m["copy_ms"].is_null());  // and nothing is compared with a copy
+  CHECK(m["composite_over_copy"].is_null());
   const auto& shown = j["rows"][0]["display_step"];
   CHECK(shown["full_ms"].get<double>() > 0);
   CHECK(shown["layered_ms"].get<double>() > 0);

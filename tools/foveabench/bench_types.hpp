@@ -49,6 +49,9 @@ struct Measurement {
   // rasterization, which do not grow with the cost of a pixel.
   std::vector<double> layer_shading_ms;
   std::vector<double> composite_layer_ms;  // median per layer's composite step, inner first (empty: none)
+  // Where there is a composite: a plain compute copy of its output, alternated with the frames (median), and the
+  // composite over that copy, the median of each frame's ratio (the fixed cost's target: at most 1.2).
+  double copy_ms = 0, composite_over_copy = 0;
   double layers_ms = 0;  // median of all layers' renders: the frame without its composite (a pass reading the layers)
   // With a display step: its median time after the full render and after the layers (reading them).
   double full_display_ms = 0, layered_display_ms = 0;

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
+#include "copy_reference.hpp"
 #include "core/stats.hpp"
 #include "core/text.hpp"
 #include "graph/context.hpp"
@@ -99,6 +101,18 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
   full.upload_inputs({});
   fov.upload_inputs({});
   post.upload_inputs({});
+  // The composite's reference: a copy of an image of its output's size (none when the display step reads the
+  // layers and nothing is composited).
+  const graph::PlannedPass& fov_pass = fov_plan.passes.at(0);
+  const graph::PlannedResource& eye = fov_plan.resources[size_t(fov_pass.outputs.at("dst"))];
+  std::optional<graph::Executor> copy;
+  const graph::Plan copy_plan = tool::copy_reference_plan(eye.size);
+  if (!eye.layered()) {
+    copy.emplace(ctx, copy_plan);
+    copy->upload_inputs({});
+  }
+  const int copy_pass = copy_plan.find_pass(tool::kCopyReferencePass);
+  std::vector<double> copy_ms, composite_over_copy;
   std::vector<double> full_ms, fov_ms, composite_ms, post_ms, layers_ms, full_show_ms, fov_show_ms;
   std::vector<std::vector<double>> layer_ms(plan.layers.size()), shading_ms(plan.layers.size()),
       composite_layer_ms(plan.layers.size());
@@ -126,6 +140,7 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
     const graph::FrameTiming a = full.run_frame();
     const graph::FrameTiming b = fov.run_frame();
     const graph::FrameTiming c = post.run_frame();
+    const double copied = copy ? copy->run_frame().pass_ms[size_t(copy_pass)] : 0.0;
     if (f < o.warmup) continue;
     full_ms.push_back(a.pass_ms[0]);
     fov_ms.push_back(b.pass_ms[0]);
@@ -149,6 +164,7 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
     for (size_t i = 0; i < layers.size(); ++i) layer_ms[i].push_back(layers[i]), shading_ms[i].push_back(shading[i]);
     layers_ms.push_back(b.pass_ms[0] - composite);
     composite_ms.push_back(composite);
+    if (copy && copied > 0) copy_ms.push_back(copied), composite_over_copy.push_back(composite / copied);
   }
   Measurement r;
   r.full_ms = summarize(full_ms).median;
@@ -156,6 +172,10 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
   r.composite_ms = summarize(composite_ms).median;
   r.post_ms = summarize(post_ms).median;
   r.layers_ms = summarize(layers_ms).median;
+  if (!copy_ms.empty()) {
+    r.copy_ms = summarize(copy_ms).median;
+    r.composite_over_copy = summarize(composite_over_copy).median;
+  }
   if (o.display_step) {
     r.full_display_ms = summarize(full_show_ms).median;
     r.layered_display_ms = summarize(fov_show_ms).median;

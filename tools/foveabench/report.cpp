@@ -57,10 +57,10 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
   std::printf("%-8s %-16s %-18s %-24s %-22s %8s", "m", "factors", "bounds (deg)", "squares (px)", "render (px)",
               "savings");
   if (o.measure)
-    std::printf(" %9s %9s %6s %8s %7s %9s %8s %9s | %8s %9s %8s | %-20s %-20s %8s %-18s | %9s %8s %7s", "full ms",
-                "fov ms", "comp%", "speedup", "meas/an", "fovea max", "PSNR dB", "mean abs", "post ms", "fovea max",
-                "PSNR dB", "layer draws ms", "of which shading", "comp ms", "comp per layer", "layers ms", "speedup",
-                "meas/an");
+    std::printf(" %9s %9s %6s %8s %7s %9s %8s %9s | %8s %9s %8s | %-20s %-20s %8s %-18s %9s | %9s %8s %7s",
+                "full ms", "fov ms", "comp%", "speedup", "meas/an", "fovea max", "PSNR dB", "mean abs", "post ms",
+                "fovea max", "PSNR dB", "layer draws ms", "of which shading", "comp ms", "comp per layer",
+                "comp/copy", "layers ms", "speedup", "meas/an");
   if (o.measure && o.display_step) std::printf(" | %9s %9s %8s", "show ms", "fov show", "frame x");
   std::printf("\n");
   for (const Row& r : rows) {
@@ -74,9 +74,10 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
                   cell("%.2f", x.periphery_psnr_db).c_str(), cell("%.2g", x.periphery_mean_abs).c_str());
       std::printf(" | %8.2f %9.2g %8s", x.post_ms, x.post_fovea_max_abs, cell("%.2f", x.post_psnr_db).c_str());
       // Where the layered frame's time goes: each layer, inner first (of which its deferred shading), and the
-      // composite of all of them.
-      std::printf(" | %-20s %-20s %8.2f %-18s", list(x.layer_ms, 1).c_str(), list(x.layer_shading_ms, 1).c_str(),
-                  x.composite_ms, x.composite_layer_ms.empty() ? "-" : list(x.composite_layer_ms, 2).c_str());
+      // composite of all of them, and against a same-run copy of its output.
+      std::printf(" | %-20s %-20s %8.2f %-18s %9s", list(x.layer_ms, 1).c_str(), list(x.layer_shading_ms, 1).c_str(),
+                  x.composite_ms, x.composite_layer_ms.empty() ? "-" : list(x.composite_layer_ms, 2).c_str(),
+                  x.copy_ms > 0 ? fixed(x.composite_over_copy, 2).c_str() : "-");
       // The layers alone: the frame when its consumer reads them and no composite is made.
       std::printf(" | %9.2f %8.2f %7.2f", x.layers_ms, r.layers_speedup(), r.layers_speedup() / r.plan.savings);
       // The display step after each render, and the whole frame's speedup with it.
@@ -92,7 +93,7 @@ std::string csv(const std::vector<Row>& rows, bool display_step) {
                     "composite_ms,measured_speedup,measured_over_analytic,fovea_max_abs,periphery_psnr_db,"
                     "periphery_mean_abs,post_ms,post_fovea_max_abs,post_periphery_psnr_db,post_periphery_mean_abs,"
                     "layers_ms,layers_speedup,layers_over_analytic,full_display_ms,layered_display_ms,frame_speedup,"
-                    "composite_layer_ms,layer_shading_ms,layer_draw_ms\n";
+                    "copy_ms,composite_over_copy,composite_layer_ms,layer_shading_ms,layer_draw_ms\n";
   for (const Row& r : rows) {
     out += short_number(r.m, 9) + "," + std::to_string(r.plan.layers.size()) + "," + list(factors(r), 3) + "," +
            list(bounds(r), 3) + "," + sizes(r, false) + "," + sizes(r, true) + "," + fixed(r.plan.savings, 4);
@@ -107,9 +108,10 @@ std::string csv(const std::vector<Row>& rows, bool display_step) {
              (display_step ? fixed(x.full_display_ms, 3) + "," + fixed(x.layered_display_ms, 3) + "," +
                                  fixed(r.frame_speedup(), 4)
                            : std::string(",,")) +
+             "," + (x.copy_ms > 0 ? fixed(x.copy_ms, 3) + "," + fixed(x.composite_over_copy, 4) : std::string(",")) +
              "," + list(x.composite_layer_ms, 3) + "," + list(x.layer_shading_ms, 3) + "," + list(x.layer_ms, 3);
     } else {
-      out += ",,,,,,,,,,,,,,,,,,,,,";
+      out += ",,,,,,,,,,,,,,,,,,,,,,,";
     }
     out += "\n";
   }
@@ -138,6 +140,9 @@ std::string json(const Options& o, const std::vector<Row>& rows, const std::stri
       jr["measured"] = {{"full_ms", x.full_ms}, {"foveated_ms", x.foveated_ms}, {"composite_ms", x.composite_ms},
                         {"layer_ms", x.layer_ms}, {"layer_shading_ms", x.layer_shading_ms},
                         {"composite_layer_ms", x.composite_layer_ms}, {"speedup", r.speedup()},
+                        {"copy_ms", x.copy_ms > 0 ? nlohmann::json(x.copy_ms) : nlohmann::json(nullptr)},
+                        {"composite_over_copy",
+                         x.copy_ms > 0 ? nlohmann::json(x.composite_over_copy) : nlohmann::json(nullptr)},
                         {"layers_ms", x.layers_ms}, {"layers_speedup", r.layers_speedup()},
                         {"measured_over_analytic", r.speedup() / r.plan.savings}, {"fovea_max_abs", x.fovea_max_abs},
                         {"periphery_psnr_db", std::isfinite(x.periphery_psnr_db) ? nlohmann::json(x.periphery_psnr_db)

@@ -10,6 +10,7 @@
 
 #include "bench_throughput.hpp"
 #include "commands.hpp"
+#include "copy_reference.hpp"
 #include "core/json_text.hpp"
 #include "core/printable.hpp"
 #include "tracker_input.hpp"
@@ -36,21 +37,6 @@ Extent reference_size(const graph::Plan& plan) {
     }
   }
   return best;
-}
-
-graph::Plan copy_plan(Extent size) {
-  const std::string text = "vrgraph: 1\n"
-                           "resources: {image: {format: rgba16f}, copied: {format: rgba16f}}\n"
-                           "passes:\n"
-                           "  - {name: image, type: pattern, out: {dst: image}, params: {kind: noise, size: [" +
-                           std::to_string(size.width) + ", " + std::to_string(size.height) +
-                           "]}}\n"
-                           "  - {name: copy, type: copy, in: {src: image}, out: {dst: copied}}\n"
-                           "outputs: [copied]\n";
-  Diagnostics diag;
-  auto plan = graph::compile_graph_text(text, "<copy reference>", {}, passes::builtin_registry(), diag);
-  if (!plan) throw std::logic_error("copy reference graph: " + diag.format());
-  return std::move(*plan);
 }
 
 struct PassStats {
@@ -119,7 +105,7 @@ int cmd_bench(const RunArgs& args) {
   for (const std::string& name : fill_missing_inputs(s))
     std::fprintf(stderr, "note: input '%s' is not bound; benchmarking it as white noise\n", name.c_str());
   const Extent ref = reference_size(s.plan);
-  const graph::Plan reference = copy_plan(ref);
+  const graph::Plan reference = copy_reference_plan(ref);
 
   const TrackerInput tracker = open_tracker_input(args.motion.tracker);
   const graph::FrameSource source(args.motion.options(), tracker.provider);
@@ -132,7 +118,7 @@ int cmd_bench(const RunArgs& args) {
   copy.upload_inputs({});
   std::vector<std::vector<double>> pass_ms(s.plan.passes.size()), step_ms(s.plan.steps.size());
   std::vector<double> frame_ms, copy_ms;
-  const int copy_pass = reference.find_pass("copy");
+  const int copy_pass = reference.find_pass(kCopyReferencePass);
   for (int f = 0; f < args.warmup + args.frames; ++f) {
     // Alternate graph and reference frame by frame, so slow drift of the machine affects both alike.
     const graph::FrameTiming t = ex.run_frame(source.frame(f));
