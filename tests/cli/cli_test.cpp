@@ -210,6 +210,20 @@ TEST_CASE("bench's floor of the distortion and of the depth of field, counted by
     CHECK(j["passes"][1]["type"] == "dof");
     CHECK(j["passes"][1]["floor_copies"].get<double>() == want);
   }
+  // Reading layer sets (headset_dof.yaml: each eye's dof reads its color and view depth layers), the copy and the
+  // tiles of dof count images that are never made: no estimate, where the composited graph has one.
+  for (const std::string layers : {"true", "false"}) {
+    r = vrgraph("bench " + src("configs/graphs/headset_dof.yaml") + " --set display.resolution=[216,120] --set "
+                "left_dof.read_layers=" + layers + " --frames 1 --warmup 0 --frames-in-flight 1 --json");
+    INFO(r.out);
+    REQUIRE(r.status == 0);
+    j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+    const nlohmann::json* dof = nullptr;
+    for (const auto& p : j["passes"])
+      if (p["name"] == "left_dof") dof = &p;
+    REQUIRE(dof);
+    CHECK((*dof).contains("floor_copies") == (layers == "false"));
+  }
 }
 
 TEST_CASE("docs/passes.md is what vrgraph passes --markdown prints") {

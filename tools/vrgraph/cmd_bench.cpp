@@ -70,15 +70,21 @@ double step_floor(const graph::Plan& plan, size_t step, Extent ref) {
       if (const auto it = m->find(slot); it != m->end() && it->second >= 0) return &plan.resources[size_t(it->second)];
     return nullptr;
   };
+  // A layer set read in place of its composite (graph/plan.hpp, PlannedResource::layers) is no one image: what
+  // reading it must cost depends on the frame's layers, so a floor that counts it has no estimate.
+  bool layered = false;
   auto pixels = [&](const std::string& slot) -> uint64_t {
     const graph::PlannedResource* r = resource(slot);
+    layered |= r && r->layered();
     return r && !r->buffer ? r->size.pixels() : 0;
   };
   auto bytes = [&](const std::string& slot) -> uint64_t {
     const graph::PlannedResource* r = resource(slot);
+    layered |= r && r->layered();
     return r && !r->buffer ? r->size.pixels() * uint64_t(format_bytes_per_pixel(r->format)) : 0;
   };
-  return floor({p.params, st.name, pixels, bytes}) / (16.0 * double(ref.pixels()));
+  const double copies = floor({p.params, st.name, pixels, bytes}) / (16.0 * double(ref.pixels()));
+  return layered ? 0.0 : copies;
 }
 
 double pass_floor(const graph::Plan& plan, int pass, Extent ref) {
