@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "optics/foveation.hpp"
@@ -163,4 +164,12 @@ TEST_CASE("a register-blocked row's texel bounds hold the texel every pixel take
   INFO(outside << " pixels outside their bounds; the first: " << first_outside);
   CHECK(rows > 1500000);
   CHECK(outside == 0);
+}
+
+TEST_CASE("a register-blocked row's bounds need at least one square width") {
+  // A range with no width in it has no bounds: asked for one (a composite over an image narrower than the widths it
+  // upsamples blocked), upsample_row refuses rather than return an empty window.
+  CHECK_THROWS_AS(passes::upsample_row(2.0, 64, 63), std::logic_error);
+  CHECK_THROWS_AS(passes::upsample_row(2.0, 0, 8), std::logic_error);
+  CHECK(passes::upsample_row(2.0, 64, 64).texels_min == 0.5f);  // ceil(64 / 2) / 64
 }
