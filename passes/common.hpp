@@ -27,5 +27,7 @@ graph::OutputShape like_input(const graph::ShapeQuery& q, const std::string& slo
 std::vector<std::string> same_format(const graph::ShapeQuery& q, const std::string& a, const std::string& b);
 
 inline uint32_t groups(uint32_t items, uint32_t per_group) { return (items + per_group - 1) / per_group; }
+// The workgroups a dispatch may count along x on any device (maxComputeWorkGroupCount's least value).
+inline constexpr uint32_t kMaxGroupsX = 65535;
 
 }  // namespace vrg::passes

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 
 #include "gpu/resources.hpp"
@@ -41,11 +42,9 @@ std::vector<Rect> subtract(const Rect& a, const Rect& b) {
   return out;
 }
 
-// Push constants of shaders/foveate_upsample.comp.
-struct BlockedPush {
-  AreaList parts;
-  int32_t rect[4], size[2];
-};
+// shaders/foveate_upsample.comp's push constants are the general kernel's without the blend width.
+constexpr uint32_t kBlockedPushBytes = uint32_t(offsetof(CompositePush, blend_px));
+static_assert(kBlockedPushBytes == 120);
 
 // `rects` for workgroups of group_w x group_h pixels (shaders/area_groups.glsl).
 AreaList area_list(const std::vector<Rect>& rects, uint32_t group_w, uint32_t group_h) {
@@ -68,10 +67,10 @@ AreaList area_list(const std::vector<Rect>& rects, uint32_t group_w, uint32_t gr
   return list;
 }
 
-// The grid of a dispatch over a list: its workgroups in rows of at most 65535 (the least a device allows), the
-// rows as full as the count allows.
+// The grid of a dispatch over a list: its workgroups in rows of at most kMaxGroupsX, the rows as full as the count
+// allows.
 std::array<uint32_t, 2> area_grid(const AreaList& list) {
-  const uint32_t n = uint32_t(list.first[0]), rows = groups(n, 65535);
+  const uint32_t n = uint32_t(list.first[0]), rows = groups(n, kMaxGroupsX);
   return {rows ? groups(n, rows) : 0, rows};
 }
 
@@ -119,10 +118,8 @@ LayerComposite::LayerComposite(const graph::KernelContext& k, const optics::Fove
       blocked_.emplace_back(nullptr);
       continue;
     }
-    const UpsampleRow u = c == 0 ? upsample_row(l.sampling_factor, width, width)
-                                 : upsample_row(l.sampling_factor, kBlockedWidth, width);
-    blocked_.push_back(std::make_unique<gpu::ComputeKernel>(k.gpu, "foveate_upsample_" + format, two,
-                                                            uint32_t(sizeof(BlockedPush)),
+    const UpsampleRow u = layer_upsample_row(plan, i, width, kBlockedWidth);
+    blocked_.push_back(std::make_unique<gpu::ComputeKernel>(k.gpu, "foveate_upsample_" + format, two, kBlockedPushBytes,
                                                             std::vector<gpu::SpecConstant>{{0, u.window},
                                                                 gpu::SpecConstant::of_float(1, u.texels_min),
                                                                 gpu::SpecConstant::of_float(2, u.texels_max)},
@@ -192,11 +189,8 @@ void LayerComposite::record(VkCommandBuffer cmd, size_t c, int slot) const {
       kernels_[c]->dispatch(cmd, grid[0], grid[1], &p.push);
       continue;
     }
-    BlockedPush push{p.push.parts, {}, {}};
-    std::copy(std::begin(p.push.rect), std::end(p.push.rect), push.rect);
-    std::copy(std::begin(p.push.size), std::end(p.push.size), push.size);
-    const auto grid = area_grid(push.parts);
-    blocked_[c]->dispatch(cmd, grid[0], grid[1], &push);
+    const auto grid = area_grid(p.push.parts);
+    blocked_[c]->dispatch(cmd, grid[0], grid[1], &p.push);
   }
 }
 

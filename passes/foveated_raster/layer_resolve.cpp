@@ -32,11 +32,7 @@ LayerResolve::LayerResolve(const graph::KernelContext& k, const std::string& slo
       // ROW_WINDOW; upsample_row). Every other list: one pixel per invocation.
       [&](int mode) {
         if (!rows(mode)) return std::vector<gpu::SpecConstant>{{46, 0}};
-        // The outermost layer's square is always the whole image, so its texels per pixel are one value.
-        const optics::FoveationPlan& plan = layers_.rest_plan();
-        const double s = plan.layers[size_t(mode)].sampling_factor;
-        const int width = int(k.resource(slot).size.width);
-        const UpsampleRow u = size_t(mode) + 1 == plan.layers.size() ? upsample_row(s, width, width) : upsample_row(s);
+        const UpsampleRow u = layer_upsample_row(layers_.rest_plan(), size_t(mode), int(k.resource(slot).size.width));
         return std::vector<gpu::SpecConstant>{{46, u.window}, gpu::SpecConstant::of_float(47, u.texels_min),
                                               gpu::SpecConstant::of_float(48, u.texels_max)};
       });

@@ -90,24 +90,23 @@ LayerTiles::LayerTiles(gpu::Context& ctx, int slots, std::vector<SampleBox> boxe
 void LayerTiles::update(int slot, const LayerSetPush& squares) {
   if (blend_all_ && sorted_[size_t(slot)]) return;  // the squares do not change the blended list
   sorted_[size_t(slot)] = true;
-  std::vector<std::vector<uint32_t>>& lists = lists_;
-  for (std::vector<uint32_t>& l : lists) l.clear();
+  for (std::vector<uint32_t>& l : lists_) l.clear();
   for (uint32_t t = 0; t < boxes_.size(); ++t) {
     int mode = -1;
     if (!blend_all_) {
       const TileRead r = classify(boxes_[t], squares, layers_, blend_px_, image_);
       mode = r.pair >= 0 ? pair_mode(layers_, r.pair) : r.alone;
     }
-    lists[size_t(mode + 1)].push_back((t % tiles_x_) | (t / tiles_x_) << 16);
+    lists_[size_t(mode + 1)].push_back((t % tiles_x_) | (t / tiles_x_) << 16);
   }
   auto* out = static_cast<uint32_t*>(buffer_.mapped()) + size_t(slot) * boxes_.size();
   uint32_t at = uint32_t(size_t(slot) * boxes_.size());
-  for (size_t k = 0; k < lists.size(); ++k) {
+  for (size_t k = 0; k < lists_.size(); ++k) {
     first_[size_t(slot)][k] = at;
-    count_[size_t(slot)][k] = uint32_t(lists[k].size());
-    if (!lists[k].empty()) std::memcpy(out, lists[k].data(), lists[k].size() * sizeof(uint32_t));
-    out += lists[k].size();
-    at += uint32_t(lists[k].size());
+    count_[size_t(slot)][k] = uint32_t(lists_[k].size());
+    if (!lists_[k].empty()) std::memcpy(out, lists_[k].data(), lists_[k].size() * sizeof(uint32_t));
+    out += lists_[k].size();
+    at += uint32_t(lists_[k].size());
   }
 }
 

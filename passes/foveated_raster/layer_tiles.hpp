@@ -19,14 +19,15 @@
 #include "gpu/compute_kernel.hpp"
 #include "gpu/resources.hpp"
 #include "graph/params.hpp"
+#include "passes/common.hpp"
 #include "passes/foveated_raster/layer_input.hpp"
 
 namespace vrg::passes {
 
 inline constexpr uint32_t kLayerTile = 8;    // the readers' workgroup (shaders/distort.comp, convert.comp)
-// Workgroups per dispatch of a list (one row of them; a longer list is dispatched in parts): within any device's
-// maxComputeWorkGroupCount, at least 65535.
-inline constexpr uint32_t kTileRow = 4096;
+// Workgroups per dispatch of a list (one row of them; a longer list is dispatched in parts): as many as any device
+// takes along x.
+inline constexpr uint32_t kTileRow = kMaxGroupsX;
 
 // Where a tile's samples land in the eye image (all three channels), in the image's pixels; also a layer's square.
 struct SampleBox {

@@ -140,6 +140,11 @@ UpsampleRow upsample_row(double sampling_factor, int extent_min, int extent_max)
   return {int(std::floor(7 * double(hi) + 0.02)) + 3, lo, hi};
 }
 
+UpsampleRow layer_upsample_row(const optics::FoveationPlan& plan, size_t i, int width, int inner_min) {
+  const double s = plan.layers.at(i).sampling_factor;
+  return i + 1 == plan.layers.size() ? upsample_row(s, width, width) : upsample_row(s, inner_min, width);
+}
+
 std::string layer_draw_step(size_t i) { return "layer" + std::to_string(i); }
 std::string layer_shading_step(size_t i) { return layer_draw_step(i) + " shading"; }
 std::string composite_step(size_t i, const std::string& label) { return label + " layer" + std::to_string(i); }

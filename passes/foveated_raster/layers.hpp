@@ -53,6 +53,9 @@ struct UpsampleRow {
   float texels_min, texels_max;  // per pixel
 };
 UpsampleRow upsample_row(double sampling_factor, int extent_min = 8, int extent_max = 16384);
+// The bounds for layer i of `plan` over an image `width` px wide: one value for the outermost layer, whose square
+// is always the image, and for an inner one the range of its squares from `inner_min` px wide to the image's width.
+UpsampleRow layer_upsample_row(const optics::FoveationPlan& plan, size_t i, int width, int inner_min = 8);
 
 // A composite dispatch covers up to this many rectangles of a layer's square at once (shaders/area_groups.glsl):
 // lavapipe pays about 0.05 to 0.1 ms for each dispatch (docs/platform.md).
@@ -66,7 +69,8 @@ struct AreaList {
   bool operator==(const AreaList&) const = default;
 };
 
-// Push constants of shaders/foveate_composite.comp, shared by both foveation passes.
+// Push constants of shaders/foveate_composite.comp, shared by both foveation passes; the blocked upsample
+// (shaders/foveate_upsample.comp) takes the same less blend_px.
 struct CompositePush {
   AreaList parts;   // the parts of the square this dispatch covers
   int32_t rect[4];  // the layer's square in display pixels

@@ -101,25 +101,27 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
   full.upload_inputs({});
   fov.upload_inputs({});
   post.upload_inputs({});
+  const graph::PlannedPass& fp = fov_plan.passes.at(0);
   // The composite's reference: a copy of an image of its output's size (none when the display step reads the
   // layers and nothing is composited).
-  const graph::PlannedPass& fov_pass = fov_plan.passes.at(0);
-  const graph::PlannedResource& eye = fov_plan.resources[size_t(fov_pass.outputs.at("dst"))];
+  const graph::PlannedResource& eye = fov_plan.resources[size_t(fp.outputs.at("dst"))];
+  std::optional<graph::Plan> copy_plan;
   std::optional<graph::Executor> copy;
-  const graph::Plan copy_plan = tool::copy_reference_plan(eye.size);
+  int copy_pass = -1;
   if (!eye.layered()) {
-    copy.emplace(ctx, copy_plan);
+    copy_plan = tool::copy_reference_plan(eye.size);
+    copy.emplace(ctx, *copy_plan);
     copy->upload_inputs({});
+    copy_pass = copy_plan->find_pass(tool::kCopyReferencePass);
   }
-  const int copy_pass = copy_plan.find_pass(tool::kCopyReferencePass);
   std::vector<double> copy_ms, composite_over_copy;
   std::vector<double> full_ms, fov_ms, composite_ms, post_ms, layers_ms, full_show_ms, fov_show_ms;
   std::vector<std::vector<double>> layer_ms(plan.layers.size()), shading_ms(plan.layers.size()),
       composite_layer_ms(plan.layers.size());
-  const graph::PlannedPass& fp = fov_plan.passes.at(0);
   const int post_pass = post_plan.find_pass("post");
   // What each step of the foveated pass is, by its name (passes/foveated_raster/layers.hpp): a layer's draw or
-  // shading, or the composite of a layer (the fovea's in two steps where its interior is copied).
+  // shading, or the composite of a layer; any other step (the copy of the fovea's interior) is the fovea's
+  // composite.
   struct StepRole {
     size_t layer = 0;
     bool composite = false, shading = false;
@@ -131,7 +133,7 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
     for (size_t i = 0; i < plan.layers.size(); ++i) {
       if (name == passes::layer_draw_step(i) || name == passes::layer_shading_step(i))
         role = {i, false, name == passes::layer_shading_step(i)};
-      else if (name == passes::composite_step(i) || (i == 0 && name == passes::composite_copy_step()))
+      else if (name == passes::composite_step(i))
         role = {i, true, false};
     }
     roles.push_back(role);
