@@ -63,8 +63,11 @@ void OrientationFilter::learn_while_still(const ImuSample& s, double dt_s) {
   const double length = glm::length(mean);
   if (length > 0) {
     const glm::dvec3 up = mean / length;
-    const glm::dvec3 axis = glm::cross(up, kUp);
+    glm::dvec3 axis = glm::cross(up, kUp);
     const double angle = std::atan2(glm::length(axis), glm::dot(up, kUp));
+    // Upside down exactly, "up" and the world's up have no common perpendicular: any horizontal axis turns one into
+    // the other (kUp is +y, so x does).
+    if (glm::length(axis) < 1e-12) axis = glm::dvec3(1, 0, 0);
     tilt_error_rad_ = angle > params_.tilt_deadband_rad ? angle : 0.0;
     if (tilt_error_rad_ > 0) tilt_axis_ = glm::normalize(axis);
   }

@@ -88,6 +88,11 @@ class Parser {
                                    std::to_string(rec.reports.back().host_time_us) + " us");
       return;
     }
+    if (!rec.reports.empty() && r.host_time_us - rec.reports.front().host_time_us > kMaxRecordingSpan_us) {
+      error(line_no, f[0].col, "time " + std::to_string(r.host_time_us) + " us is more than a day after the first report's " +
+                                   std::to_string(rec.reports.front().host_time_us) + " us: a recording spans a day at most");
+      return;
+    }
     rec.reports.push_back(std::move(r));
   }
 
@@ -148,8 +153,8 @@ Recording parse_recording(std::string_view text, const std::string& name) {
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line_no == 1) {
       parser.header(line, rec);
-    } else if (line.empty() || line.front() == '#') {
-      if (!line.empty()) rec.comments.emplace_back(line.substr(line.size() > 1 && line[1] == ' ' ? 2 : 1));
+    } else if (line.find_first_not_of(" \t") == std::string_view::npos || line.front() == '#') {
+      if (!line.empty() && line.front() == '#') rec.comments.emplace_back(line.substr(line.size() > 1 && line[1] == ' ' ? 2 : 1));
     } else {
       parser.report(line, line_no, rec);
     }
@@ -162,8 +167,7 @@ Recording parse_recording(std::string_view text, const std::string& name) {
 }
 
 Recording read_recording(const std::string& path) {
-  // A regular file only (a FIFO or /dev/zero would be read forever), up to about an hour of reports at 1 kHz.
-  constexpr size_t kMaxRecordingBytes = size_t(512) << 20;
+  // A regular file only (a FIFO or /dev/zero would be read forever), up to kMaxRecordingBytes.
   std::string why;
   const auto text = read_regular_file(path, kMaxRecordingBytes, why);
   if (!text) throw InputError("cannot read recording '" + path + "': " + why);

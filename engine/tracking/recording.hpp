@@ -1,6 +1,6 @@
 // Recordings of a HID device (docs/tracking.md, recording format): a header line `# vrgraph-hid 1 vid=2833 pid=0021`,
 // then one report per line, `HOST_TIME_US HEX_BYTES`, the bytes exactly as hidapi returned them, report id first.
-// Lines starting with '#' after the header are comments; blank lines are ignored.
+// Lines starting with '#' after the header are comments; blank lines (or only spaces and tabs) are ignored.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +11,12 @@
 namespace vrg::tracking {
 
 inline constexpr int kRecordingVersion = 1;
+// The longest a recording may span, first report to last: a day. A replay steps through all of it.
+inline constexpr int64_t kMaxRecordingSpan_us = int64_t(86400) * 1000000;
+// What read_recording reads at most, about an hour of reports at 1 kHz, and so the longest `vrgraph track --record`
+// writes.
+inline constexpr size_t kMaxRecordingBytes = size_t(512) << 20;
+inline constexpr double kMaxRecordSeconds = 3600;
 
 struct RecordedReport {
   int64_t host_time_us = 0;  // when the read returned, on the recording host's steady clock

@@ -171,6 +171,19 @@ TEST_CASE("track rejects bad usage with exit 2") {
     INFO(r.out);
     CHECK(r.status == 2);
   }
+  // NaN passes a plain range check (both comparisons fail), and an empty path would read as the option left out:
+  // an empty --replay used to open a live device instead.
+  for (const auto& [args, said] : {std::pair{std::string("track --predict nan --replay ") + src(kDk2), std::string("--predict: must be a number from 0 to 50, got nan")},
+                                   std::pair{std::string("track --seconds nan --replay ") + src(kDk2), std::string("--seconds: must be a number from 0.001 to 86400, got nan")},
+                                   std::pair{std::string("track --replay ''"), std::string("--replay: an empty value")},
+                                   std::pair{std::string("track --record r.txt --seconds 3601"), std::string("a recording holds up to 3600 s")},
+                                   std::pair{std::string("track --replay ") + src(kDk2) + " --poses ''", std::string("--poses: an empty value")}}) {
+    INFO(args);
+    const Result r = vrgraph(args);
+    INFO(r.out);
+    CHECK(r.status == 2);
+    CHECK(r.out.find(said) != std::string::npos);
+  }
   const Result spec = vrgraph("track --tracker bogus");
   CHECK(spec.status == 2);
   CHECK(spec.out.find("tracker 'bogus': expected auto, replay:FILE, VID:PID") != std::string::npos);

@@ -2,6 +2,7 @@
 // errors): reports encoded from the synthetic IMU go through the parser, the decoder and the filter.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -260,6 +261,23 @@ TEST_CASE("a gap in the samples integrates no longer than max_step_s") {
   s.device_time_s = 0.5;  // a new device clock: no time passes
   f.update(s);
   CHECK(yaw_pitch_roll(f.orientation()).yaw_rad == Approx(0.1));
+}
+
+TEST_CASE("a headset turned exactly upside down is corrected to it, without NaN") {
+  // Gravity measured along the head's -Y, exactly opposite the world's up: the tilt error is 180° about no unique
+  // axis. The head's measured up (-Y) must end up pointing at the world's up.
+  OrientationFilter f;
+  ImuSample s;
+  s.accel_m_s2 = {0, 9.81, 0};
+  f.update(s);
+  s.accel_m_s2 = {0, -9.81, 0};
+  for (int k = 1; k <= 60000; ++k) {
+    s.device_time_s = k * 1e-3;
+    f.update(s);
+    REQUIRE(std::isfinite(f.orientation().w));
+  }
+  const glm::dvec3 up = f.orientation() * glm::dvec3(0, -1, 0);
+  CHECK(std::acos(std::clamp(up.y, -1.0, 1.0)) < 1 * kDeg);
 }
 
 // Prints the figures docs/tracking.md quotes: vrg_tracking_tests "[.figures]"

@@ -59,6 +59,10 @@ TEST_CASE("a recording reads back what was written, byte for byte") {
   const Recording loose = parse_recording("# vrgraph-hid 1 vid=2833 pid=21\r\n\r\n7\t0B0C\r\n", "mem");
   CHECK(loose.product_id == 0x21);
   CHECK(loose.reports[0].bytes == std::vector<uint8_t>{0x0b, 0x0c});
+  // A line of only spaces and tabs is blank too, not a comment.
+  const Recording spaced = parse_recording("# vrgraph-hid 1 vid=2833 pid=21\n  \t\n7 0b0c\n \n", "mem");
+  CHECK(spaced.reports.size() == 1);
+  CHECK(spaced.comments.empty());
 }
 
 TEST_CASE("every problem of a malformed recording is reported at its line and column") {
@@ -87,6 +91,11 @@ TEST_CASE("every problem of a malformed recording is reported at its line and co
         "r.txt:5:8: error: bad hex digit 'g' in the report bytes\n"
         "r.txt:6:1: error: expected 'HOST_TIME_US HEX_BYTES', found 3 fields\n"
         "r.txt:8:1: error: time 450 us is earlier than the previous report's 500 us\n");
+  // A replay steps through the whole span, so one of more than a day is refused; a day exactly is read.
+  CHECK(errors_of(kHeader + "0 00\n86400000001 00\n") ==
+        "r.txt:3:1: error: time 86400000001 us is more than a day after the first report's 0 us: a recording spans a "
+        "day at most\n");
+  CHECK(errors_of(kHeader + "0 00\n86400000000 00\n").empty());
   CHECK(errors_of(kHeader + "-5 00\n") == "r.txt:2:1: error: bad time '-5': expected microseconds, a whole number\n");
   CHECK(errors_of(kHeader + "1 " + std::string(514, 'a') + "\n") ==
         "r.txt:2:3: error: a report of 257 bytes: more than the 256 a report can hold\n");

@@ -4,7 +4,9 @@
 // user.
 #pragma once
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <new>
 #include <optional>
 #include <string>
@@ -16,17 +18,45 @@
 
 namespace vrg::tool {
 
+// A number from lo to hi. CLI::Range alone lets "nan" through, since NaN fails both of its comparisons.
+inline CLI::Validator finite_range(double lo, double hi) {
+  const std::string range = "a number from " + CLI::detail::to_string(lo) + " to " + CLI::detail::to_string(hi);
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) return "must be " + range + ", got " + text;
+        return {};
+      },
+      "NUMBER in [" + CLI::detail::to_string(lo) + " - " + CLI::detail::to_string(hi) + "]");
+}
+
+// The first option of `app` or of its chosen subcommands given an empty value, which would otherwise read as the
+// option left out (`--replay ""` opening a live device instead).
+inline const CLI::Option* option_given_empty(const CLI::App& app) {
+  for (const CLI::Option* o : app.get_options())
+    if (o->get_expected_min() > 0)
+      for (const std::string& value : o->results())
+        if (value.empty()) return o;
+  for (const CLI::App* sub : app.get_subcommands())
+    if (const CLI::Option* o = option_given_empty(*sub)) return o;
+  return nullptr;
+}
+
 // Parses the command line of `tool`; an exit status when the tool is done (help shown, or a bad command line).
 inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, const char* tool) {
+  std::string error;
   try {
     app.parse(argc, argv);
+    if (const CLI::Option* o = option_given_empty(app)) error = o->get_name() + ": an empty value";
   } catch (const CLI::Success& e) {  // --help, --help-all
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: error: %s\nRun '%s --help' for usage.\n", tool, printable(e.what()).c_str(), tool);
-    return int(ExitCode::invalid_input);
+    error = e.what();
   }
-  return std::nullopt;
+  if (error.empty()) return std::nullopt;
+  std::fprintf(stderr, "%s: error: %s\nRun '%s --help' for usage.\n", tool, printable(error).c_str(), tool);
+  return int(ExitCode::invalid_input);
 }
 
 // Runs `body` (returning the tool's exit status) and reports what escapes it.

@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   app.add_flag("--display-step", o.display_step,
                "after each render a display step (convert to rgba16f), the foveated one reading the layers: no "
                "composite is made (docs/foveation.md)");
-  app.add_option("--fps", o.fps, "with --gaze-path: frame i is at i / fps seconds")->check(CLI::Range(0.001, 10000.0))
+  app.add_option("--fps", o.fps, "with --gaze-path: frame i is at i / fps seconds")->check(tool::finite_range(0.001, 10000.0))
       ->capture_default_str();
   if (const auto done = tool::parse_command_line(app, argc, argv, "foveabench")) return *done;
   return tool::run_reporting_errors("foveabench", [&] {

@@ -15,6 +15,7 @@
 #include "core/json_text.hpp"
 #include "core/text.hpp"
 #include "io/atomic_file.hpp"
+#include "tool_main.hpp"
 #include "tracking/enumeration.hpp"
 #include "tracking/hidapi_device.hpp"
 #include "tracking/orientation.hpp"
@@ -157,12 +158,13 @@ void print_summary(const PoseSource& source, const Outcome& o, const TrackArgs& 
   if (!a.record.empty()) std::printf("recorded: %s\n", a.record.c_str());
 }
 
-// A replay on its own clock: lines every 100 ms of the recording, as fast as it reads.
+// A replay on its own clock, as fast as it reads: lines every 100 ms of the recording (a day at most,
+// tracking::kMaxRecordingSpan_us), or with none the whole of it at once.
 Outcome run_replay(PoseSource& source, double seconds, bool lines) {
   Outcome o;
   o.duration_s = seconds > 0 ? std::min(seconds, source.info().duration_s) : source.info().duration_s;
-  for (int tick = 1;; ++tick) {
-    const double t = std::min(tick * kLineInterval_s, o.duration_s);
+  for (int64_t tick = 1;; ++tick) {
+    const double t = lines ? std::min(double(tick) * kLineInterval_s, o.duration_s) : o.duration_s;
     o.last = source.pose_at(t);
     if (lines) print_line(t, o.last, source.stats());
     if (t >= o.duration_s) break;
@@ -198,10 +200,10 @@ void add_track_options(CLI::App* cmd, TrackArgs& a) {
   CLI::Option* record = cmd->add_option("--record", a.record, "write the reports read to this recording (docs/tracking.md)");
   CLI::Option* replay = cmd->add_option("--replay", a.replay, "read the reports from a recording instead of a device");
   CLI::Option* seconds = cmd->add_option("--seconds", a.seconds, "how long: a live device 10 s by default, a replay to its end")
-                             ->check(CLI::Range(1e-3, 86400.0));
+                             ->check(finite_range(1e-3, 86400.0));
   CLI::Option* poses = cmd->add_option("--poses", a.poses, "write t_s,qw,qx,qy,qz for every sample (CSV)");
   CLI::Option* predict = cmd->add_option("--predict", a.predict_ms, "predict the poses this far ahead (up to the 50 ms horizon)")
-                             ->check(CLI::Range(0.0, kDefaultPredictionHorizon_s * 1e3))->capture_default_str();
+                             ->check(finite_range(0.0, kDefaultPredictionHorizon_s * 1e3))->capture_default_str();
   cmd->add_flag("--json", a.json, "the list or the summary as JSON (no live lines)");
   for (CLI::Option* o : {tracker, record, replay, seconds, poses, predict}) list->excludes(o);
   replay->excludes(tracker);
@@ -229,11 +231,19 @@ int cmd_track(const TrackArgs& a) {
       recording.reports.push_back({std::llround(host_time_s * 1e6), std::vector<uint8_t>(bytes.begin(), bytes.end()), 0});
     };
   }
+  // A live recording holds what a replay can read back (tracking::kMaxRecordingBytes).
+  if (a.replay.empty() && !a.record.empty() && a.seconds > kMaxRecordSeconds)
+    throw InputError("--seconds " + fixed(a.seconds, 1) + " with --record: a recording holds up to " +
+                     fixed(kMaxRecordSeconds, 0) + " s of reports, what a replay reads back");
   std::unique_ptr<PoseSource> source = open_pose_source(a.replay.empty() ? a.tracker : "replay:" + a.replay, options);
   const bool live = source->info().live;
   if (!a.json && live) std::printf("tracking %s\n", source->info().description.c_str());
   const Outcome o = live ? run_live(*source, a.seconds > 0 ? a.seconds : kLiveSeconds, !a.json)
                          : run_replay(*source, a.seconds, !a.json);
+  // A device that sent nothing gives nothing to write (and a recording of no reports could not be replayed).
+  if (live && o.stats.reports == 0 && (!a.poses.empty() || !a.record.empty()))
+    throw RuntimeFailure("no reports from " + source->info().description + " in " + fixed(o.duration_s, 1) +
+                         " s: nothing written" + (o.stats.ended ? " (" + o.stats.end_message + ")" : ""));
   if (!a.poses.empty()) io::write_bytes_atomically(a.poses, csv);
   if (!a.record.empty()) {
     recording.vendor_id = source->info().vendor_id;
