@@ -179,6 +179,18 @@ void record_barriers(VkCommandBuffer cmd, const std::vector<VkImageMemoryBarrier
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+void host_read_barrier(VkCommandBuffer cmd) {
+  VkMemoryBarrier2 b{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  b.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+  b.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.memoryBarrierCount = 1;
+  dep.pMemoryBarriers = &b;
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
 void buffer_barrier(VkCommandBuffer cmd, const Buffer& buffer, VkPipelineStageFlags2 src_stages,
                     VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access) {
   record_barriers(cmd, {}, {whole_buffer_barrier(buffer.handle(), src_stages, src_access, dst_stages, dst_access)});

@@ -73,6 +73,9 @@ VkImageMemoryBarrier2 whole_image_barrier(VkImage image, VkImageAspectFlags aspe
 // Records barriers (either list may be empty).
 void record_barriers(VkCommandBuffer cmd, const std::vector<VkImageMemoryBarrier2>& images,
                      const std::vector<VkBufferMemoryBarrier2>& buffers = {});
+// Makes what transfer commands wrote visible to the host's reads after the submission's fence: a fence alone does
+// not, even in coherent memory (the Vulkan specification's host access rules), though lavapipe needs none.
+void host_read_barrier(VkCommandBuffer cmd);
 // Records whole_buffer_barrier(buffer, ...).
 void buffer_barrier(VkCommandBuffer cmd, const Buffer& buffer, VkPipelineStageFlags2 src_stages,
                     VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access);

@@ -287,6 +287,7 @@ io::ImageF Executor::read_output(const std::string& name) {
         const VkBufferImageCopy region = whole_image(img);
         vkCmdCopyImageToBuffer(cmd, img.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging[i].handle(), 1, &region);
       }
+      gpu::host_read_barrier(cmd);
     });
     for (size_t i = 0; i < outs.size(); ++i)
       m.last_outputs[m.plan.resources[size_t(outs[i])].name] = m.unpack_staged(outs[i], staging[i]);

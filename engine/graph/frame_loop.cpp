@@ -83,6 +83,7 @@ void Executor::Impl::record_frame_end(Slot& s, int, VkCommandBuffer cmd) {
     const VkBufferImageCopy region = whole_image(img);
     vkCmdCopyImageToBuffer(cmd, img.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.handle(), 1, &region);
   }
+  gpu::host_read_barrier(cmd);
 }
 
 void Executor::Impl::record(Slot& s, int slot) {

@@ -90,7 +90,7 @@ TEST_CASE("the output folder is checked before the run and created only when the
   const fs::path dir = temp_dir("outdir_checks");
   Result r = vrgraph("run " + kDemo + " --out-dir ''");
   CHECK(r.status == 2);
-  CHECK(r.out.find("--out-dir: error: the folder name is empty") != std::string::npos);
+  CHECK(r.out.find("--out-dir: an empty value") != std::string::npos);
   write_text(dir / "file", "x");
   r = vrgraph("run " + kDemo + " --out-dir " + (dir / "file").string());
   CHECK(r.status == 2);

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include <unistd.h>
 
@@ -70,13 +71,25 @@ TEST_CASE("hmdview shows 120 frames of a replay on the CV1 panel, the screenshot
   const fs::path dir = temp_dir("hmdview_replay");
   const std::string hmdview = std::string(HMDVIEW_EXE) + kReplay + kSmallPanel +
                               " --as-fast-as-possible --fps 60 --frames 120 --screenshot 60=" + (dir / "shot.png").string() +
-                              " --stats " + (dir / "stats.csv").string();
+                              " --stats " + (dir / "stats.csv").string() +
+                              // The user's own timewarp setting stands beside hmdview's (a key may be set once).
+                              " --set panel.timewarp=true";
   const Result r = under_xvfb(dir, hmdview + "\n");
   INFO(r.out);
   REQUIRE(r.status == 0);  // a validation error would make it 1
   CHECK(r.out.find("frames: 120 in") != std::string::npos);
   CHECK(r.out.find("validation") == std::string::npos);
-  CHECK(fs::exists(dir / "stats.csv"));
+  REQUIRE(fs::exists(dir / "stats.csv"));
+  // The summary's rate is the 119 intervals between the first present and the last, counted from the CSV's t_s.
+  std::ifstream csv(dir / "stats.csv");
+  std::string line;
+  std::vector<double> t;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) t.push_back(std::stod(line.substr(line.find(',') + 1)));
+  REQUIRE(t.size() == 120);
+  char want_fps[64];
+  std::snprintf(want_fps, sizeof want_fps, "(%.1f fps)", 119.0 / (t.back() - t.front()));
+  CHECK(r.out.find(want_fps) != std::string::npos);
   // The same frame from vrgraph: frame 60 of the recording at 60 frames per second.
   const Result ref = vrgraph("run " + src("configs/graphs/headset_layered.yaml") + kSmallPanel + kReplay +
                              " --fps 60 --frames 61 --every-frame --output panel=" + (dir / "ref.png").string());
@@ -146,6 +159,16 @@ TEST_CASE("hmdview without a display, without a headset or with a broken graph e
   r = run_tool(HMDVIEW_EXE, "--mouse --screenshot 1=shot.jpg");
   CHECK(r.status == 2);
   CHECK(r.out.find("must end in .png") != std::string::npos);
+  write_text(dir / "nothing.yaml", "vrgraph: 1\npasses:\n  - {name: p, type: pattern, out: {dst: a}}\noutputs: []\n");
+  r = run_tool(HMDVIEW_EXE, "--mouse --graph " + (dir / "nothing.yaml").string());
+  CHECK(r.status == 2);
+  CHECK(r.out.find("the graph has no outputs to show") != std::string::npos);
+  r = run_tool(HMDVIEW_EXE, "--mouse --frames 3 --screenshot 5=shot.png");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("the run has 3 frames (--frames), numbered from 0") != std::string::npos);
+  r = run_tool(HMDVIEW_EXE, "--mouse --fps 30");
+  CHECK(r.status == 2);
+  CHECK(r.out.find("--fps sets the frame clock of --as-fast-as-possible") != std::string::npos);
   r = under_xvfb(dir, std::string(HMDVIEW_EXE) + " --tracker auto --frames 1; echo \"exit $?\"\n");
   CHECK(r.out.find("exit 2") != std::string::npos);
   CHECK(r.out.find("no headset found") != std::string::npos);

@@ -65,9 +65,13 @@ GraphArgs graph_args(const HmdviewArgs& a, const graph::GraphDesc* desc, const s
   g.graph = a.graph.empty() ? default_graph() : a.graph;
   g.sets = a.sets;
   g.profile = a.profile;
+  // The user's own PASS.timewarp, if given, stands (a key may be set once).
+  auto set_by_user = [&](const std::string& key) {
+    return std::any_of(a.sets.begin(), a.sets.end(), [&](const std::string& s) { return s.rfind(key + "=", 0) == 0; });
+  };
   if (desc && a.timewarp)
     for (const graph::PassDesc& p : desc->passes)
-      if (p.type == "distort") g.sets.push_back(p.name + ".timewarp=true");
+      if (p.type == "distort" && !set_by_user(p.name + ".timewarp")) g.sets.push_back(p.name + ".timewarp=true");
   if (swapchain) {
     graph::ImportDesc d;
     d.format = swapchain->format();
@@ -131,13 +135,19 @@ std::filesystem::file_time_type mtime(const std::string& path) {
 }  // namespace
 
 int run_hmdview(const HmdviewArgs& a) {
-  const auto screenshots = parse_screenshots(a.screenshots);
+  auto screenshots = parse_screenshots(a.screenshots);
+  if (a.frames > 0 && !screenshots.empty() && screenshots.rbegin()->first >= a.frames)
+    throw InputError("--screenshot " + std::to_string(screenshots.rbegin()->first) + "=" + screenshots.rbegin()->second +
+                     ": the run has " + std::to_string(a.frames) + " frames (--frames), numbered from 0");
+  if (a.fps != 0 && !a.head.as_fast_as_possible)
+    throw InputError("--fps sets the frame clock of --as-fast-as-possible; without it frames follow the display");
   HeadInput::check(a.head);
   const auto mode = gpu::parse_present_mode(a.present);
   if (!mode) throw InputError("--present " + a.present + ": expected fifo, mailbox or immediate");
   // A first look at the graph, before any device: which output is shown, how large, which passes distort.
   const GraphArgs first = graph_args(a, nullptr, "", nullptr);
   const GraphSession look = tool::open_graph(first, false);
+  if (look.plan.outputs.empty()) throw InputError(first.graph + ": the graph has no outputs to show");
   const std::string output = a.output.empty() ? look.plan.outputs.front() : a.output;
   const int out_index = look.plan.find_resource(output);
   if (out_index < 0 || std::find(look.plan.outputs.begin(), look.plan.outputs.end(), output) == look.plan.outputs.end())
@@ -155,15 +165,22 @@ int run_hmdview(const HmdviewArgs& a) {
   std::fprintf(stderr, "device: %s\nwindow: %s\nhead: %s\n", ctx.description().c_str(), window.description().c_str(),
                head.description().c_str());
   gpu::Swapchain swapchain(ctx, window.framebuffer(), {*mode, uint32_t(a.frames_in_flight + 1)});
-  const GraphArgs args = graph_args(a, &look.desc, output, &swapchain);
+  GraphArgs args = graph_args(a, &look.desc, output, &swapchain);
   std::unique_ptr<Shown> shown = show(ctx, args, output, swapchain, a.frames_in_flight);
   SyncObjects sync(ctx, size_t(a.frames_in_flight), swapchain.images().size());
   std::vector<std::string> pass_names;
   for (const graph::PlannedPass& p : shown->session.plan.passes) pass_names.push_back(p.name);
   FrameStats stats(pass_names, window.refresh_hz());
-  if (a.fps != 0 && !(a.fps > 0 && a.fps <= 10000)) throw InputError("--fps must be a frame rate from 0 to 10000");
   const double frame_clock_hz = a.fps > 0 ? a.fps : window.refresh_hz();
 
+  // After a wait (a swapchain rebuilt, a reload, a screenshot), the next frame is expected one interval from now, and
+  // its interval, which holds the wait, is left out of the average.
+  double last_present_s = 0, interval_s = 1.0 / window.refresh_hz();
+  bool stalled = false;
+  auto resumed = [&] {
+    last_present_s = tracking::steady_now_s();
+    stalled = true;
+  };
   auto recreate = [&] {
     for (const auto& done : shown->executor->finish()) stats.completed(done);
     do {
@@ -174,11 +191,12 @@ int run_hmdview(const HmdviewArgs& a) {
     // Render-done semaphores are only ever added: one a present still waits on must not be destroyed.
     if (swapchain.images().size() > sync.rendered.size()) sync.grow(sync.rendered, swapchain.images().size());
     std::fprintf(stderr, "swapchain recreated: %ux%u\n", swapchain.extent().width, swapchain.extent().height);
+    resumed();
   };
   if (!screenshots.empty() && !(swapchain.usage() & VK_IMAGE_USAGE_TRANSFER_SRC_BIT))
     throw RuntimeFailure("--screenshot: this window's swapchain images cannot be read back (no transfer-source usage)");
   const double start_s = tracking::steady_now_s();
-  double last_present_s = start_s, interval_s = 1.0 / window.refresh_hz();
+  last_present_s = start_s;
   auto watched = mtime(args.graph);
   double last_watch_s = start_s;
   for (long long f = 0; (a.frames == 0 || f < a.frames) && !window.should_close(); ++f) {
@@ -198,7 +216,12 @@ int run_hmdview(const HmdviewArgs& a) {
         watched = t;
         try {
           for (const auto& done : shown->executor->finish()) stats.completed(done);
-          shown = show(ctx, args, output, swapchain, a.frames_in_flight);
+          // The graph as it is now: its distort passes, by their names now, get timewarp.
+          const GraphSession fresh = tool::open_graph(graph_args(a, nullptr, "", nullptr), false);
+          GraphArgs fresh_args = graph_args(a, &fresh.desc, output, &swapchain);
+          shown = show(ctx, fresh_args, output, swapchain, a.frames_in_flight);
+          args = std::move(fresh_args);
+          resumed();
           std::vector<std::string> names;
           for (const graph::PlannedPass& p : shown->session.plan.passes) names.push_back(p.name);
           stats.set_pass_names(names);
@@ -241,6 +264,8 @@ int run_hmdview(const HmdviewArgs& a) {
       for (const auto& done : ex.finish()) stats.completed(done);
       write_screenshot(ctx, swapchain.images()[image.index], swapchain.format(), swapchain.extent(), it->second);
       std::fprintf(stderr, "wrote %s (frame %lld)\n", it->second.c_str(), f);
+      screenshots.erase(it);
+      resumed();
     }
     const bool fine = swapchain.present(image.index, sync.rendered[image.index]);
     const double now_s = tracking::steady_now_s();
@@ -253,7 +278,8 @@ int run_hmdview(const HmdviewArgs& a) {
       r.latency_ms = (now_s - in.pose_sample_time_s) * 1e3;
     }
     if (!head.frame_clock() && !std::isnan(late_sample_s)) r.late_latency_ms = (now_s - late_sample_s) * 1e3;
-    if (f > 0) interval_s = 0.9 * interval_s + 0.1 * (now_s - last_present_s);
+    if (f > 0 && !stalled) interval_s = 0.9 * interval_s + 0.1 * (now_s - last_present_s);
+    stalled = false;
     last_present_s = now_s;
     stats.presented(r);
     for (const auto& done : submitted) stats.completed(done);
@@ -266,9 +292,12 @@ int run_hmdview(const HmdviewArgs& a) {
   }
   for (const auto& done : shown->executor->finish()) stats.completed(done);
   stats.print_summary(stdout);
+  // A screenshot whose frame never came (the window closed, the tracker's stream ended) is a failure, not silence.
+  for (const auto& [frame, file] : screenshots)
+    std::fprintf(stderr, "hmdview: error: --screenshot %lld=%s: the run ended before frame %lld\n", frame, file.c_str(), frame);
   if (a.head.mouse) std::printf("mouse look: yaw %.1f, pitch %.1f deg at the end\n", window.yaw_deg(), window.pitch_deg());
   if (!a.stats_csv.empty()) stats.write_csv(a.stats_csv);
-  return ctx.validation_errors() > 0 ? 1 : 0;
+  return ctx.validation_errors() > 0 || !screenshots.empty() ? 1 : 0;
 }
 
 }  // namespace vrg::hmdview

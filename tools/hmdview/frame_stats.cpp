@@ -1,5 +1,6 @@
 #include "frame_stats.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/atomic_file.hpp"
@@ -47,11 +48,19 @@ void FrameStats::completed(const graph::CompletedFrame& f) {
   }
   records_[it->second].pass_ms = f.timing.pass_ms;
   records_[it->second].cpu_ms = f.timing.cpu_ms;
+  index_.erase(it);
+}
+
+void FrameStats::set_pass_names(std::vector<std::string> names) {
+  if (names == pass_names_) return;
+  pass_names_ = std::move(names);
+  for (FrameRecord& r : records_) r.pass_ms.clear();
 }
 
 void FrameStats::print_second(std::FILE* out) {
   if (records_.empty() || records_.back().t_s - second_t_ < 1.0) return;
-  const Summary interval = summarize(column(records_, second_start_ + 1, &FrameRecord::interval_ms));
+  // The first frame's interval runs from the start, before anything was shown; every later one is a frame's.
+  const Summary interval = summarize(column(records_, std::max<size_t>(second_start_, 1), &FrameRecord::interval_ms));
   const Summary cpu = summarize(column(records_, second_start_, &FrameRecord::cpu_ms));
   const Summary latency = summarize(column(records_, second_start_, &FrameRecord::latency_ms));
   const double n = double(records_.size() - second_start_), seconds = records_.back().t_s - second_t_;
@@ -65,8 +74,10 @@ void FrameStats::print_second(std::FILE* out) {
 
 void FrameStats::print_summary(std::FILE* out) const {
   const double seconds = records_.empty() ? 0 : records_.back().t_s;
+  // N frames presented span N - 1 intervals, from the first present to the last.
+  const double span = records_.size() > 1 ? records_.back().t_s - records_.front().t_s : 0;
   std::fprintf(out, "frames: %zu in %.2f s (%.1f fps), %d missed against %.0f Hz\n", records_.size(), seconds,
-               seconds > 0 ? double(records_.size() - 1) / seconds : 0.0, missed_, refresh_hz_);
+               span > 0 ? double(records_.size() - 1) / span : 0.0, missed_, refresh_hz_);
   std::fprintf(out, "%-28s %9s %9s %9s %9s\n", "ms", "median", "p95", "p99", "max");
   print_summary_row(out, "frame interval", summarize(column(records_, 1, &FrameRecord::interval_ms)));
   print_summary_row(out, "cpu", summarize(column(records_, 0, &FrameRecord::cpu_ms)));

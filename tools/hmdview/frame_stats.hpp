@@ -29,7 +29,8 @@ class FrameStats {
  public:
   FrameStats(std::vector<std::string> pass_names, double refresh_hz);
   void presented(const FrameRecord& r);
-  void set_pass_names(std::vector<std::string> names) { pass_names_ = std::move(names); }  // a reloaded graph
+  // A reloaded graph: the frames before it keep no per-pass times, which were another graph's passes.
+  void set_pass_names(std::vector<std::string> names);
   void completed(const graph::CompletedFrame& f);  // per-pass times arrive a frame or more later
   void print_second(std::FILE* out);               // a line when a second has passed since the last one
   void print_summary(std::FILE* out) const;
@@ -41,7 +42,7 @@ class FrameStats {
   std::vector<std::string> pass_names_;
   double refresh_hz_;
   std::vector<FrameRecord> records_;
-  std::map<long long, size_t> index_;  // frame -> record
+  std::map<long long, size_t> index_;  // frame -> record, until the frame completes
   std::map<long long, graph::FrameTiming> early_;  // completed before presented (frames timed step by step)
   int missed_ = 0;
   size_t second_start_ = 0;

@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   app.add_flag("--mouse", a.head.mouse, "look around by dragging with the left mouse button")->excludes(tracker);
   app.add_flag("--as-fast-as-possible", a.head.as_fast_as_possible,
                "replay: frame i shows the recording at i / refresh seconds, drawn as fast as the device goes");
-  app.add_option("--fps", a.fps, "with --as-fast-as-possible: the frame clock's rate (default: the monitor's refresh)");
+  app.add_option("--fps", a.fps, "with --as-fast-as-possible: the frame clock's rate (default: the monitor's refresh)")
+      ->check(tool::finite_range(0.001, 10000.0));
   app.add_option("--timewarp", timewarp, "rotate the distortion's samples to the newest pose just before it runs")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   app.add_option("--present", a.present, "present mode: fifo (vsync), mailbox or immediate, where the surface has them")

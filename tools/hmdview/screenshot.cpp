@@ -31,6 +31,7 @@ void write_screenshot(gpu::Context& ctx, VkImage image, Format format, VkExtent2
     region.imageExtent = {extent.width, extent.height, 1};
     vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.handle(), 1, &region);
     transition(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+    gpu::host_read_barrier(cmd);
   });
   const auto* p = static_cast<const uint8_t*>(staging.mapped());
   io::ImageF img = io::unpack_pixels({p, size_t(bytes)}, format, size);

@@ -49,8 +49,8 @@ std::map<std::string, std::string> output_paths(const RunArgs& args, const graph
       paths[name] = file, binding_of[name] = "--output " + b;
   }
   if (args.outputs.empty()) {
-    if (args.out_dir.empty()) diag.error({"--out-dir", 0, 0}, "the folder name is empty");
-    else if (std::filesystem::exists(args.out_dir) && !std::filesystem::is_directory(args.out_dir))
+    // An empty --out-dir is refused with the command line (tool::option_given_empty).
+    if (std::filesystem::exists(args.out_dir) && !std::filesystem::is_directory(args.out_dir))
       diag.error({"--out-dir " + args.out_dir, 0, 0}, "'" + args.out_dir + "' exists and is not a folder");
     for (const std::string& o : plan.outputs) {
       paths[o] = (std::filesystem::path(args.out_dir) / (o + ".exr")).string();
@@ -143,7 +143,8 @@ int cmd_run(const RunArgs& args) {
   gpu::Context ctx({args.device, false});
   std::fprintf(stderr, "device: %s\n", ctx.description().c_str());
   graph::ExecutorOptions options;
-  options.frames_in_flight = args.frames_in_flight;
+  // With --timings each frame waits for the one before, so that its submit-to-fence time is its own (docs/live.md).
+  options.frames_in_flight = args.timings ? 1 : args.frames_in_flight;
   options.recording = parse_recording(args.recording);
   options.step_timing = args.timings ? graph::StepTiming::automatic : graph::StepTiming::none;
   graph::Executor ex(ctx, s.plan, options);

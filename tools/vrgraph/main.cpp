@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run->add_option("--frames", run_args.frames, "frames to run (outputs are of the last)")
       ->check(CLI::Range(1, 100000))->capture_default_str();
-  run->add_flag("--timings", run_args.timings, "print per-pass times of the last frame");
+  run->add_flag("--timings", run_args.timings, "print per-pass times of the last frame (one frame in flight)");
   run->add_flag("--every-frame", run_args.every_frame,
                 "write every frame's outputs, numbered: NAME_00000.exr, NAME_00001.exr, ... (with --preview also PNG)");
   run->add_flag("--preview", run_args.preview, "also write an 8-bit sRGB NAME.png beside every NAME.exr output");
