@@ -150,25 +150,20 @@ TEST_CASE("hmdview without a display, without a headset or with a broken graph e
   CHECK(r.status == 2);
   CHECK(r.out.find("no display to open a window on") != std::string::npos);
   write_text(dir / "broken.yaml", "vrgraph: 1\npasses:\n  - {name: a, type: distrot}\noutputs: [x]\n");
-  r = run_tool(HMDVIEW_EXE, "--mouse --graph " + (dir / "broken.yaml").string());
-  CHECK(r.status == 2);
-  CHECK(r.out.find("unknown pass type 'distrot' (did you mean 'distort'?)") != std::string::npos);
-  r = run_tool(HMDVIEW_EXE, "--frames 1");
-  CHECK(r.status == 2);
-  CHECK(r.out.find("give --tracker auto|replay:FILE, or --mouse") != std::string::npos);
-  r = run_tool(HMDVIEW_EXE, "--mouse --screenshot 1=shot.jpg");
-  CHECK(r.status == 2);
-  CHECK(r.out.find("must end in .png") != std::string::npos);
   write_text(dir / "nothing.yaml", "vrgraph: 1\npasses:\n  - {name: p, type: pattern, out: {dst: a}}\noutputs: []\n");
-  r = run_tool(HMDVIEW_EXE, "--mouse --graph " + (dir / "nothing.yaml").string());
-  CHECK(r.status == 2);
-  CHECK(r.out.find("the graph has no outputs to show") != std::string::npos);
-  r = run_tool(HMDVIEW_EXE, "--mouse --frames 3 --screenshot 5=shot.png");
-  CHECK(r.status == 2);
-  CHECK(r.out.find("the run has 3 frames (--frames), numbered from 0") != std::string::npos);
-  r = run_tool(HMDVIEW_EXE, "--mouse --fps 30");
-  CHECK(r.status == 2);
-  CHECK(r.out.find("--fps sets the frame clock of --as-fast-as-possible") != std::string::npos);
+  for (const auto& [args, said] :
+       {std::pair<std::string, std::string>{"--mouse --graph " + (dir / "broken.yaml").string(), "unknown pass type 'distrot' (did you mean 'distort'?)"},
+        {"--frames 1", "give --tracker auto|replay:FILE, or --mouse"},
+        {"--mouse --screenshot 1=shot.jpg", "must end in .png"},
+        {"--mouse --graph " + (dir / "nothing.yaml").string(), "the graph has no outputs to show"},
+        {"--mouse --frames 3 --screenshot 5=shot.png", "the run has 3 frames (--frames), numbered from 0"},
+        {"--mouse --fps 30", "--fps sets the frame clock of --as-fast-as-possible"}}) {
+    INFO(args);
+    r = run_tool(HMDVIEW_EXE, args);
+    INFO(r.out);
+    CHECK(r.status == 2);
+    CHECK(r.out.find(said) != std::string::npos);
+  }
   r = under_xvfb(dir, std::string(HMDVIEW_EXE) + " --tracker auto --frames 1; echo \"exit $?\"\n");
   CHECK(r.out.find("exit 2") != std::string::npos);
   CHECK(r.out.find("no headset found") != std::string::npos);
