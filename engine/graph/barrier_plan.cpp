@@ -85,13 +85,14 @@ struct Tracker {
 
 // An imported image arrives anew each frame in the caller's layout, after the caller's semaphore: its first use
 // waits in its own stage (where the semaphore wait is), from the arrival layout.
-void arrive_imports(const Plan& plan, Tracker& t) {
-  for (const PlannedImport& imp : plan.imports) {
+void arrive_imports(Plan& plan, Tracker& t) {
+  for (PlannedImport& imp : plan.imports) {
     const PlannedResource& r = plan.resources[size_t(imp.resource)];
     t.layout[size_t(imp.resource)] = imp.desc.arrive;
     unsigned stages = 0;
     for (const StepResourceUse& u : plan.steps[size_t(r.first_step)].uses)
       if (u.resource == imp.resource) stages |= use_info(u.use).stages;
+    imp.arrival_stages = stages;
     t.memory[t.memory_key(imp.resource)] = MemoryState{stages, access_none, 0, 0, 0};
   }
 }

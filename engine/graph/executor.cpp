@@ -169,6 +169,9 @@ void Executor::Impl::create_slots() {
       for (const StepResourceUse& u : plan.steps[size_t(i)].uses)
         if (plan.resources[size_t(u.resource)].kind == ResourceKind::imported && import_segment < 0) import_segment = int(g);
   if (import_segment < 0) import_segment = 0;
+  unsigned arrival = 0;
+  for (const PlannedImport& imp : plan.imports) arrival |= imp.arrival_stages;
+  if (arrival) import_wait_stages = vk_stages(arrival);
   const int n = options.frames_in_flight;
   if (timestamps) {
     VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};

@@ -47,6 +47,7 @@ struct Executor::Impl {
   std::vector<std::vector<int>> segments;  // steps per submission; one segment unless steps are timed by wall clock
   int late_segment = -1;  // the segment that starts with the first late step (timewarp), or -1
   int import_segment = 0;  // the first segment that touches an imported image: it waits on FrameSync::wait
+  VkPipelineStageFlags2 import_wait_stages = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;  // in the imports' arrival stages
   std::vector<bool> step_wall_clock;
   bool timestamps = false;  // steps timed by GPU timestamps
   VkQueryPool queries = VK_NULL_HANDLE;  // 2 per step per slot

@@ -120,7 +120,7 @@ void Executor::Impl::submit_segment(Slot& s, size_t g, const FrameSync& sync, Vk
   ci.commandBuffer = s.cmds[g];
   VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
   wait.semaphore = sync.wait;
-  wait.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;  // the barrier of the imported image's first use chains to it
+  wait.stageMask = import_wait_stages;  // the barrier of each imported image's first use chains to it
   VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
   signal.semaphore = sync.signal;
   signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;

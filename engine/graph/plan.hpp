@@ -125,6 +125,9 @@ struct PlannedImport {
   ImportDesc desc;
   int converted_by = -1;   // the inserted conversion pass, or -1 when the producing pass writes it directly
   std::string reason;      // why a conversion was needed
+  // The stages of its first use (access.hpp bits), where its first barrier starts: the caller's semaphore (a
+  // swapchain's acquire) is waited for there, so what comes before it in the frame need not wait.
+  unsigned arrival_stages = 0;
 };
 
 struct MemoryBlock {

@@ -90,6 +90,13 @@ struct Shown {
   std::unique_ptr<graph::Executor> executor;
 };
 
+// One frame slot per swapchain image, with frames_in_flight of them in flight at most: a swapchain hands its images
+// out in turn, so each slot keeps drawing into one image and its recorded commands stay valid. With fewer slots than
+// images every slot would meet another image each frame and be recorded again.
+int frame_slots(const gpu::Swapchain& swapchain, int frames_in_flight) {
+  return std::max(frames_in_flight, int(swapchain.images().size()));
+}
+
 std::unique_ptr<Shown> show(gpu::Context& ctx, const GraphArgs& args, const std::string& output,
                             const gpu::Swapchain& swapchain, int frames_in_flight) {
   auto s = std::make_unique<Shown>();
@@ -98,8 +105,9 @@ std::unique_ptr<Shown> show(gpu::Context& ctx, const GraphArgs& args, const std:
     if (r.kind == graph::ResourceKind::input && r.first_step >= 0)
       throw InputError("the graph reads the input '" + r.name + "'; hmdview draws graphs that need no input files");
   graph::ExecutorOptions o;
-  o.frames_in_flight = frames_in_flight;
+  o.frames_in_flight = frame_slots(swapchain, frames_in_flight);
   s->executor = std::make_unique<graph::Executor>(ctx, s->session.plan, o);
+  s->executor->set_frames_in_flight(frames_in_flight);
   s->executor->bind_import(output, {swapchain.images(), {swapchain.extent().width, swapchain.extent().height}});
   s->executor->upload_inputs({});
   return s;
@@ -167,7 +175,7 @@ int run_hmdview(const HmdviewArgs& a) {
   gpu::Swapchain swapchain(ctx, window.framebuffer(), {*mode, uint32_t(a.frames_in_flight + 1)});
   GraphArgs args = graph_args(a, &look.desc, output, &swapchain);
   std::unique_ptr<Shown> shown = show(ctx, args, output, swapchain, a.frames_in_flight);
-  SyncObjects sync(ctx, size_t(a.frames_in_flight), swapchain.images().size());
+  SyncObjects sync(ctx, size_t(frame_slots(swapchain, a.frames_in_flight)), swapchain.images().size());
   std::vector<std::string> pass_names;
   for (const graph::PlannedPass& p : shown->session.plan.passes) pass_names.push_back(p.name);
   FrameStats stats(pass_names, window.refresh_hz());
@@ -220,6 +228,7 @@ int run_hmdview(const HmdviewArgs& a) {
           const GraphSession fresh = tool::open_graph(graph_args(a, nullptr, "", nullptr), false);
           GraphArgs fresh_args = graph_args(a, &fresh.desc, output, &swapchain);
           shown = show(ctx, fresh_args, output, swapchain, a.frames_in_flight);
+          sync.grow(sync.acquired, size_t(frame_slots(swapchain, a.frames_in_flight)));
           args = std::move(fresh_args);
           resumed();
           std::vector<std::string> names;

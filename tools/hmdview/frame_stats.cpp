@@ -41,6 +41,8 @@ void FrameStats::presented(const FrameRecord& r) {
 }
 
 void FrameStats::completed(const graph::CompletedFrame& f) {
+  ++completed_;
+  recorded_ += f.timing.recorded;
   const auto it = index_.find(f.timing.frame);
   if (it == index_.end()) {
     early_[f.timing.frame] = f.timing;
@@ -78,6 +80,8 @@ void FrameStats::print_summary(std::FILE* out) const {
   const double span = records_.size() > 1 ? records_.back().t_s - records_.front().t_s : 0;
   std::fprintf(out, "frames: %zu in %.2f s (%.1f fps), %d missed against %.0f Hz\n", records_.size(), seconds,
                span > 0 ? double(records_.size() - 1) / span : 0.0, missed_, refresh_hz_);
+  std::fprintf(out, "commands recorded for %lld of %lld frames (again when a pass's commands or the image change)\n",
+               recorded_, completed_);
   std::fprintf(out, "%-28s %9s %9s %9s %9s\n", "ms", "median", "p95", "p99", "max");
   print_summary_row(out, "frame interval", summarize(column(records_, 1, &FrameRecord::interval_ms)));
   print_summary_row(out, "cpu", summarize(column(records_, 0, &FrameRecord::cpu_ms)));

@@ -45,6 +45,7 @@ class FrameStats {
   std::map<long long, size_t> index_;  // frame -> record, until the frame completes
   std::map<long long, graph::FrameTiming> early_;  // completed before presented (frames timed step by step)
   int missed_ = 0;
+  long long completed_ = 0, recorded_ = 0;  // frames completed, and those whose commands were recorded for them
   size_t second_start_ = 0;
   double second_t_ = 0;
 };
