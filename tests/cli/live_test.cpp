@@ -32,15 +32,39 @@ TEST_CASE("run writes one numbered file per frame of a turning head, and the fra
 }
 
 TEST_CASE("run follows a pose path and a gaze path") {
+  // A panel large enough that the fovea is smaller than the eye, so that the gaze moves it.
+  const std::string kFoveated = " --set display.resolution=[864,480]";
   const fs::path dir = temp_dir("paths");
   write_text(dir / "poses.csv", "t_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n0,0,0,0,1,0,0,0\n1,50,0,0,0.9961947,0,0.0871557,0\n");
   write_text(dir / "gaze.csv", "t_s,u,v\n0,0.3,0.3\n1,0.7,0.6\n");
-  const Result r = vrgraph("run " + src("configs/graphs/headset_layered.yaml") + " --set display.resolution=[216,120]" +
+  const Result r = vrgraph("run " + src("configs/graphs/headset_layered.yaml") + kFoveated +
                            " --frames 3 --fps 2 --pose-path " + (dir / "poses.csv").string() + " --gaze-path " +
-                           (dir / "gaze.csv").string() + " --output panel=" + (dir / "panel.exr").string());
+                           (dir / "gaze.csv").string() + " --every-frame --output panel=" + (dir / "panel.exr").string());
   INFO(r.out);
   REQUIRE(r.status == 0);
-  CHECK(fs::exists(dir / "panel.exr"));
+  // Frame 2 is at t = 1 s, the paths' last row: it must be the frame a run held at that pose and gaze draws, and
+  // differ from frame 0 (the paths' first row).
+  // Held at one end of each path, a run of one frame: both at the end must give frame 2, and either at its start
+  // must not (so each path counts).
+  write_text(dir / "pose_start.csv", "t_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n0,0,0,0,1,0,0,0\n1,0,0,0,1,0,0,0\n");
+  write_text(dir / "pose_end.csv", "t_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n0,50,0,0,0.9961947,0,0.0871557,0\n1,50,0,0,0.9961947,0,0.0871557,0\n");
+  write_text(dir / "gaze_start.csv", "t_s,u,v\n0,0.3,0.3\n1,0.3,0.3\n");
+  write_text(dir / "gaze_end.csv", "t_s,u,v\n0,0.7,0.6\n1,0.7,0.6\n");
+  auto held = [&](const std::string& pose, const std::string& gaze) {
+    const fs::path out = dir / (pose + "_" + gaze + ".exr");
+    const Result h = vrgraph("run " + src("configs/graphs/headset_layered.yaml") + kFoveated +
+                             " --frames 1 --pose-path " + (dir / (pose + ".csv")).string() + " --gaze-path " +
+                             (dir / (gaze + ".csv")).string() + " --output panel=" + out.string());
+    INFO(h.out);
+    REQUIRE(h.status == 0);
+    return io::read_exr_rgba(out.string()).data;
+  };
+  const io::ImageF first = io::read_exr_rgba((dir / "panel_00000.exr").string());
+  const io::ImageF last = io::read_exr_rgba((dir / "panel_00002.exr").string());
+  CHECK(held("pose_end", "gaze_end") == last.data);
+  CHECK(held("pose_start", "gaze_end") != last.data);
+  CHECK(held("pose_end", "gaze_start") != last.data);
+  CHECK(held("pose_start", "gaze_start") == first.data);
 }
 
 TEST_CASE("bad motions and path files are exit 2 naming the option or the file and line") {

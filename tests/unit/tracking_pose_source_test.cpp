@@ -102,7 +102,9 @@ TEST_CASE("a paced replay runs on the clock it was opened at and knows only the 
   PacedReplayPoseSource paced(dk2_recording(), {}, clock);
   ReplayPoseSource plain(dk2_recording(), {});
   // At 500 s only the recording's first report has arrived: a pose of its sample, not of the one 1.25 s in.
-  if (const std::optional<TrackedPose> early = paced.pose_at(501.25)) CHECK(early->sample_time_s < 500.01);
+  const std::optional<TrackedPose> early = paced.pose_at(501.25);
+  REQUIRE(early);
+  CHECK(early->sample_time_s < 500.01);
   clock.sleep_until_s(501.25);
   const std::optional<TrackedPose> a = paced.pose_at(501.25), b = plain.pose_at(1.25);
   REQUIRE(a);
