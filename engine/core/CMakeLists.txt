@@ -8,6 +8,7 @@ add_library(vrg_core STATIC
   read_file.cpp
   spelling.cpp
   stats.cpp
+  stream_summary.cpp
   text.cpp
   yaml_util.cpp
 )

@@ -100,8 +100,11 @@ TempFile::TempFile(TempFile&& other) noexcept
 
 std::string TempFile::folder() const { return folder_of(target_); }
 
-void write_bytes_to(const std::string& temp_path, std::string_view bytes, const std::string& target_path) {
-  const int fd = ::open(temp_path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+namespace {
+
+// Writes bytes to the existing file temp_path opened with `flags` (truncating or appending).
+void write_opened(const std::string& temp_path, int flags, std::string_view bytes, const std::string& target_path) {
+  const int fd = ::open(temp_path.c_str(), O_WRONLY | O_CLOEXEC | flags);
   if (fd < 0) fail_to_write(target_path, os_reason(errno));
   const char* p = bytes.data();
   size_t left = bytes.size();
@@ -121,7 +124,15 @@ void write_bytes_to(const std::string& temp_path, std::string_view bytes, const 
   if (::close(fd) != 0) fail_to_write(target_path, os_reason(errno));
 }
 
+}  // namespace
+
+void write_bytes_to(const std::string& temp_path, std::string_view bytes, const std::string& target_path) {
+  write_opened(temp_path, O_TRUNC, bytes, target_path);
+}
+
 void TempFile::write(std::string_view bytes) const { write_bytes_to(path_, bytes, target_); }
+
+void TempFile::append(std::string_view bytes) const { write_opened(path_, O_APPEND, bytes, target_); }
 
 void TempFile::sync() const {
   const int fd = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);

@@ -28,6 +28,8 @@ class TempFile {
 
   // Replaces the file's content with `bytes` (every short write or full disk reported with its errno).
   void write(std::string_view bytes) const;
+  // Adds `bytes` at its end, the same way: an output written as it is made (hmdview's --stats).
+  void append(std::string_view bytes) const;
   // fsync, so the rename can never leave the target's name on a file whose data did not reach the disk.
   void sync() const;
   // Renames the file over the target; afterwards this no longer owns it. Throws RuntimeFailure naming the target.

@@ -178,7 +178,7 @@ int run_hmdview(const HmdviewArgs& a) {
   SyncObjects sync(ctx, size_t(frame_slots(swapchain, a.frames_in_flight)), swapchain.images().size());
   std::vector<std::string> pass_names;
   for (const graph::PlannedPass& p : shown->session.plan.passes) pass_names.push_back(p.name);
-  FrameStats stats(pass_names, window.refresh_hz());
+  FrameStats stats(pass_names, window.refresh_hz(), a.stats_csv);
   const double frame_clock_hz = a.fps > 0 ? a.fps : window.refresh_hz();
 
   // After a wait (a swapchain rebuilt, a reload, a screenshot), the next frame is expected one interval from now, and
@@ -305,7 +305,7 @@ int run_hmdview(const HmdviewArgs& a) {
   for (const auto& [frame, file] : screenshots)
     std::fprintf(stderr, "hmdview: error: --screenshot %lld=%s: the run ended before frame %lld\n", frame, file.c_str(), frame);
   if (a.head.mouse) std::printf("mouse look: yaw %.1f, pitch %.1f deg at the end\n", window.yaw_deg(), window.pitch_deg());
-  if (!a.stats_csv.empty()) stats.write_csv(a.stats_csv);
+  stats.finish_csv();
   return ctx.validation_errors() > 0 || !screenshots.empty() ? 1 : 0;
 }
 
