@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -181,14 +182,12 @@ int run_hmdview(const HmdviewArgs& a) {
   FrameStats stats(pass_names, window.refresh_hz(), a.stats_csv);
   const double frame_clock_hz = a.fps > 0 ? a.fps : window.refresh_hz();
 
-  // After a wait (a swapchain rebuilt, a reload, a screenshot), the next frame is expected one interval from now, and
-  // its interval, which holds the wait, is left out of the average.
+  // After a wait (a swapchain rebuilt, a reload, a screenshot), a frame not yet submitted is expected one interval
+  // after the wait's end rather than after the last present, and the interval that holds the wait is left out of the
+  // average (the statistics keep it: the panel did wait).
   double last_present_s = 0, interval_s = 1.0 / window.refresh_hz();
-  bool stalled = false;
-  auto resumed = [&] {
-    last_present_s = tracking::steady_now_s();
-    stalled = true;
-  };
+  double resumed_s = NAN;
+  auto resumed = [&] { resumed_s = tracking::steady_now_s(); };
   auto recreate = [&] {
     for (const auto& done : shown->executor->finish()) stats.completed(done);
     do {
@@ -252,7 +251,8 @@ int run_hmdview(const HmdviewArgs& a) {
     }
     // The frame is expected on screen one frame interval after the last present (or at frame / refresh of a
     // recording on the frame clock).
-    const double display_s = head.frame_clock() ? double(f) / frame_clock_hz : last_present_s + interval_s;
+    const double display_s =
+        head.frame_clock() ? double(f) / frame_clock_hz : (std::isnan(resumed_s) ? last_present_s : resumed_s) + interval_s;
     graph::FrameInputs in;
     in.frame = f;
     in.time_s = head.frame_clock() ? display_s : display_s - start_s;
@@ -287,8 +287,8 @@ int run_hmdview(const HmdviewArgs& a) {
       r.latency_ms = (now_s - in.pose_sample_time_s) * 1e3;
     }
     if (!head.frame_clock() && !std::isnan(late_sample_s)) r.late_latency_ms = (now_s - late_sample_s) * 1e3;
-    if (f > 0 && !stalled) interval_s = 0.9 * interval_s + 0.1 * (now_s - last_present_s);
-    stalled = false;
+    if (f > 0 && std::isnan(resumed_s)) interval_s = 0.9 * interval_s + 0.1 * (now_s - last_present_s);
+    resumed_s = NAN;
     last_present_s = now_s;
     stats.presented(r);
     for (const auto& done : submitted) stats.completed(done);
