@@ -36,6 +36,7 @@ add_executable(vrg_unit_tests
   unit/profile_test.cpp
   unit/scene_test.cpp
   unit/stream_summary_test.cpp
+  unit/text_test.cpp
   unit/support_test.cpp
 )
 target_link_libraries(vrg_unit_tests PRIVATE vrg_graph vrg_passes vrg_io vrg_optics vrg_scene Catch2::Catch2WithMain)

@@ -14,6 +14,7 @@ const size_t kBins = size_t(std::ceil(std::log(kHigh / kLow) / kLogStep)) + 1;
 
 size_t bin_of(double v) {
   if (!(v > kLow)) return 0;
+  if (!(v < kHigh)) return kBins - 1;  // +inf too, whose logarithm no size_t holds
   return std::min(kBins - 1, size_t(std::log(v / kLow) / kLogStep));
 }
 

@@ -26,6 +26,12 @@ std::string fixed(double value, int decimals) {
   return buf;
 }
 
+std::string csv_quoted(std::string_view field) {
+  std::string out = "\"";
+  for (char c : field) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 std::string short_number(double value, int digits) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.*g", digits, value);

@@ -183,6 +183,19 @@ TEST_CASE("foveabench bounds the m values it is asked for and prints what it can
   REQUIRE(r.status == 0);
   CHECK(r.out.find("\n1e-06 ") != std::string::npos);
   CHECK(r.out.find("nan") == std::string::npos);
+  // m = 0.4 at 384x216: a 30 px fovea inside 17 px bands leaves no pixel to compare, which is not "identical"; and
+  // one layer leaves no periphery. Neither prints nan, in the table or the CSV.
+  const fs::path dir = temp_dir("fovea_nothing");
+  for (const std::string& args : {std::string("--m 0.4"), std::string("--m 0.05 --layers 1")}) {
+    r = foveabench(args + " --gaze-path " + src("configs/motion/gaze_sweep.csv") +
+                   " --fps 10 --frames 2 --warmup 0 --set display.resolution=[384,216] --csv " + (dir / "g.csv").string());
+    INFO(r.out);
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("nan") == std::string::npos);
+    CHECK(read_text(dir / "g.csv").find("nan") == std::string::npos);
+    if (args == "--m 0.4") CHECK(r.out.find("identical to the full render in 0 of 2 frames") != std::string::npos);
+    if (args == "--m 0.4") CHECK(r.out.find("in 2 the fovea is all blend band, with no pixel to compare") != std::string::npos);
+  }
 }
 
 #ifndef __SANITIZE_ADDRESS__  // AddressSanitizer cannot run under an address-space limit

@@ -314,6 +314,17 @@ TEST_CASE("foveabench reports analytic savings from no foveation to collapsed in
   CHECK(text.find("analytic pixel savings") != std::string::npos);
 }
 
+TEST_CASE("foveabench compares the post-process with its own plan, not the layered pass's") {
+  // fov.* changes the foveated_raster pass alone: the foveate pass keeps its fovea, which it passes through exactly.
+  const fs::path dir = temp_dir("fovea_post_plan");
+  const Result r = foveabench("--m 0.05 --frames 1 --warmup 0 --set display.resolution=[384,216] --set fov.s2=3 "
+                              "--set fov.s3=6 --json " + (dir / "m.json").string());
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(std::ifstream(dir / "m.json"));
+  CHECK(j["rows"][0]["post_process"]["fovea_max_abs"].get<double>() == 0.0);
+}
+
 TEST_CASE("foveabench measures layered rendering against full resolution") {
   const fs::path dir = temp_dir("fovea_measure");
   const Result r = foveabench("--m 0.05 --frames 1 --warmup 0 --set display.resolution=[384,216] --json " +

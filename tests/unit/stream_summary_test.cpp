@@ -62,4 +62,6 @@ TEST_CASE("a stream summary is exact up to its limit, then within 1e-4 of the st
   for (size_t i = 0; i <= StreamSummary::kExact; ++i) ends.add(i % 2 ? 1e9 : 0.0);  // one more 0 than 1e9
   CHECK(ends.summary().median == 0.0);
   CHECK(ends.summary().p99 == 1e9);
+  ends.add(INFINITY);
+  CHECK(ends.summary().max == INFINITY);
 }

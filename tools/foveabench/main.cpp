@@ -21,7 +21,7 @@ namespace {
 // allocation without bound.
 constexpr size_t kMaxMValues = 1000;
 
-std::vector<double> parse_list(const std::string& text) {
+std::vector<double> parse_list(const std::string& option, const std::string& text) {
   std::vector<double> out;
   std::stringstream ss(text);
   std::string item;
@@ -33,11 +33,11 @@ std::vector<double> parse_list(const std::string& text) {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != item.size() || item.empty()) throw InputError("--m " + text + ": '" + item + "' is not a number");
+    if (used != item.size() || item.empty()) throw InputError(option + " " + text + ": '" + item + "' is not a number");
     out.push_back(v);
   }
   if (out.size() > kMaxMValues)
-    throw InputError("--m gives " + std::to_string(out.size()) + " values; at most " + std::to_string(kMaxMValues));
+    throw InputError(option + " gives " + std::to_string(out.size()) + " values; at most " + std::to_string(kMaxMValues));
   return out;
 }
 
@@ -93,11 +93,11 @@ int main(int argc, char** argv) {
   return tool::run_reporting_errors("foveabench", [&] {
     o.measure = !no_measure;
     io::check_distinct_outputs({{"--csv", o.csv}, {"--json", o.json}, {"--plot", o.plot}});
-    o.m_values = m_list.empty() ? parse_range(m_range) : parse_list(m_list);
+    o.m_values = m_list.empty() ? parse_range(m_range) : parse_list("--m", m_list);
     for (double m : o.m_values)
       if (!(m >= 0) || !std::isfinite(m)) throw InputError("m must be a finite number >= 0, got " + short_number(m));
     if (!gaze.empty()) {
-      const std::vector<double> g = parse_list(gaze);
+      const std::vector<double> g = parse_list("--gaze", gaze);
       if (g.size() != 2) throw InputError("--gaze " + gaze + ": expected X,Y");
       o.gaze = std::pair{g[0], g[1]};
     }

@@ -70,8 +70,8 @@ struct ImageError {
   double fovea_max_abs = 0, psnr_db = 0, mean_abs = 0;
 };
 
-// Against the full-resolution image (io::image_error): max abs inside the fovea outside its blend band, PSNR and
-// mean abs outside the fovea.
+// Against the full-resolution image (io::image_error): max abs inside the fovea outside its blend band (NaN when
+// nothing is left there), PSNR and mean abs outside the fovea.
 ImageError compare(const io::ImageF& a, const io::ImageF& b, const optics::FoveationPlan& plan, double blend_px) {
   const optics::LayerPlan& fovea = plan.layers.front();
   const int band = plan.layers.size() > 1 ? int(std::ceil(blend_px)) + 1 : 0;
@@ -82,7 +82,9 @@ ImageError compare(const io::ImageF& a, const io::ImageF& b, const optics::Fovea
     return int(x) >= fovea.x0 + band && int(x) < fovea.x1 - band && int(y) >= fovea.y0 + band && int(y) < fovea.y1 - band;
   };
   const io::ImageError periphery = io::image_error(a, b, [&](uint32_t x, uint32_t y) { return !in_fovea(x, y); });
-  return {io::image_error(a, b, in_core).max_abs, periphery.psnr_db, periphery.mean_abs};
+  // NaN where the fovea is no wider than its bands: no pixel to compare is not a fovea found identical.
+  const io::ImageError core = io::image_error(a, b, in_core);
+  return {core.values ? core.max_abs : NAN, periphery.psnr_db, periphery.mean_abs};
 }
 
 }  // namespace
@@ -188,8 +190,12 @@ Measurement measure(gpu::Context& ctx, const Options& o, double m, const optics:
     for (const auto& l : composite_layer_ms) r.composite_layer_ms.push_back(summarize(l).median);
   const io::ImageF reference = full.read_output("image");
   const ImageError layered = compare(reference, fov.read_output("image"), plan, fp.params.number("blend_px"));
-  const ImageError pp = compare(post.read_output("full"), post.read_output("image"), plan,
-                                post_plan.passes[size_t(post_pass)].params.number("blend_px"));
+  // The post-process's own plan: --set fov.* and post.* change one pass each.
+  const graph::PlannedPass& pp_pass = post_plan.passes[size_t(post_pass)];
+  const optics::FoveationPlan post_layers = passes::foveated_layers(
+      pp_pass.params, *post_plan.display_profile, post_plan.resources[size_t(pp_pass.inputs.at("src"))].size);
+  const ImageError pp = compare(post.read_output("full"), post.read_output("image"), post_layers,
+                                pp_pass.params.number("blend_px"));
   r.fovea_max_abs = layered.fovea_max_abs;
   r.periphery_psnr_db = layered.psnr_db;
   r.periphery_mean_abs = layered.mean_abs;

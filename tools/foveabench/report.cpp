@@ -69,10 +69,12 @@ void print_table(const Options& o, const std::vector<Row>& rows, const std::stri
                 sizes(r, false).c_str(), sizes(r, true).c_str(), r.plan.savings);
     if (r.measured) {
       const Measurement& x = *r.measured;
-      std::printf(" %9.2f %9.2f %6.1f %8.2f %7.2f %9.2g %8s %9s", x.full_ms, x.foveated_ms,
-                  100 * x.composite_ms / x.foveated_ms, r.speedup(), r.speedup() / r.plan.savings, x.fovea_max_abs,
-                  cell("%.2f", x.periphery_psnr_db).c_str(), cell("%.2g", x.periphery_mean_abs).c_str());
-      std::printf(" | %8.2f %9.2g %8s", x.post_ms, x.post_fovea_max_abs, cell("%.2f", x.post_psnr_db).c_str());
+      std::printf(" %9.2f %9.2f %6.1f %8.2f %7.2f %9s %8s %9s", x.full_ms, x.foveated_ms,
+                  100 * x.composite_ms / x.foveated_ms, r.speedup(), r.speedup() / r.plan.savings,
+                  cell("%.2g", x.fovea_max_abs).c_str(), cell("%.2f", x.periphery_psnr_db).c_str(),
+                  cell("%.2g", x.periphery_mean_abs).c_str());
+      std::printf(" | %8.2f %9s %8s", x.post_ms, cell("%.2g", x.post_fovea_max_abs).c_str(),
+                  cell("%.2f", x.post_psnr_db).c_str());
       // Where the layered frame's time goes: each layer, inner first (of which its deferred shading), and the
       // composite of all of them, and against a same-run copy of its output.
       std::printf(" | %-20s %-20s %8.2f %-18s %9s", list(x.layer_ms, 1).c_str(), list(x.layer_shading_ms, 1).c_str(),
@@ -100,9 +102,9 @@ std::string csv(const std::vector<Row>& rows, bool display_step) {
     if (r.measured) {
       const Measurement& x = *r.measured;
       out += "," + fixed(x.full_ms, 3) + "," + fixed(x.foveated_ms, 3) + "," + fixed(x.composite_ms, 3) + "," +
-             fixed(r.speedup(), 4) + "," + fixed(r.speedup() / r.plan.savings, 4) + "," + fixed(x.fovea_max_abs, 6) +
+             fixed(r.speedup(), 4) + "," + fixed(r.speedup() / r.plan.savings, 4) + "," + cell("%.6f", x.fovea_max_abs, "") +
              "," + cell("%.3f", x.periphery_psnr_db, "") + "," + cell("%.6f", x.periphery_mean_abs, "") + "," +
-             fixed(x.post_ms, 3) + "," + fixed(x.post_fovea_max_abs, 6) + "," + cell("%.3f", x.post_psnr_db, "") + "," +
+             fixed(x.post_ms, 3) + "," + cell("%.6f", x.post_fovea_max_abs, "") + "," + cell("%.3f", x.post_psnr_db, "") + "," +
              cell("%.6f", x.post_mean_abs, "") + "," + fixed(x.layers_ms, 3) + "," + fixed(r.layers_speedup(), 4) + "," +
              fixed(r.layers_speedup() / r.plan.savings, 4) + "," +
              (display_step ? fixed(x.full_display_ms, 3) + "," + fixed(x.layered_display_ms, 3) + "," +
@@ -185,14 +187,15 @@ std::string plot(const Options& o, const std::vector<Row>& rows) {
 
 void print_gaze_run(const Options& o, double m, const std::vector<GazeFrame>& frames, const std::string& device) {
   std::vector<double> speedup, analytic, ratio;
-  int identical = 0;
+  int identical = 0, uncompared = 0;
   double worst = 0;
   for (const GazeFrame& f : frames) {
     speedup.push_back(f.speedup());
     analytic.push_back(f.analytic);
     ratio.push_back(f.analytic > 0 ? f.speedup() / f.analytic : 0);
     identical += f.fovea_max_abs == 0;
-    worst = std::max(worst, f.fovea_max_abs);
+    uncompared += std::isnan(f.fovea_max_abs);
+    if (!std::isnan(f.fovea_max_abs)) worst = std::max(worst, f.fovea_max_abs);
   }
   const Summary s = summarize(speedup), a = summarize(analytic), r = summarize(ratio);
   std::printf("foveabench: %s, m = %g, %d layers (%s), gaze from %s at %g fps, measured on %s\n", o.display.c_str(), m,
@@ -202,13 +205,17 @@ void print_gaze_run(const Options& o, double m, const std::vector<GazeFrame>& fr
   for (size_t i = 0; i < frames.size(); ++i) {
     if (i % 30 != 0 && i + 1 != frames.size()) continue;
     const GazeFrame& f = frames[i];
-    std::printf("%-7lld %8.3f %7.3f %7.3f %10.2f %10.2f %8.2f %9.2f %10.3g %9.2f\n", f.frame, f.t_s, f.u, f.v, f.full_ms,
-                f.foveated_ms, f.speedup(), f.analytic, f.fovea_max_abs, f.periphery_psnr_db);
+    std::printf("%-7lld %8.3f %7.3f %7.3f %10.2f %10.2f %8.2f %9.2f %10s %9s\n", f.frame, f.t_s, f.u, f.v, f.full_ms,
+                f.foveated_ms, f.speedup(), f.analytic, cell("%.3g", f.fovea_max_abs).c_str(),
+                cell("%.2f", f.periphery_psnr_db).c_str());
   }
   std::printf("%zu frames: speedup median %.2f (%.2f to %.2f), analytic median %.2f, measured / analytic median %.2f\n",
               frames.size(), s.median, s.min, s.max, a.median, r.median);
-  std::printf("fovea identical to the full render in %d of %zu frames (largest difference %.3g)\n", identical,
+  std::printf("fovea identical to the full render in %d of %zu frames (largest difference %.3g)", identical,
               frames.size(), worst);
+  // A fovea no wider than its two blend bands leaves no pixel to compare, which is not "identical".
+  if (uncompared) std::printf("; in %d the fovea is all blend band, with no pixel to compare", uncompared);
+  std::printf("\n");
 }
 
 std::string gaze_csv(const std::vector<GazeFrame>& frames) {
@@ -216,7 +223,7 @@ std::string gaze_csv(const std::vector<GazeFrame>& frames) {
   for (const GazeFrame& f : frames)
     out += std::to_string(f.frame) + "," + fixed(f.t_s, 4) + "," + fixed(f.u, 4) + "," + fixed(f.v, 4) + "," +
            fixed(f.full_ms, 3) + "," + fixed(f.foveated_ms, 3) + "," + fixed(f.speedup(), 4) + "," + fixed(f.analytic, 4) +
-           "," + fixed(f.fovea_max_abs, 6) + "," + fixed(f.periphery_psnr_db, 3) + "\n";
+           "," + cell("%.6f", f.fovea_max_abs, "") + "," + cell("%.3f", f.periphery_psnr_db, "") + "\n";
   return out;
 }
 

@@ -28,10 +28,11 @@ struct ThroughputResult {
 };
 
 // `frames` timed frames for each in-flight count 1..max_in_flight and each recording mode given, in blocks of
-// `block` frames.
+// `block` frames, after `warmup` untimed frames of each (a fresh executor's first frames record and allocate).
 std::vector<ThroughputResult> measure_throughput(gpu::Context& ctx, const graph::Plan& plan,
                                                  const std::map<std::string, io::ImageF>& inputs,
-                                                 const graph::FrameSource& source, int frames, int max_in_flight,
-                                                 const std::vector<graph::Recording>& recordings, int block = 10);
+                                                 const graph::FrameSource& source, int frames, int warmup,
+                                                 int max_in_flight, const std::vector<graph::Recording>& recordings,
+                                                 int block = 10);
 
 }  // namespace vrg::tool

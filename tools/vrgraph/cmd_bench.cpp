@@ -144,7 +144,7 @@ int cmd_bench(const RunArgs& args) {
   if (args.recording != "every-frame") recordings.push_back(graph::Recording::when_changed);
   if (args.recording != "when-changed") recordings.push_back(graph::Recording::every_frame);
   const std::vector<ThroughputResult> live =
-      measure_throughput(ctx, s.plan, s.input_images, source, args.frames, args.frames_in_flight, recordings);
+      measure_throughput(ctx, s.plan, s.input_images, source, args.frames, args.warmup, args.frames_in_flight, recordings);
   const uint64_t copy_bytes = 2 * ref.pixels() * 8;
 
   if (args.json) {

@@ -177,11 +177,11 @@ int cmd_tradeoff(const TradeoffArgs& a) {
   const int key_width = key.empty() ? 0 : int(std::max<size_t>(key.size(), 6)) + 2;
   std::printf("%-*s%-44s %10s %8s %10s %10s %9s\n", key_width, key.c_str(), "setting", "ms", "x ref", "max abs",
               "mean abs", "PSNR dB");
-  std::string csv = (key.empty() ? "" : "\"" + sweep.key + "\",") + "setting,ms,time_ratio,max_abs,mean_abs,psnr_db\n";
+  std::string csv = (key.empty() ? "" : csv_quoted(sweep.key) + ",") + "setting,ms,time_ratio,max_abs,mean_abs,psnr_db\n";
   for (const Result& r : rows) {
     std::printf("%-*s%-44s %10.3f %8.3f %10.3g %10.3g %9.2f\n", key_width, printable(r.sweep).c_str(),
                 printable(r.setting).c_str(), r.ms, r.ms / r.ref_ms, r.max_abs, r.mean_abs, r.psnr_db);
-    csv += (key.empty() ? "" : "\"" + r.sweep + "\",") + "\"" + r.setting + "\"," + fixed(r.ms, 3) + "," +
+    csv += (key.empty() ? "" : csv_quoted(r.sweep) + ",") + csv_quoted(r.setting) + "," + fixed(r.ms, 3) + "," +
            fixed(r.ms / r.ref_ms, 4) + "," + fixed(r.max_abs, 6) + "," + fixed(r.mean_abs, 7) + "," +
            (std::isinf(r.psnr_db) ? std::string("inf") : fixed(r.psnr_db, 3)) + "\n";
   }
