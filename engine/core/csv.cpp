@@ -55,7 +55,14 @@ std::vector<CsvRow> parse_csv_numbers(const std::string& text, const std::string
   int line_no = 0;
   size_t columns = 0;  // fixed by the header or the first row
   bool seen_record = false;
-  while (std::getline(in, raw)) {
+  // Every error up to a limit: a broken file of millions of lines is not reported line by line (nor held in memory).
+  constexpr int kMaxErrors = 20;
+  int errors = 0;
+  auto error = [&](SourceLoc loc, std::string message) {
+    diag.error(loc, std::move(message));
+    if (++errors == kMaxErrors) diag.note({file, loc.line, 0}, "too many errors; the rest of the file is not checked");
+  };
+  while (errors < kMaxErrors && std::getline(in, raw)) {
     ++line_no;
     if (!raw.empty() && raw.back() == '\r') raw.pop_back();
     const std::string line = trim(raw);
@@ -84,8 +91,7 @@ std::vector<CsvRow> parse_csv_numbers(const std::string& text, const std::string
       }
     }
     if (fields.size() != columns) {
-      diag.error({file, line_no, 1},
-                 std::to_string(fields.size()) + " columns where the file has " + std::to_string(columns));
+      error({file, line_no, 1}, std::to_string(fields.size()) + " columns where the file has " + std::to_string(columns));
       continue;
     }
     CsvRow row{line_no, {}};
@@ -95,8 +101,9 @@ std::vector<CsvRow> parse_csv_numbers(const std::string& text, const std::string
       const char* end = f.text.data() + f.text.size();
       auto [p, ec] = std::from_chars(f.text.data(), end, v);
       if (f.text.empty() || ec != std::errc() || p != end || !std::isfinite(v)) {
-        diag.error({file, line_no, f.col}, "expected a finite number, got '" + printable(f.text) + "'");
+        error({file, line_no, f.col}, "expected a finite number, got '" + printable(f.text) + "'");
         ok = false;
+        if (errors >= kMaxErrors) break;
         continue;
       }
       row.values.push_back(v);

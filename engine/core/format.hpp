@@ -26,6 +26,10 @@ int format_channels(Format f);
 bool format_is_depth(Format f);
 inline bool format_is_color(Format f) { return !format_is_depth(f); }
 
+// The largest side of any image: maxImageDimension2D of lavapipe and of most GPUs. The graph compiler refuses larger
+// images, and the EXR reader refuses them before it allocates.
+inline constexpr uint32_t kMaxImageSide = 16384;
+
 struct Extent {
   uint32_t width = 0;
   uint32_t height = 0;

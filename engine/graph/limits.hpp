@@ -5,11 +5,16 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/format.hpp"
+
 namespace vrg::graph {
 
-inline constexpr uint32_t kMaxImageDimension = 16384;  // maxImageDimension2D of lavapipe and of most GPUs
+inline constexpr uint32_t kMaxImageDimension = kMaxImageSide;  // core/format.hpp
 inline constexpr size_t kMaxPasses = 1000;
 inline constexpr size_t kMaxDeclared = 1000;           // inputs, resources and outputs, each
+// A pass's bindings in `in`, in `out`, and its parameters, each: a YAML alias repeats one mapping in every pass, so
+// the total is bounded only through each pass's.
+inline constexpr size_t kMaxPassEntries = 256;
 inline constexpr size_t kMaxNameLength = 64;
 
 }  // namespace vrg::graph

@@ -69,8 +69,10 @@ struct Reader {
         }
       }
       for (const InputDesc& other : g.inputs)
-        if (other.name == in.name)
+        if (other.name == in.name) {
           diag.error(in.loc, "input '" + in.name + "' is declared twice (first at line " + std::to_string(other.loc.line) + ")");
+          break;  // once, naming the first: n copies give n - 1 errors, not n²/2
+        }
       g.inputs.push_back(in);
     };
     if (!within_limit(n, "inputs", kMaxDeclared)) return;
@@ -110,8 +112,10 @@ struct Reader {
         diag.error(loc(v), "resource '" + r.name + "' must be a mapping {format, size}, got " + yaml_kind(v));
       }
       for (const ResourceDesc& other : g.resources)
-        if (other.name == r.name)
+        if (other.name == r.name) {
           diag.error(r.loc, "resource '" + r.name + "' is declared twice (first at line " + std::to_string(other.loc.line) + ")");
+          break;
+        }
       g.resources.push_back(r);
     }
   }
@@ -123,6 +127,7 @@ struct Reader {
                              yaml_kind(n));
       return;
     }
+    if (!within_limit(n, std::string("bindings in '") + dir + "' of pass '" + pass + "'", kMaxPassEntries)) return;
     std::set<std::string> seen;
     for (const auto& kv : n) {
       SlotBinding b{kv.first.Scalar(), loc(kv.first), {}, loc(kv.second)};
@@ -153,7 +158,10 @@ struct Reader {
       if (!item["name"]) diag.error(p.loc, "pass has no 'name'");
       else if (auto s = as_string(item["name"], file, "pass name", diag)) {
         p.name = *s;
-        check_name(p.name, loc(item["name"]), "pass name", diag);
+        if (check_name(p.name, loc(item["name"]), "pass name", diag) && (p.name == "display" || p.name == "scene"))
+          diag.error(loc(item["name"]), "pass name '" + p.name + "' is reserved: --set " + p.name +
+                                            ".KEY sets the " + (p.name == "display" ? "display profile" : "scene") +
+                                            ", so no pass of that name could be set");
       }
       if (!item["type"]) diag.error(p.loc, "pass '" + p.name + "' has no 'type'");
       else if (auto s = as_string(item["type"], file, "pass type", diag)) {
@@ -163,20 +171,24 @@ struct Reader {
       bindings(item["in"], p.name, "in", p.in);
       bindings(item["out"], p.name, "out", p.out);
       if (const YAML::Node params = item["params"]; params && !params.IsNull()) {
-        if (!params.IsMap()) diag.error(loc(params), "'params' of pass '" + p.name + "' must be a mapping");
-        else
+        if (!params.IsMap()) {
+          diag.error(loc(params), "'params' of pass '" + p.name + "' must be a mapping");
+        } else if (within_limit(params, "parameters in pass '" + p.name + "'", kMaxPassEntries)) {
+          std::set<std::string> seen;
           for (const auto& kv : params) {
-            for (const ParamEntry& e : p.params)
-              if (e.name == kv.first.Scalar())
-                diag.error(loc(kv.first), "parameter '" + e.name + "' is given twice in pass '" + p.name + "'");
+            if (!seen.insert(kv.first.Scalar()).second)
+              diag.error(loc(kv.first), "parameter '" + kv.first.Scalar() + "' is given twice in pass '" + p.name + "'");
             p.params.push_back({kv.first.Scalar(), loc(kv.first), kv.second, loc(kv.second)});
           }
+        }
       }
       if (!p.name.empty())
         for (const PassDesc& other : g.passes)
-          if (other.name == p.name)
+          if (other.name == p.name) {
             diag.error(p.loc, "pass name '" + p.name + "' is used twice (first at line " +
                                   std::to_string(other.loc.line) + ")");
+            break;
+          }
       g.passes.push_back(std::move(p));
     }
   }

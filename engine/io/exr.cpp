@@ -28,10 +28,10 @@ namespace vrg::io {
 
 namespace {
 
-// A header can claim any size; refuse absurd ones before allocating, so a corrupt or hostile file gives an input
-// error instead of an out-of-memory abort. 2^28 pixels is 4 GiB as RGBA floats, far beyond any display.
-constexpr int64_t kMaxSide = 65536;
-constexpr int64_t kMaxPixels = int64_t(1) << 28;
+// A header can claim any size; refuse what no graph can hold before allocating, so a corrupt or hostile file gives an
+// input error instead of gigabytes read and then refused. 16384² pixels is 4 GiB as RGBA floats.
+constexpr int64_t kMaxSide = kMaxImageSide;
+constexpr int64_t kMaxPixels = kMaxSide * kMaxSide;
 
 // `rest` starts with ": " or " has ...", so both message shapes of the contract read naturally.
 [[noreturn]] void input_error(const std::string& path, const std::string& rest) {

@@ -128,6 +128,33 @@ TEST_CASE("every list a graph writes has a limit with an error saying so") {
   Diagnostics d2;
   graph::parse_graph(many_inputs + "]\npasses: []\noutputs: []\n", "g.yaml", d2);
   CHECK(d2.format() == "g.yaml:2:9: error: the graph has 1001 inputs; at most 1000 are allowed\n");
+  // A pass's bindings and parameters too: a YAML alias repeats one mapping in every pass, so 1000 passes sharing a
+  // mapping of 20,000 slots used to take gigabytes.
+  std::string slots = "{", params = "{";
+  for (size_t i = 0; i <= graph::kMaxPassEntries; ++i) {
+    slots += (i ? ", s" : "s") + std::to_string(i) + ": x";
+    params += (i ? ", k" : "k") + std::to_string(i) + ": 1";
+  }
+  Diagnostics d3;
+  graph::parse_graph("vrgraph: 1\npasses:\n  - {name: a, type: source, in: &S " + slots + "}, params: " + params +
+                         "}}\n  - {name: b, type: source, in: *S}\noutputs: []\n",
+                     "g.yaml", d3);
+  INFO(d3.format());
+  CHECK(d3.error_count() == 3);
+  CHECK(d3.format().find("the graph has 257 bindings in 'in' of pass 'a'; at most 256 are allowed") != std::string::npos);
+  CHECK(d3.format().find("the graph has 257 parameters in pass 'a'; at most 256 are allowed") != std::string::npos);
+  CHECK(d3.format().find("the graph has 257 bindings in 'in' of pass 'b'") != std::string::npos);
+  // `--set display.KEY` and `--set scene.KEY` set the profile and the scene, so no pass can take those names.
+  Diagnostics d5;
+  graph::parse_graph("vrgraph: 1\npasses:\n  - {name: display, type: source}\noutputs: []\n", "g.yaml", d5);
+  CHECK(d5.format() == "g.yaml:3:12: error: pass name 'display' is reserved: --set display.KEY sets the display "
+                       "profile, so no pass of that name could be set\n");
+  // One name given n times: n - 1 errors, each naming the first, not one for every pair.
+  std::string same = "vrgraph: 1\npasses:\n";
+  for (int i = 0; i < 50; ++i) same += "  - {name: p, type: source}\n";
+  Diagnostics d4;
+  graph::parse_graph(same + "outputs: []\n", "g.yaml", d4);
+  CHECK(d4.error_count() == 49);
 }
 
 TEST_CASE("only regular files are read and only up to the size limit") {

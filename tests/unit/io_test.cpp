@@ -358,6 +358,11 @@ TEST_CASE("an EXR claiming an absurd size is an InputError before any allocation
   write_text(path, bytes);
   expect_input_error([&] { vrg::io::read_exr_info(path); }, "input '" + path + "': image too large (40000x40000)");
   expect_input_error([&] { vrg::io::read_exr_rgba(path); }, "input '" + path + "': image too large (40000x40000)");
+  // One side past what a graph can hold (16384) is refused before its pixels are read, however few the pixels.
+  const int32_t wide[4] = {0, 0, 16384, 0};
+  std::memcpy(&bytes[at + attr.size() + 4], wide, sizeof wide);
+  write_text(path, bytes);
+  expect_input_error([&] { vrg::io::read_exr_info(path); }, "input '" + path + "': image too large (16385x1)");
 }
 
 TEST_CASE("a subsampled channel is an InputError naming it", "[io][exr][errors]") {

@@ -2,6 +2,7 @@
 // motions, the pose and gaze path files (every malformed-file class), and the frame source.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -134,6 +135,12 @@ TEST_CASE("bad pose paths are input errors naming the file and line") {
   CHECK_THAT(err("t,x,y\n0,0,0\n"), Contains("p.csv:1:1: error: header 't,x,y' is not"));
   CHECK_THAT(err("# nothing\n\n"), Contains("p.csv: error: no records"));
   CHECK_THAT(err("0,0,,0,1,0,0,0\n"), Contains("p.csv:1:5: error: expected a finite number, got ''"));
+  // A file of many broken lines gets 20 errors and a note, not one error a line.
+  std::string many = "0,0,0,0,1,0,0,0\n";
+  for (int i = 0; i < 1000; ++i) many += "1\n";
+  const std::string e = err(many);
+  CHECK(std::count(e.begin(), e.end(), '\n') == 21);
+  CHECK_THAT(e, Contains("p.csv:21: note: too many errors; the rest of the file is not checked"));
 }
 
 TEST_CASE("a gaze path gives both eyes or each its own and must stay on the image") {

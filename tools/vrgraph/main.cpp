@@ -75,7 +75,9 @@ int main(int argc, char** argv) {
   add_run_options(run, run_args);
   run->add_option("--output", run_args.outputs, "write output NAME to FILE (.exr half RGBA / float Z, or .png preview)")
       ->type_name("NAME=FILE");
-  run->add_option("--out-dir", run_args.out_dir, "folder for outputs not named by --output, as NAME.exr")
+  run->add_option("--out-dir", run_args.out_dir,
+                  "folder for every output, as NAME.exr, when no --output names files (with --output only those are "
+                  "written)")
       ->capture_default_str();
   run->add_option("--frames", run_args.frames, "frames to run (outputs are of the last)")
       ->check(CLI::Range(1, 100000))->capture_default_str();
