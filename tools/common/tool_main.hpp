@@ -20,15 +20,16 @@ namespace vrg::tool {
 
 // A number from lo to hi. CLI::Range alone lets "nan" through, since NaN fails both of its comparisons.
 inline CLI::Validator finite_range(double lo, double hi) {
-  const std::string range = "a number from " + CLI::detail::to_string(lo) + " to " + CLI::detail::to_string(hi);
+  const std::string from = CLI::detail::to_string(lo), to = CLI::detail::to_string(hi);
   return CLI::Validator(
       [=](std::string& text) -> std::string {
         char* end = nullptr;
         const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) return "must be " + range + ", got " + text;
+        if (text.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi)
+          return "must be a number from " + from + " to " + to + ", got " + text;
         return {};
       },
-      "NUMBER in [" + CLI::detail::to_string(lo) + " - " + CLI::detail::to_string(hi) + "]");
+      "NUMBER in [" + from + " - " + to + "]");
 }
 
 // The first option of `app` or of its chosen subcommands given an empty value, which would otherwise read as the

@@ -44,14 +44,15 @@ void FrameStats::presented(const FrameRecord& r) {
   // The first frame's interval runs from the start, before anything was shown; every later one is a frame's.
   if (r.frame != first_frame_) second_interval_.push_back(r.interval_ms);
   if (!std::isnan(r.latency_ms)) second_latency_.push_back(r.latency_ms);
-  FrameRecord& open = open_[r.frame] = r;
-  if (const auto it = early_.find(r.frame); it != early_.end()) {
-    open.pass_ms = it->second.pass_ms;
-    open.cpu_ms = it->second.cpu_ms;
+  if (const auto it = early_.find(r.frame); it != early_.end()) {  // completed already: finished now, never kept
+    FrameRecord done = r;
+    done.pass_ms = it->second.pass_ms;
+    done.cpu_ms = it->second.cpu_ms;
     early_.erase(it);
-    finish(open);
-    open_.erase(r.frame);
+    finish(done);
+    return;
   }
+  open_[r.frame] = r;
 }
 
 void FrameStats::completed(const graph::CompletedFrame& f) {
