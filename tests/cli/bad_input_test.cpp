@@ -177,6 +177,12 @@ TEST_CASE("foveabench bounds the m values it is asked for and prints what it can
   r = foveabench("--no-measure --m " + many);
   CHECK(r.status == 2);
   CHECK(r.out.find("--m gives 1001 values; at most 1000") != std::string::npos);
+  r = foveabench("--no-measure --gaze 1,abc");  // the option named is the one given
+  CHECK(r.status == 2);
+  CHECK(r.out.find("--gaze 1,abc: 'abc' is not a number") != std::string::npos);
+  r = foveabench("--no-measure --fps nan");  // a plain range check lets NaN through
+  CHECK(r.status == 2);
+  CHECK(r.out.find("--fps: must be a number from 0.001 to 10000, got nan") != std::string::npos);
   // m = 1e-6: the fovea covers the whole image, so there is no periphery to compare.
   r = foveabench("--m 1e-6 --frames 1 --warmup 0 --set display.resolution=[96,54]");
   INFO(r.out);
